@@ -1,0 +1,15 @@
+# Native Catch2 tests, one file per core/io/ui source file, registered with CTest.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# The CATCH_CONFIG_MAIN file compiles slowly (~17 s): keep it alone in its own library.
+add_library(fivebar_catch_main STATIC catch_main.cpp)
+target_link_libraries(fivebar_catch_main PUBLIC Catch2::Catch2)
+
+file(GLOB FIVEBAR_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp)
+add_executable(fivebar_tests ${FIVEBAR_TEST_SOURCES})
+target_link_libraries(fivebar_tests PRIVATE fivebar_catch_main fivebar_core
+                      $<TARGET_NAME_IF_EXISTS:fivebar_io> $<TARGET_NAME_IF_EXISTS:fivebar_ui_logic>
+                      fivebar_flags)
+target_compile_definitions(fivebar_tests PRIVATE FIVEBAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+catch_discover_tests(fivebar_tests TEST_PREFIX "unit:" PROPERTIES TIMEOUT 600)
