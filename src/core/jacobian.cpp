@@ -14,7 +14,7 @@ VelocityMatrices computeVelocityMatrices(const Design& d, const Pose& s) {
   const double s2 = std::sin(s.q.y()), c2 = std::cos(s.q.y());
   m.B << 2.0 * d.l1 * (x * s1 - y * c1), 0.0,
          0.0, 2.0 * d.l4 * ((x - d.l5) * s2 - y * c2);
-  m.detA = m.A.determinant();
+  m.detA = m.A(0, 0) * m.A(1, 1) - m.A(0, 1) * m.A(1, 0);
   m.detB = m.B(0, 0) * m.B(1, 1);
   return m;
 }
