@@ -9,7 +9,7 @@ target_link_libraries(fivebar_catch_main PUBLIC Catch2::Catch2)
 file(GLOB FIVEBAR_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp)
 add_executable(fivebar_tests ${FIVEBAR_TEST_SOURCES})
 target_link_libraries(fivebar_tests PRIVATE fivebar_catch_main fivebar_core
-                      $<TARGET_NAME_IF_EXISTS:fivebar_io> $<TARGET_NAME_IF_EXISTS:fivebar_ui_logic>
+                      $<TARGET_NAME_IF_EXISTS:fivebar_io> $<TARGET_NAME_IF_EXISTS:fivebar_ui>
                       fivebar_flags)
 target_compile_definitions(fivebar_tests PRIVATE FIVEBAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 catch_discover_tests(fivebar_tests TEST_PREFIX "unit:" PROPERTIES TIMEOUT 600)

@@ -1,0 +1,74 @@
+# Dear ImGui, the UI layer and the per-platform entry points.
+if(NOT EXISTS "${FIVEBAR_IMGUI_DIR}/imgui.cpp")
+  message(FATAL_ERROR "Dear ImGui sources not found in ${FIVEBAR_IMGUI_DIR}: run scripts/setup.sh "
+                      "(or configure with -DFIVEBAR_APPS=OFF for the core only)")
+endif()
+set(_im "${FIVEBAR_IMGUI_DIR}")
+
+# ---- ImGui core (no backend: also usable headless in unit tests) ----
+add_library(imgui_core STATIC ${_im}/imgui.cpp ${_im}/imgui_draw.cpp ${_im}/imgui_tables.cpp
+                              ${_im}/imgui_widgets.cpp)
+target_include_directories(imgui_core SYSTEM PUBLIC ${_im} ${_im}/backends)
+# 32-bit indices: loci, grids and plots together exceed 64k vertices in one window.
+target_compile_definitions(imgui_core PUBLIC IMGUI_DISABLE_OBSOLETE_FUNCTIONS ImDrawIdx=unsigned\ int)
+
+# ---- the font: DejaVu Sans (fonts-dejavu-core), subset to the glyphs the UI uses ----
+include(FivebarFont)
+
+# ---- UI layer: ImGui panels over the core; no GLFW/GL/emscripten/OSMesa here ----
+file(GLOB FIVEBAR_UI_SOURCES CONFIGURE_DEPENDS src/ui/*.cpp)
+add_library(fivebar_ui STATIC ${FIVEBAR_UI_SOURCES} ${FIVEBAR_FONT_CPP})
+target_include_directories(fivebar_ui PUBLIC src)
+target_link_libraries(fivebar_ui PUBLIC fivebar_core $<TARGET_NAME_IF_EXISTS:fivebar_io> fivebar::json imgui_core
+                      PRIVATE fivebar_flags)
+
+if(EMSCRIPTEN)
+  # ---- web: build/web/site/ = index.html + index.js + index.wasm + assets ----
+  set(FIVEBAR_SITE_DIR "${CMAKE_BINARY_DIR}/site")
+  add_library(imgui_backend_web STATIC ${_im}/backends/imgui_impl_glfw.cpp
+              ${_im}/backends/imgui_impl_opengl3.cpp)
+  target_compile_definitions(imgui_backend_web PUBLIC IMGUI_IMPL_OPENGL_ES3)
+  target_compile_options(imgui_backend_web PRIVATE -sUSE_GLFW=3)
+  target_link_libraries(imgui_backend_web PUBLIC imgui_core)
+  add_executable(fivebar_web src/platform/glfw_main.cpp src/platform/web_canvas.cpp)
+  target_compile_options(fivebar_web PRIVATE -sUSE_GLFW=3)
+  target_link_libraries(fivebar_web PRIVATE fivebar_ui imgui_backend_web fivebar_flags)
+  set(_shell "${CMAKE_SOURCE_DIR}/web/shell.html")
+  target_link_options(fivebar_web PRIVATE
+    -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sALLOW_MEMORY_GROWTH=1
+    -sEXPORTED_RUNTIME_METHODS=ccall,cwrap,UTF8ToString
+    -sEXPORTED_FUNCTIONS=_main,_fivebar_state_json,_fivebar_frame_stats_json
+    -sMINIFY_HTML=0 -sENVIRONMENT=web --shell-file ${_shell})
+  set_target_properties(fivebar_web PROPERTIES OUTPUT_NAME index SUFFIX ".html"
+                        RUNTIME_OUTPUT_DIRECTORY "${FIVEBAR_SITE_DIR}"
+                        LINK_DEPENDS "${_shell}")
+  file(GLOB _web_assets CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/web/*")
+  list(REMOVE_ITEM _web_assets "${_shell}")
+  add_custom_command(TARGET fivebar_web POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${_web_assets} "${FIVEBAR_SITE_DIR}/"
+    COMMENT "Copying web assets into the site")
+else()
+  find_package(OpenGL REQUIRED)
+  find_package(glfw3 3.3 REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+  # ---- desktop: GLFW window, GL 3.3 core, ImGui's own GL loader ----
+  add_library(imgui_backend_desktop STATIC ${_im}/backends/imgui_impl_glfw.cpp
+              ${_im}/backends/imgui_impl_opengl3.cpp)
+  target_link_libraries(imgui_backend_desktop PUBLIC imgui_core glfw OpenGL::GL ${CMAKE_DL_LIBS})
+  add_executable(fivebar src/platform/glfw_main.cpp)
+  target_link_libraries(fivebar PRIVATE fivebar_ui imgui_backend_desktop fivebar_flags)
+
+  # ---- headless: OSMesa offscreen render to PNG, and the simulate command ----
+  # ImGui's loader goes through GLX and fails under OSMesa: compile the GL3 backend with a
+  # custom loader and take the GL entry points straight from libOSMesa.
+  add_library(imgui_gl3_osmesa STATIC ${_im}/backends/imgui_impl_opengl3.cpp)
+  target_link_libraries(imgui_gl3_osmesa PUBLIC imgui_core PkgConfig::OSMESA)
+  target_compile_definitions(imgui_gl3_osmesa PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM GL_GLEXT_PROTOTYPES)
+  target_compile_options(imgui_gl3_osmesa PRIVATE -include GL/glcorearb.h)
+  file(GLOB FIVEBAR_HEADLESS_SOURCES CONFIGURE_DEPENDS src/platform/headless_*.cpp)
+  add_executable(fivebar-headless ${FIVEBAR_HEADLESS_SOURCES})
+  target_compile_definitions(fivebar-headless PRIVATE GL_GLEXT_PROTOTYPES)
+  target_link_libraries(fivebar-headless PRIVATE fivebar_ui imgui_gl3_osmesa PkgConfig::OSMESA fivebar_flags)
+endif()

@@ -1,0 +1,89 @@
+#include "platform/headless_render.hpp"
+
+#include "ui/app.hpp"
+
+#include <GL/osmesa.h>
+#include <imgui.h>
+#include <imgui_impl_opengl3.h>
+#include <stb/stb_image_write.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdint>
+#include <vector>
+
+namespace fivebar::platform {
+
+namespace {
+struct MesaContext {
+  OSMesaContext ctx = nullptr;
+  ~MesaContext() {
+    if (ctx) OSMesaDestroyContext(ctx);
+  }
+};
+}  // namespace
+
+bool renderToPng(const RenderOptions& opt, std::string& error) {
+  const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
+                         OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
+                         OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+  MesaContext mesa;
+  mesa.ctx = OSMesaCreateContextAttribs(attribs, nullptr);
+  if (!mesa.ctx) {
+    error = "cannot create an OSMesa OpenGL 3.3 core context";
+    return false;
+  }
+  std::vector<std::uint8_t> buffer(static_cast<size_t>(opt.width) * opt.height * 4);
+  if (!OSMesaMakeCurrent(mesa.ctx, buffer.data(), GL_UNSIGNED_BYTE, opt.width, opt.height)) {
+    error = "cannot make the OSMesa context current";
+    return false;
+  }
+  IMGUI_CHECKVERSION();
+  ImGuiContext* imgui = ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;
+  io.DisplaySize = ImVec2(static_cast<float>(opt.width), static_cast<float>(opt.height));
+  io.DeltaTime = 1.0f / 60.0f;
+  bool ok = ImGui_ImplOpenGL3_Init("#version 330 core");
+  if (!ok) error = "the ImGui OpenGL 3 renderer did not initialise";
+  double cpuMs = 0.0;
+  if (ok) {
+    ui::App app;
+    app.setScale(opt.scale);
+    for (long f = 0; f < opt.frames; ++f) {
+      const auto t0 = std::chrono::steady_clock::now();
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui::NewFrame();
+      app.frame(1.0 / 60.0);
+      ImGui::Render();
+      glViewport(0, 0, opt.width, opt.height);
+      const auto bg = app.clearColor();
+      glClearColor(bg[0], bg[1], bg[2], 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT);
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      glFinish();
+      cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    }
+    std::vector<std::uint8_t> rgba(buffer.size());
+    glReadPixels(0, 0, opt.width, opt.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    // GL rows run bottom-up, PNG rows top-down.
+    const size_t stride = static_cast<size_t>(opt.width) * 4;
+    std::vector<std::uint8_t> flipped(rgba.size());
+    for (int y = 0; y < opt.height; ++y)
+      std::copy_n(rgba.data() + (opt.height - 1 - y) * stride, stride, flipped.data() + y * stride);
+    for (size_t i = 3; i < flipped.size(); i += 4) flipped[i] = 255;  // opaque
+    if (!stbi_write_png(opt.pngPath.c_str(), opt.width, opt.height, 4, flipped.data(),
+                        static_cast<int>(stride))) {
+      error = "cannot write " + opt.pngPath;
+      ok = false;
+    } else {
+      std::printf("render: %s %dx%d, %ld frames, last frame %.2f ms (UI + GL)\n", opt.pngPath.c_str(),
+                  opt.width, opt.height, opt.frames, cpuMs);
+    }
+    ImGui_ImplOpenGL3_Shutdown();
+  }
+  ImGui::DestroyContext(imgui);
+  return ok;
+}
+
+}  // namespace fivebar::platform
