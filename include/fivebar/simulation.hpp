@@ -1,0 +1,118 @@
+// Time stepping of the controlled five-bar (paper Section III-B), MuJoCo-style:
+// a constant Model, a mutable plain State, free functions.
+//
+//   integrated state x = (q4, q̇4, z), 10 doubles:
+//     q4 = (θ1, α1, α2, θ2) rad, q̇4 rad/s, z = ∫(θd − θ)dt rad·s (controller integral)
+//   ẋ = (q̇4, q̈4(q4, q̇4, τ(x), f), θd − θ)        q̈4 from the DAE in dynamics.hpp
+//   one step = classical RK4 with fixed dt (default 1 ms), then
+//     position projection:  q ← q − M⁻¹Gᵀ(GM⁻¹Gᵀ)⁻¹ g(q)   (Newton, mass-weighted min-norm)
+//     velocity projection:  q̇ ← q̇ − M⁻¹Gᵀ(GM⁻¹Gᵀ)⁻¹ G q̇   (removes only constraint-violating
+//                           motion; in the M-metric it can only lower the kinetic energy)
+//   so the loop-closure residual stays at round-off (≤ 1e-10 m is tested) at every step,
+//   also through serial and parallel singularities (G keeps rank 2 there).
+//   Setpoint θd and force f are held constant over a step; they change only between
+//   steps (events at t = n·dt), so results do not depend on frame rate or wall time.
+//
+// Why RK4 at 1 ms: the fastest closed-loop mode of the default robot under PI-D has
+// |λ|·dt ≈ 0.03 (stable region of RK4 is ≈ 2.8), the local error is O(dt⁵) and the
+// measured relative energy drift of passive frictionless motion over 10 s is ~1e-12,
+// far below the required 1e-8; a step costs 4 dynamics evaluations (~200 flops each)
+// plus the projection.
+//
+// Determinism: no allocation, no randomness, no wall clock; the same Model and State give
+// bit-identical results (the build uses -ffp-contract=off). Saving a State (it is a plain
+// copyable struct) and restoring it re-steps identically.
+#pragma once
+
+#include "fivebar/control.hpp"
+#include "fivebar/design.hpp"
+#include "fivebar/dynamics.hpp"
+#include "fivebar/jacobian.hpp"
+#include "fivebar/kinematics.hpp"
+#include "fivebar/types.hpp"
+
+#include <cstdint>
+
+namespace fivebar {
+
+constexpr double kDefaultDt = 1e-3;  // s
+constexpr double kMinDt = 1e-5;      // s
+constexpr double kMaxDt = 1e-2;      // s
+constexpr double kMaxOmega = 1e3;    // rad/s, initial input velocity bound
+constexpr double kMaxSetpoint = 1e3; // rad, |θdi|
+
+// Everything constant during a run. Defaults are the paper's.
+struct Model {
+  Design design;
+  DynamicsParams dynamics;
+  ControlParams control;
+  double dt = kDefaultDt;  // s, fixed step
+};
+
+// Design, dynamics, control and dt valid; the message names the part ("dynamics.mass[2] ...").
+Check checkModel(const Model& m);
+
+// The mutable simulation state. Plain data: copy it to save, assign it to restore.
+struct State {
+  std::int64_t step = 0;         // steps taken since the start
+  double t = 0.0;                // s, always step · dt
+  Vec4 q = Vec4::Zero();         // (θ1, α1, α2, θ2), rad, absolute bar angles (not wrapped)
+  Vec4 qd = Vec4::Zero();        // d/dt q, rad/s
+  Vec2 integral = Vec2::Zero();  // ∫(θd − θ) dt, rad·s
+  Vec2 setpoint = Vec2::Zero();  // θd = (θ1d, θ2d), rad
+  Vec2 force = Vec2::Zero();     // external force f at P, N
+  Vec2 tau = Vec2::Zero();       // N·m, actuator torque at this state (controller output
+                                 // after limits); kept current by step, init and setters
+};
+// Exact (bitwise for finite values) equality of every field.
+bool operator==(const State& a, const State& b);
+inline bool operator!=(const State& a, const State& b) { return !(a == b); }
+
+// Start at rest-or-moving from the inputs θ = (θ1, θ2) in the given assembly mode
+// ("+"/"−" as in kinematics.hpp; at a parallel singularity either is accepted) with input
+// velocity ω = (θ̇1, θ̇2). The setpoint is θ (hold position), integral 0, force 0.
+// On failure (`ok` false, message says why) `out` is untouched.
+Check initStateFromAngles(const Model& m, const Vec2& theta, Sign assembly, const Vec2& omega,
+                          State& out);
+// Same from the end-effector P (m) in the working modes (w1, w2); θ from IK in [0, 2π).
+Check initStateFromPoint(const Model& m, const Vec2& p, Sign working1, Sign working2,
+                         const Vec2& omega, State& out);
+
+// Every field finite, loop closed within kStateClosureTol, velocities consistent with it.
+constexpr double kStateClosureTol = 1e-9;  // m
+Check checkState(const Model& m, const State& s);
+
+// One fixed step of m.dt. On failure (the loop locked with all four bars parallel, or a
+// non-finite result) returns ok = false with a static reason and leaves `s` unchanged.
+struct StepResult {
+  bool ok = true;
+  const char* reason = "";  // static string, empty when ok
+};
+StepResult step(const Model& m, State& s);
+
+// Derived outputs of a state (not used by step; costs about one dynamics evaluation).
+struct Outputs {
+  double t = 0.0;                // s
+  Pose pose;                     // θ, P (through leg 1), B1, B2
+  Vec2 theta = Vec2::Zero();     // (θ1, θ2), rad
+  Vec2 omega = Vec2::Zero();     // (θ̇1, θ̇2), rad/s
+  Vec2 pVelocity = Vec2::Zero(); // dP/dt, m/s
+  Vec2 setpoint = Vec2::Zero();  // rad
+  Vec2 tau = Vec2::Zero();       // N·m
+  Vec2 force = Vec2::Zero();     // N
+  double energy = 0.0;           // kinetic energy, J
+  double constraintError = 0.0;  // |g(q4)|, m: distance between P via leg 1 and via leg 2
+  double detA = 0.0;             // eq. (2)/(10), m²;   0 at a parallel singularity
+  double detB = 0.0;             // m⁴/rad²;            0 at a serial singularity
+  Branch branch;                 // labels of `pose` (kinematics.hpp)
+};
+Outputs observe(const Model& m, const State& s);
+
+// Event setters, applied between steps. Each validates first; on failure the state (and
+// model) are unchanged and the message says why. They keep s.tau current.
+Check setSetpoint(const Model& m, State& s, const Vec2& setpoint);  // finite, |θd| ≤ kMaxSetpoint, FK-reachable
+Check setForce(const Model& m, State& s, const Vec2& force);        // finite, |fi| ≤ kMaxForce
+Check setControl(Model& m, State& s, const ControlParams& c);       // checkControl
+Check setDynamics(Model& m, State& s, const DynamicsParams& p);     // checkDynamics
+
+}  // namespace fivebar

@@ -1,0 +1,132 @@
+// Actuator control (see control.hpp):
+//   PI-D eq. (11): τ = P∘(θd − θ) + I∘∫(θd − θ)dt − D∘θ̇
+//   computed torque: τ = (KᵀK + μ²I)⁻¹ Kᵀ (v − a0),  v = P∘e + I∘∫e − D∘θ̇,  θ̈ = a0 + K τ
+//   limits: τi ← clamp(τi, ±limit_i) when limit_i > 0
+#include "fivebar/control.hpp"
+
+#include "dynamics_detail.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+namespace fivebar {
+
+const char* controlTypeName(ControlType t) {
+  switch (t) {
+    case ControlType::None: return "none";
+    case ControlType::Pid: return "pid";
+    case ControlType::ComputedTorque: return "computed_torque";
+  }
+  return "none";
+}
+
+bool parseControlType(const char* text, ControlType& out) {
+  if (!text) return false;
+  for (ControlType t : {ControlType::None, ControlType::Pid, ControlType::ComputedTorque}) {
+    if (!std::strcmp(text, controlTypeName(t))) {
+      out = t;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool operator==(const ControlParams& a, const ControlParams& b) {
+  return a.type == b.type && a.P == b.P && a.I == b.I && a.D == b.D &&
+         a.torqueLimit == b.torqueLimit;
+}
+
+Check checkControl(const ControlParams& c) {
+  if (c.type != ControlType::None && c.type != ControlType::Pid &&
+      c.type != ControlType::ComputedTorque)
+    return {false, "type: unknown control type"};
+  const struct {
+    const char* name;
+    const std::array<double, 2>& v;
+    double max;
+  } fields[4] = {{"P", c.P, kMaxGain}, {"I", c.I, kMaxGain}, {"D", c.D, kMaxGain},
+                 {"torque_limit", c.torqueLimit, kMaxTorqueLimit}};
+  for (const auto& f : fields) {
+    for (int i = 0; i < 2; ++i) {
+      const double v = f.v[static_cast<size_t>(i)];
+      if (!std::isfinite(v) || v < 0.0 || v > f.max) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "%s[%d] = %g: must be a finite number in [0, %g]", f.name,
+                      i, v, f.max);
+        return {false, buf};
+      }
+    }
+  }
+  return {};
+}
+
+namespace {
+
+Vec2 clampTorque(const ControlParams& c, Vec2 tau) {
+  for (int i = 0; i < 2; ++i) {
+    const double lim = c.torqueLimit[static_cast<size_t>(i)];
+    if (lim > 0.0) tau[i] = std::fmin(std::fmax(tau[i], -lim), lim);
+  }
+  return tau;
+}
+
+Vec2 computedTorque(const Design& d, const DynamicsParams& p, const Vec4& q, const Vec4& qd,
+                    const Vec2& v) {
+  detail::Terms t;
+  detail::evalTerms(d, p, q, t);
+  Vec4 a0;
+  Vec2 lambda;
+  if (!detail::solveAccelerations(t, detail::forcesMinusBias(d, p, t, qd, Vec2::Zero(), Vec2::Zero()),
+                                  detail::gdotQd(d, t, qd), a0, lambda))
+    return Vec2::Zero();
+  // Columns of K: θ̈ per unit τ1, τ2 (the DAE is affine in τ; Ġq̇ does not depend on τ).
+  const Mat2 Sinv = [&] {
+    Mat2 r;
+    r << t.S(1, 1), -t.S(0, 1), -t.S(1, 0), t.S(0, 0);
+    return Mat2(r / t.detS);
+  }();
+  Mat2 K;
+  {
+    const Vec2 y1 = t.M1inv.col(0);
+    const Vec2 lam = -(Sinv * (t.G1 * y1));
+    K(0, 0) = y1.x() + (t.W1 * lam).x();
+    K(1, 0) = (t.W2 * lam).x();
+  }
+  {
+    const Vec2 y2 = t.M2inv.col(0);
+    const Vec2 lam = -(Sinv * (t.G2 * y2));
+    K(0, 1) = (t.W1 * lam).x();
+    K(1, 1) = y2.x() + (t.W2 * lam).x();
+  }
+  const double mu2 = kComputedTorqueDamping * kComputedTorqueDamping * K.squaredNorm();
+  Mat2 N = K.transpose() * K;
+  N(0, 0) += mu2;
+  N(1, 1) += mu2;
+  const double detN = N(0, 0) * N(1, 1) - N(0, 1) * N(1, 0);
+  if (!(detN > 0.0)) return Vec2::Zero();
+  Mat2 Ninv;
+  Ninv << N(1, 1), -N(0, 1), -N(1, 0), N(0, 0);
+  const Vec2 rhs = K.transpose() * (v - Vec2(a0[kTheta1], a0[kTheta2]));
+  return (Ninv * rhs) / detN;
+}
+
+}  // namespace
+
+Vec2 computeControlTorque(const Design& d, const DynamicsParams& p, const ControlParams& c,
+                          const Vec4& q, const Vec4& qd, const Vec2& integral,
+                          const Vec2& setpoint) {
+  if (c.type == ControlType::None) return Vec2::Zero();
+  const Vec2 e(setpoint.x() - q[kTheta1], setpoint.y() - q[kTheta2]);
+  const Vec2 w(qd[kTheta1], qd[kTheta2]);
+  Vec2 v;
+  for (int i = 0; i < 2; ++i) {
+    const size_t k = static_cast<size_t>(i);
+    v[i] = c.P[k] * e[i] + c.I[k] * integral[i] - c.D[k] * w[i];
+  }
+  if (c.type == ControlType::Pid) return clampTorque(c, v);
+  return clampTorque(c, computedTorque(d, p, q, qd, v));
+}
+
+}  // namespace fivebar
