@@ -28,22 +28,18 @@ if(EMSCRIPTEN)
   add_library(imgui_backend_web STATIC ${_im}/backends/imgui_impl_glfw.cpp
               ${_im}/backends/imgui_impl_opengl3.cpp)
   target_compile_definitions(imgui_backend_web PUBLIC IMGUI_IMPL_OPENGL_ES3)
-  target_compile_options(imgui_backend_web PRIVATE -sUSE_GLFW=3)
   target_link_libraries(imgui_backend_web PUBLIC imgui_core)
   add_executable(fivebar_web src/platform/glfw_main.cpp src/platform/web_canvas.cpp)
-  target_compile_options(fivebar_web PRIVATE -sUSE_GLFW=3)
   target_link_libraries(fivebar_web PRIVATE fivebar_ui imgui_backend_web fivebar_flags)
-  set(_shell "${CMAKE_SOURCE_DIR}/web/shell.html")
   target_link_options(fivebar_web PRIVATE
     -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sALLOW_MEMORY_GROWTH=1
     -sEXPORTED_RUNTIME_METHODS=ccall,cwrap,UTF8ToString
     -sEXPORTED_FUNCTIONS=_main,_fivebar_state_json,_fivebar_frame_stats_json
-    -sMINIFY_HTML=0 -sENVIRONMENT=web --shell-file ${_shell})
-  set_target_properties(fivebar_web PROPERTIES OUTPUT_NAME index SUFFIX ".html"
-                        RUNTIME_OUTPUT_DIRECTORY "${FIVEBAR_SITE_DIR}"
-                        LINK_DEPENDS "${_shell}")
+    -sENVIRONMENT=web)
+  # web/index.html is a plain page (no emscripten shell): web/boot.js loads fivebar.js.
+  set_target_properties(fivebar_web PROPERTIES OUTPUT_NAME fivebar SUFFIX ".js"
+                        RUNTIME_OUTPUT_DIRECTORY "${FIVEBAR_SITE_DIR}")
   file(GLOB _web_assets CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/web/*")
-  list(REMOVE_ITEM _web_assets "${_shell}")
   add_custom_command(TARGET fivebar_web POST_BUILD
     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${_web_assets} "${FIVEBAR_SITE_DIR}/"
     COMMENT "Copying web assets into the site")

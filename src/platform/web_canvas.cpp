@@ -30,11 +30,12 @@ void syncCanvasSize(int& width, int& height) {
   height = h;
 }
 
-void installWebHandlers() {
-  EM_ASM({
-    if (typeof Module.onAppReady === 'function') Module.onAppReady();
-  });
-}
+// Tells the page (web/boot.js) that the first frame is about to be drawn.
+EM_JS(void, notifyPageAppReady, (), {
+  if (typeof Module.onAppReady === 'function') Module.onAppReady();
+});
+
+void installWebHandlers() { notifyPageAppReady(); }
 
 }  // namespace fivebar::platform
 

@@ -183,6 +183,9 @@ std::string App::stateJson() const {
   j["time"] = lab_.simTime;
   j["tab"] = tabName(lab_.tab);
   j["frames"] = stats_.frames;
+  const ImVec2 ds = ImGui::GetCurrentContext() ? ImGui::GetIO().DisplaySize : ImVec2(0, 0);
+  j["display"] = {ds.x, ds.y};
+  j["ui_scale"] = scale_;
   return j.dump();
 }
 

@@ -1,0 +1,85 @@
+#!/usr/bin/env bash
+# Command 2 of the README: install what is missing, build everything and run every test.
+# Suites: native build (warnings as errors), Catch2 via ctest, the headless OSMesa render
+# and the desktop window under Xvfb, the WebAssembly build, and the browser tests.
+# Prints one summary line per suite and exits non-zero if any suite failed.
+set -uo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+cd "$here"
+jobs=$(nproc)
+logdir="$here/build/test-logs"
+mkdir -p "$logdir"
+passed=0 failed=0
+summary=()
+record() {  # record NAME OK(0/1) DETAIL
+  if [ "$2" = 0 ]; then passed=$((passed + 1)); summary+=("$1: ok — $3")
+  else failed=$((failed + 1)); summary+=("$1: FAILED — $3"); fi
+  echo "${summary[-1]}"
+}
+elapsed() { echo "$(( $(date +%s) - $1 )) s"; }
+
+t=$(date +%s)
+if scripts/setup.sh all >"$logdir/setup.log" 2>&1; then record setup 0 "$(elapsed "$t")"
+else record setup 1 "see $logdir/setup.log"; tail -20 "$logdir/setup.log"; fi
+
+# ---- native build ----
+t=$(date +%s)
+native_ok=1
+if { [ -f build/native/build.ninja ] || cmake -S . -B build/native -G Ninja -DCMAKE_BUILD_TYPE=Release \
+       -DFIVEBAR_WERROR=ON; } >"$logdir/native-build.log" 2>&1 &&
+   cmake --build build/native -j"$jobs" >>"$logdir/native-build.log" 2>&1; then
+  native_ok=0; record native-build 0 "$(elapsed "$t")"
+else
+  record native-build 1 "see $logdir/native-build.log"; grep -E "error|Error" "$logdir/native-build.log" | head -20
+fi
+
+# ---- Catch2 via ctest ----
+if [ $native_ok = 0 ]; then
+  t=$(date +%s)
+  ctest --test-dir build/native -j"$jobs" --output-on-failure >"$logdir/ctest.log" 2>&1
+  rc=$?
+  line=$(grep -E "tests passed|tests failed" "$logdir/ctest.log" | tail -1)
+  record ctest $rc "${line:-no result} ($(elapsed "$t"))"
+  [ $rc = 0 ] || grep -E "Failed|FAILED|\*\*\*" "$logdir/ctest.log" | head -30
+fi
+
+# ---- headless render + desktop window ----
+if [ $native_ok = 0 ]; then
+  t=$(date +%s)
+  out="$here/build/test-logs/headless"
+  mkdir -p "$out"
+  if bash tests/headless/run.sh "$out" >"$logdir/headless.log" 2>&1; then
+    record headless 0 "$(grep -c '^ok' "$logdir/headless.log") checks ($(elapsed "$t"))"
+  else
+    record headless 1 "see $logdir/headless.log"; tail -15 "$logdir/headless.log"
+  fi
+fi
+
+# ---- WebAssembly build ----
+t=$(date +%s)
+web_ok=1
+if scripts/build-web.sh -DFIVEBAR_WERROR=ON >"$logdir/web-build.log" 2>&1; then
+  web_ok=0
+  sizes=$(cd build/web/site && for f in fivebar.wasm fivebar.js; do
+            printf '%s %d KB (%d KB gzip) ' "$f" $(( $(stat -c %s $f) / 1024 )) $(( $(gzip -9c $f | wc -c) / 1024 )); done)
+  record web-build 0 "$sizes($(elapsed "$t"))"
+else
+  record web-build 1 "see $logdir/web-build.log"; grep -E "error" "$logdir/web-build.log" | head -20
+fi
+
+# ---- browser tests ----
+if [ $web_ok = 0 ]; then
+  t=$(date +%s)
+  (cd tests/browser && node --test --test-concurrency=1 ./*.test.mjs) >"$logdir/browser.log" 2>&1
+  rc=$?
+  p=$(grep -E "^# pass" "$logdir/browser.log" | awk '{print $3}')
+  f=$(grep -E "^# fail" "$logdir/browser.log" | awk '{print $3}')
+  record browser $rc "${p:-0} passed, ${f:-?} failed ($(elapsed "$t"))"
+  [ $rc = 0 ] || grep -E "^not ok|Error|assert" "$logdir/browser.log" | head -30
+fi
+
+echo
+echo "== Five-Bar Lab test summary =="
+printf '%s\n' "${summary[@]}"
+echo "summary: $passed passed, $failed failed"
+[ $failed = 0 ]

@@ -1,0 +1,142 @@
+// Shared harness of the browser tests: a static server for build/web/site on 127.0.0.1,
+// Debian's chromium through playwright-core (no browser download), console and network
+// watchers, a state reader through the exported fivebar_state_json(), and PNG decoding.
+import { createServer } from 'node:http';
+import { readFile, mkdir, writeFile } from 'node:fs/promises';
+import { extname, join, normalize, resolve, dirname } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { inflateSync } from 'node:zlib';
+import { chromium } from 'playwright-core';
+
+const here = dirname(fileURLToPath(import.meta.url));
+export const repo = resolve(here, '../..');
+export const siteDir = process.env.FIVEBAR_SITE || join(repo, 'build/web/site');
+export const artifactsDir = join(here, 'artifacts');
+
+const mime = {
+  '.html': 'text/html; charset=utf-8', '.js': 'text/javascript', '.mjs': 'text/javascript',
+  '.wasm': 'application/wasm', '.css': 'text/css', '.svg': 'image/svg+xml', '.png': 'image/png',
+  '.json': 'application/json', '.webmanifest': 'application/manifest+json',
+};
+
+// Serves siteDir on an ephemeral 127.0.0.1 port. Returns { url, close }.
+export async function serveSite() {
+  const server = createServer(async (req, res) => {
+    try {
+      const path = decodeURIComponent(new URL(req.url, 'http://x').pathname);
+      const file = normalize(join(siteDir, path.endsWith('/') ? path + 'index.html' : path));
+      if (!file.startsWith(siteDir)) throw new Error('outside');
+      const body = await readFile(file);
+      res.writeHead(200, { 'Content-Type': mime[extname(file)] || 'application/octet-stream',
+                           'Cache-Control': 'no-cache' });
+      res.end(body);
+    } catch {
+      res.writeHead(404, { 'Content-Type': 'text/plain' });
+      res.end('not found');
+    }
+  });
+  await new Promise((ok) => server.listen(0, '127.0.0.1', ok));
+  const { port } = server.address();
+  return { url: `http://127.0.0.1:${port}/`, close: () => new Promise((ok) => server.close(ok)) };
+}
+
+export const chromiumArgs = [
+  '--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync',
+  '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+];
+
+export async function launchBrowser() {
+  return chromium.launch({ executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+                           headless: true, args: chromiumArgs });
+}
+
+// Opens the app in a new context and page, recording console errors and every request.
+export async function openApp(browser, siteUrl, { width = 1280, height = 800, dpr = 1, query = '' } = {}) {
+  const context = await browser.newContext({ viewport: { width, height }, deviceScaleFactor: dpr });
+  const page = await context.newPage();
+  const log = { errors: [], requests: [], messages: [] };
+  page.on('console', (m) => {
+    log.messages.push(`${m.type()}: ${m.text()}`);
+    if (m.type() === 'error') log.errors.push(m.text());
+  });
+  page.on('pageerror', (e) => log.errors.push(`pageerror: ${e.message}`));
+  page.on('request', (r) => log.requests.push(r.url()));
+  const t0 = Date.now();
+  await page.goto(siteUrl + query);
+  await waitFrames(page, 2);
+  log.firstFrameMs = Date.now() - t0;
+  return { context, page, log };
+}
+
+export async function state(page) {
+  const text = await page.evaluate(() => Module.ccall('fivebar_state_json', 'string', [], []));
+  return JSON.parse(text);
+}
+
+// Waits until the app has drawn at least `n` more frames than now (or n in total at start).
+export async function waitFrames(page, n = 2, timeout = 30000) {
+  await page.waitForFunction(() => typeof Module !== 'undefined' && Module.calledRun === true &&
+                                   typeof Module.ccall === 'function', null, { timeout });
+  const start = (await state(page)).frames;
+  const target = start < n ? n : start + n;
+  await page.waitForFunction((t) => JSON.parse(Module.ccall('fivebar_state_json', 'string', [], [])).frames >= t,
+                             target, { timeout });
+}
+
+export function offOrigin(requests) {
+  return requests.filter((u) => {
+    const url = new URL(u);
+    return !(url.protocol === 'data:' || url.protocol === 'blob:' || url.hostname === '127.0.0.1');
+  });
+}
+
+export async function saveArtifact(name, buffer) {
+  await mkdir(artifactsDir, { recursive: true });
+  await writeFile(join(artifactsDir, name), buffer);
+}
+
+// Decodes an 8-bit RGB/RGBA PNG (playwright screenshots) → { width, height, rgba }.
+export function decodePng(buf) {
+  let pos = 8, width = 0, height = 0, ctype = 0;
+  const idat = [];
+  while (pos < buf.length) {
+    const n = buf.readUInt32BE(pos), kind = buf.toString('ascii', pos + 4, pos + 8);
+    const body = buf.subarray(pos + 8, pos + 8 + n);
+    if (kind === 'IHDR') { width = body.readUInt32BE(0); height = body.readUInt32BE(4); ctype = body[9]; }
+    if (kind === 'IDAT') idat.push(body);
+    pos += 12 + n;
+  }
+  const bpp = ctype === 6 ? 4 : 3, stride = width * bpp;
+  const raw = inflateSync(Buffer.concat(idat));
+  const out = new Uint8Array(width * height * 4);
+  let prev = new Uint8Array(stride);
+  for (let y = 0; y < height; y++) {
+    const f = raw[y * (stride + 1)];
+    const line = Uint8Array.from(raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1)));
+    for (let i = 0; i < stride; i++) {
+      const a = i >= bpp ? line[i - bpp] : 0, b = prev[i], c = i >= bpp ? prev[i - bpp] : 0;
+      let p = 0;
+      if (f === 1) p = a; else if (f === 2) p = b; else if (f === 3) p = (a + b) >> 1;
+      else if (f === 4) { const q = a + b - c, pa = Math.abs(q - a), pb = Math.abs(q - b), pc = Math.abs(q - c);
+        p = pa <= pb && pa <= pc ? a : pb <= pc ? b : c; }
+      line[i] = (line[i] + p) & 255;
+    }
+    for (let x = 0; x < width; x++) {
+      for (let k = 0; k < 3; k++) out[(y * width + x) * 4 + k] = line[x * bpp + k];
+      out[(y * width + x) * 4 + 3] = 255;
+    }
+    prev = line;
+  }
+  return { width, height, rgba: out };
+}
+
+// Fraction of pixels that differ (by > tol in any channel) from the background colour.
+export function nonBackgroundFraction(img, bg = [26, 26, 31], tol = 6) {
+  let n = 0;
+  for (let i = 0; i < img.rgba.length; i += 4) {
+    if (Math.abs(img.rgba[i] - bg[0]) > tol || Math.abs(img.rgba[i + 1] - bg[1]) > tol ||
+        Math.abs(img.rgba[i + 2] - bg[2]) > tol) n++;
+  }
+  return n / (img.width * img.height);
+}
