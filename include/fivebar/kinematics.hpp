@@ -15,6 +15,7 @@
 #include "fivebar/types.hpp"
 
 #include <array>
+#include <cstdint>
 #include <string>
 
 namespace fivebar {
@@ -41,7 +42,9 @@ enum class Reach : std::uint8_t {
   Ok,
   TooFar,    // FK: |B1B2| > l2+l3;        IK: |P−Ai| > (l1+l2 | l4+l3)
   TooClose,  // FK: |B1B2| < |l2−l3|;      IK: |P−Ai| < (|l1−l2| | |l4−l3|)
-  NotFinite  // an input was NaN or infinite
+  NotFinite,     // an input was NaN or infinite
+  Indeterminate  // infinitely many solutions: IK with P = Ai and equal leg bars (θi free),
+                 // FK with B1 = B2 and l2 = l3 (P anywhere on a circle); count is 0
 };
 struct ReachInfo {
   Reach why = Reach::Ok;

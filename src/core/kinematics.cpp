@@ -45,6 +45,12 @@ Intersection intersectCircles(const Vec2& c0, double r0, const Vec2& c1, double 
   const double tol = kBoundaryTol * far;
   out.value = D;
   if (D > far + tol) { out.why = Reach::TooFar; out.limit = far; return out; }
+  if (D <= tol && near <= tol) {
+    // Concentric circles of equal radius: every point is a solution, none is "the" one.
+    out.why = Reach::Indeterminate;
+    out.limit = near;
+    return out;
+  }
   if (D < near - tol || D == 0.0) { out.why = Reach::TooClose; out.limit = near; return out; }
   const Vec2 u = d / D;
   const double a = (r0 * r0 - r1 * r1 + D * D) / (2.0 * D);
@@ -142,6 +148,15 @@ std::string describe(const ReachInfo& r, bool forward) {
   char buf[200];
   if (r.why == Reach::Ok) return "reachable";
   if (r.why == Reach::NotFinite) return "unreachable: an input is not a finite number";
+  if (r.why == Reach::Indeterminate) {
+    if (forward) return "indeterminate: B1 = B2 and l2 = l3, so P may be anywhere on the circle of "
+                        "radius l2 around B1";
+    std::snprintf(buf, sizeof buf,
+                  "indeterminate: P coincides with A%d and the bars of leg %d are equal, so leg %d "
+                  "is folded onto A%d and θ%d can take any value",
+                  r.leg, r.leg, r.leg, r.leg, r.leg);
+    return buf;
+  }
   const bool far = r.why == Reach::TooFar;
   if (forward) {
     std::snprintf(buf, sizeof buf, "unreachable: |B1B2| = %.4f m %s %s = %.4f m", r.value,
