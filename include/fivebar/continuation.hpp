@@ -29,7 +29,7 @@ enum class StepStatus : std::uint8_t {
   Unreachable          // target has no solution on this branch: pose unchanged, see reach
 };
 
-struct StepResult {
+struct KinematicStep {
   StepStatus status = StepStatus::Ok;
   Pose pose;             // the new pose (the previous one when Unreachable)
   Branch branch;         // tracked labels after the step (kept label(s) never Zero)
@@ -43,15 +43,15 @@ struct StepResult {
 
 // FK mode: from `prev` on `branch`, move the inputs to q (angles are unwrapped near prev.q).
 void continueForward(const Design& d, const Pose& prev, const Branch& branch, const Vec2& q,
-                     StepResult& out);
+                     KinematicStep& out);
 // IK mode: from `prev` on `branch`, move P to p; the new θi are unwrapped near prev.q.
 void continueInverse(const Design& d, const Pose& prev, const Branch& branch, const Vec2& p,
-                     StepResult& out);
+                     KinematicStep& out);
 
 enum class DragMode : std::uint8_t { Forward, Inverse };
 
 struct DragResult {
-  StepResult step;         // at the reached point (step.status never Unreachable unless
+  KinematicStep step;         // at the reached point (step.status never Unreachable unless
                            // even the start is, i.e. prev was not valid)
   bool reachedTarget = true;
   double fraction = 1.0;   // reached = start + fraction·(target − start), fraction ∈ [0, 1]

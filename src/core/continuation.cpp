@@ -16,7 +16,7 @@ Sign track(Sign before, Sign now) { return now == Sign::Zero ? before : now; }
 
 // One unsubdivided move; `out` accumulates the label-change flags.
 bool stepOnce(const Design& d, const Pose& prev, Branch& tracked, DragMode mode, const Vec2& target,
-              StepResult& out) {
+              KinematicStep& out) {
   Pose next;
   if (mode == DragMode::Forward) {
     const ForwardSolutions fk = solveForward(d, target);
@@ -58,7 +58,7 @@ bool stepOnce(const Design& d, const Pose& prev, Branch& tracked, DragMode mode,
   return true;
 }
 
-void finish(StepResult& out, const Branch& tracked) {
+void finish(KinematicStep& out, const Branch& tracked) {
   out.branch = tracked;
   out.onSingularity = out.poseLabels.assembly == Sign::Zero || out.poseLabels.working1 == Sign::Zero ||
                       out.poseLabels.working2 == Sign::Zero;
@@ -84,8 +84,8 @@ int substeps(const Design& d, DragMode mode, const Vec2& delta) {
 }
 
 void continueAny(const Design& d, const Pose& prev, const Branch& branch, DragMode mode,
-                 const Vec2& target, StepResult& out) {
-  out = StepResult{};
+                 const Vec2& target, KinematicStep& out) {
+  out = KinematicStep{};
   out.pose = prev;
   out.poseLabels = branchOf(d, prev);
   Branch tracked = branch;
@@ -117,12 +117,12 @@ void continueAny(const Design& d, const Pose& prev, const Branch& branch, DragMo
 }  // namespace
 
 void continueForward(const Design& d, const Pose& prev, const Branch& branch, const Vec2& q,
-                     StepResult& out) {
+                     KinematicStep& out) {
   continueAny(d, prev, branch, DragMode::Forward, q, out);
 }
 
 void continueInverse(const Design& d, const Pose& prev, const Branch& branch, const Vec2& p,
-                     StepResult& out) {
+                     KinematicStep& out) {
   continueAny(d, prev, branch, DragMode::Inverse, p, out);
 }
 
@@ -141,7 +141,7 @@ void dragFarthest(const Design& d, const Pose& prev, const Branch& branch, DragM
   }
   const Vec2 b = goalOf(prev, mode, target);
   const int n = substeps(d, mode, b - a);
-  StepResult acc;  // accumulates label changes over the whole drag
+  KinematicStep acc;  // accumulates label changes over the whole drag
   acc.pose = prev;
   acc.poseLabels = branchOf(d, prev);
   Branch tracked = branch;
@@ -150,7 +150,7 @@ void dragFarthest(const Design& d, const Pose& prev, const Branch& branch, DragM
   for (int i = 1; i <= n; ++i) {
     const double fr = static_cast<double>(i) / n;
     Branch tr = tracked;
-    StepResult trial = acc;
+    KinematicStep trial = acc;
     if (stepOnce(d, cur, tr, mode, a + (b - a) * fr, trial)) {
       acc = trial;
       tracked = tr;
@@ -164,7 +164,7 @@ void dragFarthest(const Design& d, const Pose& prev, const Branch& branch, DragM
     for (int k = 0; k < kDragBisections; ++k) {
       const double mid = 0.5 * (lo + hi);
       Branch tm = tracked;
-      StepResult probe = acc;
+      KinematicStep probe = acc;
       if (stepOnce(d, cur, tm, mode, a + (b - a) * mid, probe)) {
         acc = probe;
         tracked = tm;
