@@ -2,11 +2,15 @@
 //   PI-D, paper eq. (11):  τi = Pi (θdi − θi) + Ii ∫(θdi − θi) dt − Di θ̇i
 //   computed torque:       θ̈ = v,  v = P (θd − θ) + I ∫(θd − θ) dt − D θ̇   (per actuator)
 //     solved through the DAE: θ̈(τ) = a0 + K τ (a0 at τ = 0 without the unknown external
-//     force, K = ∂θ̈/∂τ = reduced inverse inertia), τ = (KᵀK + μ²I)⁻¹ Kᵀ (v − a0),
-//     μ = kComputedTorqueDamping · ‖K‖_F. At a parallel singularity K loses rank (the
-//     reduced inertia is infinite in one direction): the damping keeps τ finite there,
-//     so the controller regularises instead of commanding unbounded torque. The error
-//     dynamics away from singularities are e⃛ + D ë + P ė + I e = 0 (stable for P·D > I).
+//     force, K = ∂θ̈/∂τ = reduced inverse inertia), τ = (KᵀK + μ²I)⁻¹ Kᵀ (v − a0) with
+//     variable damping μ² = max(0, ε² − σmin²), ε = kComputedTorqueThreshold · σmax(K):
+//     the exact inverse K⁻¹ while σmin ≥ ε, damped least squares below. At a parallel
+//     singularity K loses rank (the reduced inertia is infinite in one direction): the
+//     damping keeps τ finite there (≲ |v − a0| / (2ε)), so the controller regularises
+//     instead of commanding unbounded torque, and gives up exactness in that direction
+//     only. Away from singularities the error dynamics are e⃛ + D ë + P ė + I e = 0
+//     (stable for P·D > I). The gains are then accelerations per rad, not torques: the
+//     paper's P=10, I=1, D=2 give a soft response; e.g. P=100, I=50, D=20 track well.
 //   torque limits (both controllers):  τi ← clamp(τi, −limit_i, limit_i), no anti-windup.
 // The integral ∫(θd − θ)dt is part of the integrated state (simulation.hpp), so RK4
 // treats it like the positions.
@@ -43,7 +47,7 @@ inline bool operator!=(const ControlParams& a, const ControlParams& b) { return 
 
 constexpr double kMaxGain = 1e6;
 constexpr double kMaxTorqueLimit = 1e6;           // N·m
-constexpr double kComputedTorqueDamping = 1e-3;  // relative DLS damping μ / ‖K‖_F
+constexpr double kComputedTorqueThreshold = 1e-2;  // σmin/σmax of K below which damping starts
 
 // Gains and limits finite in [0, kMaxGain] / [0, kMaxTorqueLimit]; messages name the field
 // ("P[1] = -3: ...").

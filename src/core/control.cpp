@@ -1,6 +1,7 @@
 // Actuator control (see control.hpp):
 //   PI-D eq. (11): τ = P∘(θd − θ) + I∘∫(θd − θ)dt − D∘θ̇
-//   computed torque: τ = (KᵀK + μ²I)⁻¹ Kᵀ (v − a0),  v = P∘e + I∘∫e − D∘θ̇,  θ̈ = a0 + K τ
+//   computed torque: τ = (KᵀK + μ²I)⁻¹ Kᵀ (v − a0),  v = P∘e + I∘∫e − D∘θ̇,  θ̈ = a0 + K τ,
+//                    μ² = max(0, ε² − σmin²(K)), ε = kComputedTorqueThreshold·σmax(K)
 //   limits: τi ← clamp(τi, ±limit_i) when limit_i > 0
 #include "fivebar/control.hpp"
 
@@ -100,8 +101,13 @@ Vec2 computedTorque(const Design& d, const DynamicsParams& p, const Vec4& q, con
     K(0, 1) = (t.W1 * lam).x();
     K(1, 1) = y2.x() + (t.W2 * lam).x();
   }
-  const double mu2 = kComputedTorqueDamping * kComputedTorqueDamping * K.squaredNorm();
+  // Variable damping: exact inverse while σmin ≥ ε = threshold·σmax, damped below it.
   Mat2 N = K.transpose() * K;
+  const double tr = N(0, 0) + N(1, 1), det = N(0, 0) * N(1, 1) - N(0, 1) * N(1, 0);
+  const double disc = std::sqrt(std::fmax(0.0, 0.25 * tr * tr - det));
+  const double smax2 = 0.5 * tr + disc, smin2 = std::fmax(0.0, 0.5 * tr - disc);
+  const double eps2 = kComputedTorqueThreshold * kComputedTorqueThreshold * smax2;
+  const double mu2 = smin2 < eps2 ? eps2 - smin2 : 0.0;
   N(0, 0) += mu2;
   N(1, 1) += mu2;
   const double detN = N(0, 0) * N(1, 1) - N(0, 1) * N(1, 0);
