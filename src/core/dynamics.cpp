@@ -152,7 +152,7 @@ void evalTerms(const Design& d, const DynamicsParams& p, const Vec4& q, Terms& t
   t.W2 = t.M2inv * t.G2.transpose();
   t.S = t.G1 * t.W1 + t.G2 * t.W2;
   t.detS = t.S(0, 0) * t.S(1, 1) - t.S(0, 1) * t.S(1, 0);
-  t.scaleS = t.S(0, 0) * t.S(1, 1) + t.S(0, 1) * t.S(0, 1);
+  t.scaleS = (t.S(0, 0) + t.S(1, 1)) * (t.S(0, 0) + t.S(1, 1));  // det/trace² ∈ [0, 1/4]
 }
 
 Vec4 forcesMinusBias(const Design& d, const DynamicsParams& p, const Terms& t, const Vec4& qd,

@@ -19,7 +19,7 @@ struct Terms {
   Mat2 W1, W2;        // M_k⁻¹ G_kᵀ
   Mat2 S;             // G M⁻¹ Gᵀ
   double detS = 0.0;
-  double scaleS = 0.0;  // |S| scale for the rank test
+  double scaleS = 0.0;  // (trace S)²: rank test det S > kRankTol·scaleS
 };
 
 // Positions only: trig, M, G, W, S.
