@@ -51,7 +51,7 @@ void continueInverse(const Design& d, const Pose& prev, const Branch& branch, co
 enum class DragMode : std::uint8_t { Forward, Inverse };
 
 struct DragResult {
-  KinematicStep step;         // at the reached point (step.status never Unreachable unless
+  KinematicStep step;      // at the reached point (step.status never Unreachable unless
                            // even the start is, i.e. prev was not valid)
   bool reachedTarget = true;
   double fraction = 1.0;   // reached = start + fraction·(target − start), fraction ∈ [0, 1]

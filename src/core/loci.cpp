@@ -44,7 +44,8 @@ struct Sample {
 
 double angleOf(const Vec2& v) { return std::atan2(v.y(), v.x()); }
 
-// The configuration at parameter t on root σ; false only where the family is undefined.
+// The configuration at parameter t on root σ (σ = 0: the turning point, h = 0); false only
+// where the family is undefined.
 bool evalFamily(const Design& d, const CircleFamily& f, double t, int sigma, Sample& s) {
   const Vec2 u = unit(t);
   const Vec2 M = f.c0 + f.rho * u;
@@ -152,15 +153,19 @@ struct Emitter {
     Vec2 ua = joint ? out.scratchQ[0] : out.scratchP[0];  // unwrapped coordinate
     double cell[2] = {0.0, 0.0};
     if (joint) { cell[0] = cellOf(ua.x()); cell[1] = cellOf(ua.y()); }
-    auto wrapped = [&](const Vec2& v) { return Vec2(v.x() - kTwoPi * cell[0], v.y() - kTwoPi * cell[1]); };
+    const double hi = lo + kTwoPi;
+    auto clampDomain = [&](double v) { return v < lo ? lo : (v > hi ? hi : v); };  // rounding only
+    auto wrapped = [&](const Vec2& v) {
+      if (!joint) return v;
+      return Vec2(clampDomain(v.x() - kTwoPi * cell[0]), clampDomain(v.y() - kTwoPi * cell[1]));
+    };
     int keyCur = keyOf(key, out.scratchLabels[0]);
-    int firstKey = keyCur;
     startPiece(tmpl, wrapped(ua));
     int pieces = 1;
     Sample s;
     for (int j = 1; j < n; ++j) {
       const double ta = out.scratchT[j - 1], tb = out.scratchT[j];
-      const int sig = out.scratchRoot[j];
+      const int sig = out.scratchRoot[j] != 0 ? out.scratchRoot[j] : out.scratchRoot[j - 1];
       Vec2 ub = joint ? out.scratchQ[j] : out.scratchP[j];
       if (joint) ub = Vec2(unwrapNear(ub.x(), ua.x()), unwrapNear(ub.y(), ua.y()));
       const int kb = keyOf(key, out.scratchLabels[j]);
@@ -198,12 +203,14 @@ struct Emitter {
         if (ev[e].what < 2) {
           const int c = ev[e].what;
           const double cb = cellOf(ub[c]);
-          const double border = lo + kTwoPi * std::max(cell[c], cb);
-          pu[c] = border;  // on the border exactly (moved by rounding only)
-          out.scratchPoints.push_back(wrapped(pu));
+          const bool up = cb > cell[c];
+          Vec2 w = wrapped(pu);
+          w[c] = up ? hi : lo;  // on the border exactly (the vertex moves by rounding only)
+          out.scratchPoints.push_back(w);
           endPiece(keyCur);
           cell[c] = cb;
-          startPiece(tmpl, wrapped(pu));
+          w[c] = up ? lo : hi;
+          startPiece(tmpl, w);
         } else {
           out.scratchPoints.push_back(wrapped(pu));
           endPiece(keyCur);
@@ -214,15 +221,14 @@ struct Emitter {
       }
       out.scratchPoints.push_back(wrapped(ub));
       if (keyCur == 0) keyCur = kb;
-      if (firstKey == 0 && pieces == 1) firstKey = keyCur;
       ua = ub;
     }
     endPiece(keyCur);
-    copyOut(loop, pieces, firstKey);
+    copyOut(loop, pieces);
   }
 
   // Appends the scratch pieces to the result; a split loop's last and first pieces are one.
-  void copyOut(bool loop, int pieces, int firstKey) {
+  void copyOut(bool loop, int pieces) {
     auto append = [&](const LocusCurve& c, std::uint32_t skip) {
       for (std::uint32_t i = c.begin + skip; i < c.begin + c.count; ++i)
         out.points.push_back(out.scratchPoints[i]);
@@ -235,6 +241,14 @@ struct Emitter {
       return;
     }
     const int last = pieces - 1;
+    // The loop start joins the last piece to the first unless a label changes exactly there
+    // (parallel loops start at a turning point, where the working mode of leg 2 flips).
+    const LocusCurve& c0 = out.scratchCurves[0];
+    const LocusCurve& cl = out.scratchCurves[last];
+    auto same = [](Sign a, Sign b) { return a == Sign::Zero || b == Sign::Zero || a == b; };
+    const bool merge = loop && same(c0.assembly, cl.assembly) && same(c0.working1, cl.working1) &&
+                       same(c0.working2, cl.working2);
+    loop = merge;
     for (int i = loop ? 1 : 0; i < pieces; ++i) {
       LocusCurve c = out.scratchCurves[i];
       c.begin = static_cast<std::uint32_t>(out.points.size());
@@ -242,7 +256,8 @@ struct Emitter {
       append(out.scratchCurves[i], 0);
       if (loop && i == last) {
         append(out.scratchCurves[0], 1);
-        if (c.assembly == Sign::Zero && key == Key::Assembly) tagKey(c, firstKey);
+        if (c.assembly == Sign::Zero) c.assembly = c0.assembly;
+        if (c.working1 == Sign::Zero) { c.working1 = c0.working1; c.working2 = c0.working2; }
       }
       c.count = static_cast<std::uint32_t>(out.points.size()) - c.begin;
       if (c.count >= 2) out.curves.push_back(c);
@@ -315,14 +330,15 @@ void computeLoci(const Design& d, LociSet& out, const LociSettings& settings) {
         const double ta = arcs[L][0], tb = arcs[L][1];
         const int n = std::max(kMinArcSamples,
                                static_cast<int>(std::ceil(N * (tb - ta) / kTwoPi)));
+        // Root 0 at the two ends: the exact turning point (h = 0), so both halves share it.
         for (int j = 0; j <= n; ++j) {
-          out.scratchT.push_back(ta + (tb - ta) * 0.5 * (1.0 - std::cos(kPi * j / n)));
-          out.scratchRoot.push_back(1);
+          out.scratchT.push_back(j == n ? tb : ta + (tb - ta) * 0.5 * (1.0 - std::cos(kPi * j / n)));
+          out.scratchRoot.push_back(static_cast<std::int8_t>(j == 0 || j == n ? 0 : 1));
         }
         halfEnd = n + 1;
         for (int j = n - 1; j >= 0; --j) {
           out.scratchT.push_back(out.scratchT[j]);
-          out.scratchRoot.push_back(-1);
+          out.scratchRoot.push_back(static_cast<std::int8_t>(j == 0 ? 0 : -1));
         }
       }
       const int n = static_cast<int>(out.scratchT.size());
