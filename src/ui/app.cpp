@@ -1,57 +1,68 @@
+// App: the frame loop of the UI, layout, keyboard, and the JSON views of the state.
 #include "ui/app.hpp"
 
-#include "fivebar/jacobian.hpp"
+#include "io/scenario.hpp"
 #include "ui/fonts.hpp"
+#include "ui/interaction.hpp"
 
 #include <imgui.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
 namespace fivebar::ui {
 
 namespace {
+const char* kTabNames[kTabCount] = {"Kinematics", "Design", "Dynamics", "Control", "Jacobian"};
 
-const char* kTabNames[] = {"Kinematics", "Design", "Dynamics", "Control", "Jacobian"};
+std::string signText(Sign g) { return std::string(1, signChar(g)); }
 
-ImVec2 im(const Vec2& v) { return ImVec2(static_cast<float>(v.x()), static_cast<float>(v.y())); }
+nlohmann::json vec(const Vec2& v) { return {v.x(), v.y()}; }
 
-Pose initialPose(const Design& d, const Vec2& q) {
-  const ForwardSolutions fk = solveForward(d, q);
-  return fk.count > 0 ? fk.pose[0] : Pose{};
+nlohmann::json viewJson(const View2D& v) { return {{"center", vec(v.center)}, {"ppu", v.pixelsPerUnit}}; }
+
+bool readView(const nlohmann::json& j, View2D& v) {
+  if (!j.is_object() || !j.contains("center") || !j.contains("ppu")) return false;
+  const auto& c = j["center"];
+  if (!c.is_array() || c.size() != 2 || !c[0].is_number() || !c[1].is_number() || !j["ppu"].is_number())
+    return false;
+  const double x = c[0], y = c[1], ppu = j["ppu"];
+  if (!std::isfinite(x) || !std::isfinite(y) || !(ppu >= kMinPixelsPerUnit && ppu <= kMaxPixelsPerUnit))
+    return false;
+  v.center = Vec2(x, y);
+  v.pixelsPerUnit = ppu;
+  return true;
 }
-
-// Reserves the rest of the window as a canvas and returns its screen rectangle.
-Rect canvasRect(const char* id) {
-  ImVec2 p0 = ImGui::GetCursorScreenPos();
-  ImVec2 sz = ImGui::GetContentRegionAvail();
-  if (sz.x < 10) sz.x = 10;
-  if (sz.y < 10) sz.y = 10;
-  ImGui::InvisibleButton(id, sz, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
-  return Rect{Vec2(p0.x, p0.y), Vec2(p0.x + sz.x, p0.y + sz.y)};
-}
-
 }  // namespace
 
 const char* tabName(Tab t) { return kTabNames[static_cast<int>(t)]; }
 
-App::App() {
-  lab_.pose = initialPose(lab_.design, Vec2(1.2, 2.0));
-  lab_.branch = branchOf(lab_.design, lab_.pose);
-}
+App::App() = default;
 
 bool App::setScale(float s) {
-  if (!(s > 0.25f) || !(s < 8.0f) || s == scale_) return false;
+  if (!(s >= 0.5f) || !(s <= 6.0f) || s == scale_) return false;
+  const float old = scale_;
   scale_ = s;
   loadFonts(s);
-  ImGuiStyle style;
-  ImGui::StyleColorsDark(&style);
-  style.WindowRounding = 4.0f;
-  style.FrameRounding = 3.0f;
-  style.ScaleAllSizes(s);
-  ImGui::GetStyle() = style;
+  applyImGuiStyle(opt_.theme, s);
+  if (old > 0.0f) {  // keep what the views show: zoom scales with the pixels
+    mechView_.pixelsPerUnit *= s / old;
+    jointView_.pixelsPerUnit *= s / old;
+  }
   return true;
+}
+
+std::array<float, 3> App::clearColor() const {
+  const Palette& p = palette(opt_.theme);
+  return {p.clear[0], p.clear[1], p.clear[2]};
+}
+
+void App::gesture(const Gesture& g) {
+  if (gestures_.size() < 64 && std::isfinite(g.zoom) && g.zoom > 0.0 && std::isfinite(g.pan.x()) &&
+      std::isfinite(g.pan.y()) && std::isfinite(g.centroid.x()) && std::isfinite(g.centroid.y()))
+    gestures_.push_back(g);
 }
 
 void App::frame(double elapsedSeconds) {
@@ -59,133 +70,218 @@ void App::frame(double elapsedSeconds) {
   if (scale_ == 0.0f) setScale(1.0f);
   if (elapsedSeconds > 0.0 && std::isfinite(elapsedSeconds)) {
     const double fps = 1.0 / elapsedSeconds;
-    stats_.fps = stats_.frames == 0 ? fps : 0.9 * stats_.fps + 0.1 * fps;
+    stats_.fps = stats_.frames == 0 ? fps : 0.95 * stats_.fps + 0.05 * fps;
   }
+  // Update, then draw: the simulation advances here, on its fixed step, before any panel.
+  lab_.advance(elapsedSeconds);
+  handleKeyboard();
   layoutAndDraw();
+  if (!pendingLab_.empty() && mechFitted_ && jointFitted_) {
+    applyLabJson(pendingLab_);  // views in a scenario need the panels' rectangles first
+    pendingLab_.clear();
+  }
+  gestures_.clear();
   ++stats_.frames;
   stats_.lastFrameCpuMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+void App::handleKeyboard() {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput || io.KeyCtrl || io.KeyAlt || io.KeySuper) return;
+  // Typed characters, not key codes: ImGui 1.86 has no portable names for letters and
+  // digits, and characters behave the same under GLFW, the browser and the headless fuzzer.
+  for (int i = 0; i < io.InputQueueCharacters.Size; ++i) {
+    const ImWchar ch = io.InputQueueCharacters[i];
+    if (ch == ' ') lab_.togglePause();
+    else if (ch == 'r' || ch == 'R') lab_.reset();
+    else if (ch == 'f' || ch == 'F') mechFitted_ = jointFitted_ = false;
+    else if (ch >= '1' && ch < '1' + kTabCount) requestTab_ = ch - '1';
+  }
+}
+
 void App::layoutAndDraw() {
   const ImVec2 ds = ImGui::GetIO().DisplaySize;
+  const float s = scale_;
   const float statusH = ImGui::GetFrameHeight() + 2.0f * ImGui::GetStyle().WindowPadding.y;
-  const float h = ds.y - statusH;
-  const float wMech = ds.x * 0.38f, wJoint = ds.x * 0.32f, wCtrl = ds.x - wMech - wJoint;
+  const float h = std::max(1.0f, ds.y - statusH);
+  const bool portrait = ds.x < ds.y * 0.9f;
+  float ctrlW = portrait ? ds.x : std::clamp(ds.x * 0.3f, 330.0f * s, 520.0f * s);
+  if (!portrait && ctrlW > ds.x * 0.5f) ctrlW = ds.x * 0.5f;
+  const float areaW = portrait ? ds.x : ds.x - ctrlW;
+  const float areaH = portrait ? h * 0.58f : h;
+  const float plotsH = opt_.showPlots ? std::max(120.0f * s, areaH * 0.3f) : 0.0f;
+  const float panelH = std::max(1.0f, areaH - plotsH);
   const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                  ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
                                  ImGuiWindowFlags_NoBringToFrontOnFocus;
-  auto place = [&](float x, float w, float y, float hh) {
+  auto place = [](float x, float y, float w, float hh) {
     ImGui::SetNextWindowPos(ImVec2(x, y), ImGuiCond_Always);
-    ImGui::SetNextWindowSize(ImVec2(w, hh), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(std::max(w, 1.0f), std::max(hh, 1.0f)), ImGuiCond_Always);
   };
-  place(0, wMech, 0, h);
-  if (ImGui::Begin("Mechanism  (x, y)", nullptr, fixed)) drawMechanismPanel();
+  const float mechW = areaW * 0.54f;
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(2 * s, 2 * s));
+  place(0, 0, mechW, panelH);
+  if (ImGui::Begin("Mechanism  (x, y) [m]", nullptr, fixed | ImGuiWindowFlags_NoScrollbar))
+    drawMechanismPanel();
   ImGui::End();
-  place(wMech, wJoint, 0, h);
-  if (ImGui::Begin("Joint space  (θ1, θ2)", nullptr, fixed)) drawJointPanel();
+  place(mechW, 0, areaW - mechW, panelH);
+  const char* jointTitle = opt_.degrees ? "Joint space  (θ1, θ2) [°]###joint" : "Joint space  (θ1, θ2) [rad]###joint";
+  if (ImGui::Begin(jointTitle, nullptr, fixed | ImGuiWindowFlags_NoScrollbar)) drawJointPanel();
   ImGui::End();
-  place(wMech + wJoint, wCtrl, 0, h);
+  ImGui::PopStyleVar();
+  if (opt_.showPlots) {
+    place(0, panelH, areaW, plotsH);
+    if (ImGui::Begin("Plots  θd (green), θ (red), τ", nullptr, fixed | ImGuiWindowFlags_NoScrollbar))
+      drawPlotsWindow();
+    ImGui::End();
+  }
+  if (portrait) place(0, areaH, ds.x, h - areaH);
+  else place(areaW, 0, ctrlW, h);
   if (ImGui::Begin("Control panel", nullptr, fixed)) drawControlPanel();
   ImGui::End();
-  place(0, ds.x, h, statusH);
-  if (ImGui::Begin("##status", nullptr, fixed | ImGuiWindowFlags_NoTitleBar)) drawStatusLine();
+  place(0, h, ds.x, statusH);
+  if (ImGui::Begin("##status", nullptr, fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar))
+    drawStatusLine();
   ImGui::End();
 }
 
-void App::drawMechanismPanel() {
-  const Rect r = canvasRect("##mechanism");
-  if (!viewsFitted_) {
-    lab_.mechanismView.fit(Box{Vec2(-0.3, -0.45), Vec2(0.78, 0.45)}, r);
+void App::panAndZoom(View2D& v, const Rect& r, bool hovered, Drag panKind) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const Vec2 mouse(io.MousePos.x, io.MousePos.y);
+  if (hovered && io.MouseWheel != 0.0f) v.zoomAt(mouse, wheelZoomFactor(io.MouseWheel), r);
+  if (hovered && (ImGui::IsMouseClicked(ImGuiMouseButton_Right) || ImGui::IsMouseClicked(ImGuiMouseButton_Middle)))
+    drag_ = panKind;
+  if (drag_ == panKind) {
+    if (ImGui::IsMouseDown(ImGuiMouseButton_Right) || ImGui::IsMouseDown(ImGuiMouseButton_Middle))
+      v.panByPixels(Vec2(io.MouseDelta.x, io.MouseDelta.y));
+    else
+      drag_ = Drag::None;
   }
-  ImDrawList* dl = ImGui::GetWindowDrawList();
-  dl->PushClipRect(im(r.min), im(r.max), true);
-  const View2D& v = lab_.mechanismView;
-  // Metric grid every 0.1 m, axes through A1.
-  const Box vis = v.visible(r);
-  const ImU32 grid = IM_COL32(255, 255, 255, 24), axis = IM_COL32(255, 255, 255, 90);
-  for (double gx = std::floor(vis.min.x() * 10) / 10; gx <= vis.max.x(); gx += 0.1)
-    dl->AddLine(im(v.toScreen(Vec2(gx, vis.min.y()), r)), im(v.toScreen(Vec2(gx, vis.max.y()), r)), grid);
-  for (double gy = std::floor(vis.min.y() * 10) / 10; gy <= vis.max.y(); gy += 0.1)
-    dl->AddLine(im(v.toScreen(Vec2(vis.min.x(), gy), r)), im(v.toScreen(Vec2(vis.max.x(), gy), r)), grid);
-  dl->AddLine(im(v.toScreen(Vec2(vis.min.x(), 0), r)), im(v.toScreen(Vec2(vis.max.x(), 0), r)), axis);
-  dl->AddLine(im(v.toScreen(Vec2(0, vis.min.y()), r)), im(v.toScreen(Vec2(0, vis.max.y()), r)), axis);
-
-  const Pose& s = lab_.pose;
-  const Vec2 a1(0, 0), a2(lab_.design.l5, 0);
-  const float th = 4.0f * scale_;
-  const ImU32 link = IM_COL32(225, 225, 230, 255);
-  dl->AddLine(im(v.toScreen(a1, r)), im(v.toScreen(a2, r)), IM_COL32(140, 140, 150, 255), th);
-  dl->AddLine(im(v.toScreen(a1, r)), im(v.toScreen(s.b1, r)), link, th);
-  dl->AddLine(im(v.toScreen(s.b1, r)), im(v.toScreen(s.p, r)), link, th);
-  dl->AddLine(im(v.toScreen(a2, r)), im(v.toScreen(s.b2, r)), link, th);
-  dl->AddLine(im(v.toScreen(s.b2, r)), im(v.toScreen(s.p, r)), link, th);
-  const struct { const char* name; Vec2 at; } joints[] = {
-      {"A1", a1}, {"A2", a2}, {"B1", s.b1}, {"B2", s.b2}, {"P", s.p}};
-  for (const auto& j : joints) {
-    const ImVec2 c = im(v.toScreen(j.at, r));
-    dl->AddCircleFilled(c, 5.0f * scale_, IM_COL32(250, 200, 60, 255));
-    dl->AddText(ImVec2(c.x + 7 * scale_, c.y - 18 * scale_), IM_COL32(255, 255, 255, 230), j.name);
+  for (const Gesture& g : gestures_) {
+    if (!r.contains(g.centroid)) continue;
+    v.panByPixels(g.pan);
+    v.zoomAt(g.centroid, g.zoom, r);
   }
-  dl->PopClipRect();
 }
 
-void App::drawJointPanel() {
-  const Rect r = canvasRect("##joint");
-  if (!viewsFitted_) {
-    lab_.jointView.fit(Box{Vec2(0, 0), Vec2(kTwoPi, kTwoPi)}, r);
-    viewsFitted_ = true;
+bool App::loadScenarioText(const std::string& text) {
+  const ScenarioParse parsed = parseScenario(text);
+  if (!parsed.ok) {
+    lab_.post("scenario not loaded: " + parsed.message, Severity::Error);
+    return false;
   }
-  ImDrawList* dl = ImGui::GetWindowDrawList();
-  dl->PushClipRect(im(r.min), im(r.max), true);
-  const View2D& v = lab_.jointView;
-  dl->AddRect(im(v.toScreen(Vec2(0, kTwoPi), r)), im(v.toScreen(Vec2(kTwoPi, 0), r)),
-              IM_COL32(255, 255, 255, 90));
-  const ImVec2 robot = im(v.toScreen(lab_.pose.q, r));
-  dl->AddCircle(robot, 7.0f * scale_, IM_COL32(250, 200, 60, 255), 0, 2.0f * scale_);
-  dl->AddText(ImVec2(robot.x + 9 * scale_, robot.y - 18 * scale_), IM_COL32(255, 255, 255, 230), "ROBOT");
-  dl->PopClipRect();
+  if (!lab_.loadScenario(parsed.scenario)) return false;
+  mechFitted_ = jointFitted_ = false;
+  pendingLab_ = parsed.scenario.lab;
+  if (!pendingLab_.empty() && mechRect_.size().x() > 0) {
+    // Mode, tab and display options apply at once; views once the panels are laid out.
+    applyLabJson(pendingLab_);
+  }
+  return true;
 }
 
-void App::drawControlPanel() {
-  if (!ImGui::BeginTabBar("tabs")) return;
-  for (int i = 0; i < 5; ++i) {
-    if (ImGui::BeginTabItem(kTabNames[i])) {
-      lab_.tab = static_cast<Tab>(i);
-      ImGui::Text("θ1 = %.4f rad   θ2 = %.4f rad", lab_.pose.q.x(), lab_.pose.q.y());
-      ImGui::Text("x = %.4f m   y = %.4f m", lab_.pose.p.x(), lab_.pose.p.y());
-      ImGui::EndTabItem();
+// The "lab" object of a scenario: how the lab is shown. Unknown or bad entries are
+// reported and skipped; they never change the simulation.
+void App::applyLabJson(const std::string& text) {
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (!j.is_object()) {
+    lab_.post("scenario: \"lab\" must be an object", Severity::Warning);
+    return;
+  }
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string& k = it.key();
+    const nlohmann::json& v = it.value();
+    bool ok = true;
+    if (k == "mode" && v.is_string()) {
+      if (v == "forward") lab_.setMode(KinematicsMode::Forward);
+      else if (v == "inverse") lab_.setMode(KinematicsMode::Inverse);
+      else ok = false;
+    } else if (k == "tab" && v.is_string()) {
+      ok = false;
+      for (int i = 0; i < kTabCount; ++i)
+        if (v == kTabNames[i]) { requestTab_ = i; ok = true; }
+    } else if (k == "degrees" && v.is_boolean()) {
+      opt_.degrees = v;
+    } else if (k == "theme" && v.is_string()) {
+      if (v == "dark" || v == "light") {
+        opt_.theme = v == "dark" ? ThemeKind::Dark : ThemeKind::Light;
+        applyImGuiStyle(opt_.theme, scale_ > 0 ? scale_ : 1.0f);
+      } else ok = false;
+    } else if (k == "speed" && v.is_number()) {
+      ok = lab_.setSpeed(v.get<double>());
+    } else if (k == "running" && v.is_boolean()) {
+      if (v.get<bool>()) lab_.start(); else lab_.pause();
+    } else if (k == "views" && v.is_object()) {
+      if (v.contains("mechanism")) { ok = readView(v["mechanism"], mechView_) && ok; mechFitted_ = true; }
+      if (v.contains("joint")) { ok = readView(v["joint"], jointView_) && ok; jointFitted_ = true; }
+    } else if ((k == "show_plots" || k == "show_ellipses" || k == "show_loci" || k == "show_workspace") &&
+               v.is_boolean()) {
+      bool& flag = k == "show_plots" ? opt_.showPlots : k == "show_ellipses" ? opt_.showEllipses
+                 : k == "show_loci" ? opt_.showLoci : opt_.showWorkspace;
+      flag = v;
+    } else {
+      ok = false;
     }
+    if (!ok) lab_.post("scenario: lab." + k + " ignored (unknown or invalid)", Severity::Warning);
   }
-  ImGui::EndTabBar();
-}
-
-void App::drawStatusLine() {
-  const VelocityMatrices m = computeVelocityMatrices(lab_.design, lab_.pose);
-  ImGui::Text("det A = %+.3e   det B = %+.3e   t = %.3f s   %.0f FPS", m.detA, m.detB,
-              lab_.simTime, stats_.fps);
 }
 
 std::string App::stateJson() const {
   using nlohmann::json;
-  const Design& d = lab_.design;
-  const Pose& s = lab_.pose;
-  auto sign = [](Sign g) { return std::string(1, signChar(g)); };
+  const Design& d = lab_.design();
+  const Pose& s = lab_.pose();
+  const Kinetostatics& k = lab_.kinetostatics();
   json j;
+  j["version"] = 1;
   j["design"] = {{"l1", d.l1}, {"l2", d.l2}, {"l3", d.l3}, {"l4", d.l4}, {"l5", d.l5}};
-  j["mode"] = lab_.mode == KinematicsMode::Forward ? "forward" : "inverse";
-  j["configuration"] = {{"theta", {s.q.x(), s.q.y()}},   {"P", {s.p.x(), s.p.y()}},
-                        {"B1", {s.b1.x(), s.b1.y()}},    {"B2", {s.b2.x(), s.b2.y()}},
-                        {"assembly", sign(lab_.branch.assembly)},
-                        {"working", {sign(lab_.branch.working1), sign(lab_.branch.working2)}}};
-  j["setpoint"] = {lab_.setpoint.x(), lab_.setpoint.y()};
-  j["force"] = {lab_.force.x(), lab_.force.y()};
-  j["time"] = lab_.simTime;
-  j["tab"] = tabName(lab_.tab);
+  j["mode"] = modeName(lab_.mode());
+  j["tab"] = tabName(tab_);
+  j["configuration"] = {{"theta", vec(s.q)},
+                        {"P", vec(s.p)},
+                        {"B1", vec(s.b1)},
+                        {"B2", vec(s.b2)},
+                        {"assembly", signText(lab_.branch().assembly)},
+                        {"working", {signText(lab_.branch().working1), signText(lab_.branch().working2)}}};
+  j["labels"] = {{"assembly", signText(lab_.poseLabels().assembly)},
+                 {"working", {signText(lab_.poseLabels().working1), signText(lab_.poseLabels().working2)}}};
+  j["classification"] = singularityName(k.kind);
+  j["detA"] = k.m.detA;
+  j["detB"] = k.m.detB;
+  j["proximity"] = {{"parallel", k.parallelProximity}, {"serial", {k.serialProximity[0], k.serialProximity[1]}}};
+  j["setpoint"] = vec(lab_.setpoint());
+  j["force"] = vec(lab_.force());
+  j["torque"] = vec(lab_.simState().tau);
+  j["time"] = lab_.simTime();
+  j["simulation"] = {{"active", lab_.simulationActive()}, {"running", lab_.running()},
+                     {"time", lab_.simTime()}, {"speed", lab_.speed()}, {"steps", lab_.stepsTaken()},
+                     {"energy", lab_.simOutputs().energy},
+                     {"constraint_error", lab_.simOutputs().constraintError},
+                     {"control", controlTypeName(lab_.model().control.type)}};
+  int counts[2][2] = {{0, 0}, {0, 0}};  // [plane][kind]
+  for (const LocusCurve& c : lab_.loci().curves)
+    ++counts[c.plane == LociPlane::Joint ? 0 : 1][c.kind == LocusKind::Serial ? 0 : 1];
+  j["loci"] = {{"version", lab_.lociVersion()}, {"points", lab_.loci().points.size()},
+               {"joint_serial", counts[0][0]}, {"joint_parallel", counts[0][1]},
+               {"workspace_serial", counts[1][0]}, {"workspace_parallel", counts[1][1]}};
+  const StaticsResult& st = lab_.statics();
+  j["statics"] = {{"case", st.result == StaticsCase::Unique ? "unique"
+                           : st.result == StaticsCase::Line ? "line" : "not_resistible"},
+                  {"tau", vec(st.tau)}, {"residual", st.residual}};
+  j["plots"] = {{"samples", lab_.plots().size()}, {"paused", opt_.plotsPaused}};
+  const Message* m = lab_.lastMessage();
+  j["message"] = m ? m->text : "";
+  j["message_severity"] = !m ? "" : m->severity == Severity::Error ? "error"
+                               : m->severity == Severity::Warning ? "warning" : "info";
   j["frames"] = stats_.frames;
   const ImVec2 ds = ImGui::GetCurrentContext() ? ImGui::GetIO().DisplaySize : ImVec2(0, 0);
   j["display"] = {ds.x, ds.y};
   j["ui_scale"] = scale_;
+  j["theme"] = opt_.theme == ThemeKind::Dark ? "dark" : "light";
+  j["degrees"] = opt_.degrees;
+  j["views"] = {{"mechanism", viewJson(mechView_)}, {"joint", viewJson(jointView_)}};
+  j["panels"] = {{"mechanism", {mechRect_.min.x(), mechRect_.min.y(), mechRect_.max.x(), mechRect_.max.y()}},
+                 {"joint", {jointRect_.min.x(), jointRect_.min.y(), jointRect_.max.x(), jointRect_.max.y()}}};
   return j.dump();
 }
 

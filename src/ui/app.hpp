@@ -1,42 +1,56 @@
 // The lab's UI: one App drives every target (web, desktop, headless).
 // Per frame the platform calls, between ImGui::NewFrame() and ImGui::Render():
 //   app.frame(elapsedWallSeconds)
-// which first updates the lab state (input → state → core computation) and then draws.
+// which first advances the lab (fixed simulation steps from elapsed time, never from
+// drawing code) and then draws the panels, which turn pointer input into Lab actions.
 #pragma once
 
-#include "fivebar/design.hpp"
-#include "fivebar/kinematics.hpp"
+#include "ui/lab.hpp"
+#include "ui/theme.hpp"
 #include "ui/view.hpp"
+#include "ui/workspace_fill.hpp"
 
 #include <array>
 #include <string>
+#include <vector>
 
 namespace fivebar::ui {
 
 enum class Tab { Kinematics = 0, Design, Dynamics, Control, Jacobian };
+constexpr int kTabCount = 5;
 const char* tabName(Tab t);
 
-enum class KinematicsMode { Forward, Inverse };
+enum class Drag { None, P, Link1, Link4, Robot, PanMechanism, PanJoint };
 
-// Everything the lab shows and edits. Data flows one way: input edits this, the core
-// computes from it, drawing only reads it.
-struct LabState {
-  Design design;
-  KinematicsMode mode = KinematicsMode::Forward;
-  Pose pose;                          // current configuration
-  Branch branch;                      // its labels
-  Vec2 setpoint = Vec2(1.2, 2.0);     // (θ1d, θ2d), rad
-  Vec2 force = Vec2::Zero();          // external force at P, N
-  double simTime = 0.0;               // s
-  Tab tab = Tab::Kinematics;
-  View2D mechanismView;
-  View2D jointView;
+// How the lab is shown (not what it simulates).
+struct UiOptions {
+  ThemeKind theme = ThemeKind::Dark;
+  bool degrees = false;        // joint plane and angle fields in degrees
+  bool showLoci = true;
+  bool showWorkspace = true;
+  bool showEllipses = true;
+  bool showGhosts = true;
+  bool showLegend = true;
+  bool showPlots = true;
+  bool snapSetpoint = true;    // setpoint clicks snap onto a nearby singularity locus
+  bool plotsPaused = false;
+  double plotWindow = 10.0;    // s of history shown
+  double ellipseScaleX = 1.0;  // user factor on E_ẋ, E_f
+  double ellipseScaleQ = 1.0;  // user factor on E_q̇, E_τ
+  bool forcePolar = false;     // force entered as |f|, angle
 };
 
 struct FrameStats {
   long frames = 0;
   double lastFrameCpuMs = 0.0;  // time spent in App::frame, ms
   double fps = 0.0;             // smoothed
+};
+
+// A two-finger gesture from the platform (browser touch), in screen px.
+struct Gesture {
+  Vec2 centroid = Vec2::Zero();
+  Vec2 pan = Vec2::Zero();
+  double zoom = 1.0;
 };
 
 class App {
@@ -49,24 +63,52 @@ class App {
   float scale() const { return scale_; }
 
   void frame(double elapsedSeconds);
+  void gesture(const Gesture& g);  // queued, applied in the next frame
 
-  const LabState& state() const { return lab_; }
+  Lab& lab() { return lab_; }
+  const Lab& lab() const { return lab_; }
+  UiOptions& options() { return opt_; }
+  Tab tab() const { return tab_; }
+  void selectTab(Tab t) { requestTab_ = static_cast<int>(t); }
+  bool loadScenarioText(const std::string& json);  // a scenario file incl. its "lab" part
   std::string stateJson() const;
   const FrameStats& stats() const { return stats_; }
-  // Background behind the panels (RGB, 0..1), for the renderer's clear.
-  std::array<float, 3> clearColor() const { return {0.10f, 0.10f, 0.12f}; }
+  std::array<float, 3> clearColor() const;
 
  private:
+  void handleKeyboard();
   void layoutAndDraw();
   void drawMechanismPanel();
   void drawJointPanel();
   void drawControlPanel();
+  void drawKinematicsTab();
+  void drawDesignTab();
+  void drawDynamicsTab();
+  void drawControlTab();
+  void drawJacobianTab();
+  void drawPlotsWindow();
   void drawStatusLine();
+  void drawLegend(bool mechanism, const Rect& r);
+  void panAndZoom(View2D& v, const Rect& r, bool hovered, Drag panKind);
+  void fitMechanism(const Rect& r);
+  void fitJoint(const Rect& r);
+  void applyLabJson(const std::string& labJson);
 
-  LabState lab_;
+  Lab lab_;
+  UiOptions opt_;
   FrameStats stats_;
   float scale_ = 0.0f;
-  bool viewsFitted_ = false;
+  Tab tab_ = Tab::Kinematics;
+  int requestTab_ = -1;
+  View2D mechView_, jointView_;
+  Rect mechRect_, jointRect_;
+  bool mechFitted_ = false, jointFitted_ = false;
+  Drag drag_ = Drag::None;
+  std::vector<Gesture> gestures_;
+  std::vector<Run> jointRuns_;
+  long jointRunsVersion_ = -1;
+  bool jointRunsDegrees_ = false;
+  std::string pendingLab_;
 };
 
 }  // namespace fivebar::ui

@@ -1,0 +1,189 @@
+#include "ui/draw2d.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace fivebar::ui {
+
+namespace {
+
+// Dash pattern (on, off) in screen px for a style, scaled for HiDPI.
+void pattern(LineStyle s, float scale, float& on, float& off) {
+  switch (s) {
+    case LineStyle::Solid: on = 1e9f; off = 0.0f; break;
+    case LineStyle::Dashed: on = 9.0f * scale; off = 6.0f * scale; break;
+    case LineStyle::Dotted: on = 2.0f * scale; off = 4.0f * scale; break;
+  }
+}
+
+// Screen-space polyline with a dash pattern that continues across vertices.
+void strokeScreen(ImDrawList* dl, const std::vector<ImVec2>& p, ImU32 col, float width, LineStyle style,
+                  float scale) {
+  if (p.size() < 2) return;
+  if (style == LineStyle::Solid) {
+    dl->AddPolyline(p.data(), static_cast<int>(p.size()), col, ImDrawFlags_None, width);
+    return;
+  }
+  float on = 0, off = 0;
+  pattern(style, scale, on, off);
+  bool drawing = true;
+  float left = on;
+  for (size_t i = 1; i < p.size(); ++i) {
+    ImVec2 a = p[i - 1];
+    const ImVec2 b = p[i];
+    float segLen = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
+    if (!(segLen > 0.0f) || segLen > 1e6f) continue;  // zero-length or off-screen nonsense
+    const ImVec2 dir((b.x - a.x) / segLen, (b.y - a.y) / segLen);
+    while (segLen > 0.0f) {
+      const float run = std::min(left, segLen);
+      const ImVec2 e(a.x + dir.x * run, a.y + dir.y * run);
+      if (drawing) dl->AddLine(a, e, col, width);
+      a = e;
+      segLen -= run;
+      left -= run;
+      if (left <= 0.0f) {
+        drawing = !drawing;
+        left = drawing ? on : off;
+      }
+    }
+  }
+}
+
+bool finiteV(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+
+}  // namespace
+
+double niceStep(double target) {
+  if (!(target > 0.0) || !std::isfinite(target)) return 1.0;
+  const double e = std::pow(10.0, std::floor(std::log10(target)));
+  const double m = target / e;
+  return (m < 1.5 ? 1.0 : m < 3.5 ? 2.0 : m < 7.5 ? 5.0 : 10.0) * e;
+}
+
+void drawPolyline(const Canvas& c, const Vec2* pts, int n, ImU32 col, float width, LineStyle style,
+                  bool closed) {
+  if (n < 2) return;
+  std::vector<ImVec2> s;
+  s.reserve(static_cast<size_t>(n) + 1);
+  for (int i = 0; i < n; ++i) {
+    if (!finiteV(pts[i])) continue;
+    s.push_back(toIm(c.toScreen(pts[i])));
+  }
+  if (closed && !s.empty()) s.push_back(s.front());
+  strokeScreen(c.dl, s, col, width, style, c.scale);
+}
+
+void strokeScreenSegment(ImDrawList* dl, const ImVec2& a, const ImVec2& b, ImU32 col, float width,
+                         LineStyle style, float scale) {
+  strokeScreen(dl, {a, b}, col, width, style, scale);
+}
+
+void drawSegment(const Canvas& c, const Vec2& a, const Vec2& b, ImU32 col, float width, LineStyle style) {
+  const Vec2 p[2] = {a, b};
+  drawPolyline(c, p, 2, col, width, style);
+}
+
+void drawEllipse(const Canvas& c, const Vec2& center, const Ellipse& e, double k, ImU32 col, float width,
+                 LineStyle style, const char* label) {
+  if (!finiteV(center) || !(k > 0.0)) return;
+  const Vec2 u = e.major.dir, v = e.minor.dir;
+  if (e.major.unbounded) {
+    // {x : |M x| = 1} with M of rank ≤ 1: a strip between two lines along the unbounded
+    // direction (a single line when the other semi-axis is zero too). Clip to the canvas.
+    const Box vis = c.view->visible(c.rect);
+    const double reach = (vis.max - vis.min).norm() + (center - 0.5 * (vis.min + vis.max)).norm();
+    const double b = e.minor.unbounded ? 0.0 : e.minor.length * k;
+    const int lines = b > 0.0 ? 2 : 1;
+    for (int i = 0; i < lines; ++i) {
+      const Vec2 off = (i == 0 ? b : -b) * v;
+      drawSegment(c, center + off - reach * u, center + off + reach * u, col, width, style);
+    }
+    // "∞" marks where the lines leave the canvas, in both directions.
+    for (int sgn = -1; sgn <= 1; sgn += 2) {
+      Vec2 s = c.toScreen(center);
+      const Vec2 sd = (c.toScreen(center + u) - c.toScreen(center)).normalized() * sgn;
+      double tMax = 1e9;
+      for (int ax = 0; ax < 2; ++ax) {
+        if (std::fabs(sd[ax]) < 1e-12) continue;
+        const double lim = sd[ax] > 0 ? c.rect.max[ax] - 18.0 * c.scale : c.rect.min[ax] + 18.0 * c.scale;
+        tMax = std::min(tMax, (lim - s[ax]) / sd[ax]);
+      }
+      if (tMax > 0 && tMax < 1e8) {
+        s += tMax * sd;
+        drawLabel(c, s + Vec2(-5 * c.scale, -8 * c.scale), col, "∞");
+      }
+    }
+    if (label) drawLabel(c, c.toScreen(center) + Vec2(6 * c.scale, 6 * c.scale), col, label);
+    return;
+  }
+  const double a = e.major.length * k, b = e.minor.length * k;
+  if (!(a > 0.0)) {
+    // both axes zero: a point
+    c.dl->AddCircleFilled(toIm(c.toScreen(center)), 2.5f * c.scale, col);
+    return;
+  }
+  constexpr int kSegments = 96;
+  Vec2 pts[kSegments + 1];
+  for (int i = 0; i <= kSegments; ++i) {
+    const double t = kTwoPi * i / kSegments;
+    pts[i] = center + a * std::cos(t) * u + b * std::sin(t) * v;
+  }
+  if (b == 0.0) {
+    drawSegment(c, center - a * u, center + a * u, col, width * 1.4f, style);  // a segment
+  } else {
+    drawPolyline(c, pts, kSegments + 1, col, width, style);
+  }
+  if (label) {
+    const Vec2 tip = c.toScreen(center + a * u);
+    drawLabel(c, tip + Vec2(4 * c.scale, -16 * c.scale), col, label);
+  }
+}
+
+void drawArrow(const Canvas& c, const Vec2& from, const Vec2& to, ImU32 col, float width) {
+  const Vec2 a = c.toScreen(from), b = c.toScreen(to);
+  const Vec2 d = b - a;
+  const double len = d.norm();
+  if (!(len > 1.0) || !std::isfinite(len)) return;
+  const Vec2 u = d / len, n = perp(u);
+  const double head = std::min(len * 0.4, 12.0 * c.scale);
+  c.dl->AddLine(toIm(a), toIm(b - u * head * 0.8), col, width);
+  c.dl->AddTriangleFilled(toIm(b), toIm(b - u * head + n * head * 0.45), toIm(b - u * head - n * head * 0.45),
+                          col);
+}
+
+void drawGrid(const Canvas& c, const Palette& pal, double valueScale, const char* unit) {
+  const View2D& v = *c.view;
+  const Box vis = v.visible(c.rect);
+  const double stepShown = niceStep(90.0 * c.scale / v.pixelsPerUnit * valueScale);
+  const double step = stepShown / valueScale;
+  char buf[48];
+  for (int ax = 0; ax < 2; ++ax) {
+    const double lo = std::ceil(vis.min[ax] / step), hi = std::floor(vis.max[ax] / step);
+    if (hi - lo > 400) break;  // zoomed out to nonsense: skip the grid
+    for (double k = lo; k <= hi; k += 1.0) {
+      const double w = k * step;
+      Vec2 p0 = vis.min, p1 = vis.max;
+      p0[ax] = p1[ax] = w;
+      const bool zero = std::fabs(w) < 0.5 * step;
+      c.dl->AddLine(toIm(c.toScreen(p0)), toIm(c.toScreen(p1)), zero ? pal.axis : pal.grid,
+                    zero ? 1.5f * c.scale : 1.0f);
+      std::snprintf(buf, sizeof buf, "%g%s", std::round(k * stepShown * 1e9) / 1e9 + 0.0, unit);
+      const Vec2 s = c.toScreen(p0);
+      const Vec2 at = ax == 0 ? Vec2(s.x() + 3 * c.scale, c.rect.max.y() - 17 * c.scale)
+                              : Vec2(c.rect.min.x() + 3 * c.scale, s.y() - 16 * c.scale);
+      c.dl->AddText(toIm(at), pal.textDim, buf);
+    }
+  }
+}
+
+void drawLabel(const Canvas& c, const Vec2& s, ImU32 col, const char* text) {
+  const ImVec2 size = ImGui::CalcTextSize(text);
+  const ImVec2 p = toIm(s);
+  c.dl->AddRectFilled(ImVec2(p.x - 2, p.y - 1), ImVec2(p.x + size.x + 2, p.y + size.y + 1),
+                      IM_COL32(0, 0, 0, 110), 3.0f);
+  c.dl->AddText(p, col, text);
+}
+
+}  // namespace fivebar::ui

@@ -1,0 +1,49 @@
+// Drawing primitives of the two plane panels, on an ImDrawList through a View2D:
+// dashed polylines, ellipses (also degenerate and unbounded), arrows, grids, labels.
+// Drawing only: nothing here changes the lab.
+#pragma once
+
+#include "fivebar/ellipses.hpp"
+#include "ui/theme.hpp"
+#include "ui/view.hpp"
+
+#include <imgui.h>
+
+#include <string>
+
+namespace fivebar::ui {
+
+inline ImVec2 toIm(const Vec2& v) { return ImVec2(static_cast<float>(v.x()), static_cast<float>(v.y())); }
+inline Vec2 fromIm(const ImVec2& v) { return Vec2(v.x, v.y); }
+
+struct Canvas {
+  ImDrawList* dl = nullptr;
+  Rect rect;          // screen px
+  const View2D* view = nullptr;
+  float scale = 1.0f; // UI scale (HiDPI)
+  Vec2 toScreen(const Vec2& w) const { return view->toScreen(w, rect); }
+};
+
+// A world-space polyline with a line style. `dashPx` is the dash length in screen px.
+void drawPolyline(const Canvas& c, const Vec2* pts, int n, ImU32 col, float width, LineStyle style,
+                  bool closed = false);
+// A screen-space segment with a line style (legends, markers).
+void strokeScreenSegment(ImDrawList* dl, const ImVec2& a, const ImVec2& b, ImU32 col, float width,
+                         LineStyle style, float scale);
+void drawSegment(const Canvas& c, const Vec2& a, const Vec2& b, ImU32 col, float width, LineStyle style);
+
+// An ellipse centred at `center` (world), semi-axes scaled by `unitsToWorld`. A degenerate
+// one is drawn as a segment; an unbounded axis as a line across the whole canvas with ∞ marks.
+void drawEllipse(const Canvas& c, const Vec2& center, const Ellipse& e, double unitsToWorld, ImU32 col,
+                 float width, LineStyle style, const char* label);
+
+void drawArrow(const Canvas& c, const Vec2& from, const Vec2& to, ImU32 col, float width);
+// A grid with labelled lines at "nice" spacing; `unit` is appended to labels (e.g. "m").
+void drawGrid(const Canvas& c, const Palette& pal, double valueScale, const char* unit);
+// Text with a translucent plate behind it for legibility over lines.
+void drawLabel(const Canvas& c, const Vec2& screen, ImU32 col, const char* text);
+
+// A "nice" grid step (1, 2, 5 × 10^k) of about `target` world units.
+double niceStep(double target);
+
+}  // namespace fivebar::ui

@@ -1,0 +1,44 @@
+// Bounded ring buffers for the time plots and the joint-plane trace (ImPlot's
+// ScrollingBuffer idea): memory stays flat however long the simulation runs.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace fivebar::ui {
+
+template <class T>
+class Ring {
+ public:
+  explicit Ring(std::size_t capacity) : data_(capacity) {}
+  void push(const T& v) {
+    data_[(start_ + size_) % data_.size()] = v;
+    if (size_ < data_.size()) ++size_;
+    else start_ = (start_ + 1) % data_.size();
+  }
+  void clear() { start_ = size_ = 0; }
+  std::size_t size() const { return size_; }
+  std::size_t capacity() const { return data_.size(); }
+  bool empty() const { return size_ == 0; }
+  // i-th oldest element, 0 ≤ i < size().
+  const T& operator[](std::size_t i) const { return data_[(start_ + i) % data_.size()]; }
+  const T& back() const { return (*this)[size_ - 1]; }
+
+ private:
+  std::vector<T> data_;
+  std::size_t start_ = 0, size_ = 0;
+};
+
+// One sample of the plots of Fig. 2b.
+struct PlotSample {
+  double t = 0.0;             // s
+  double thetaD[2] = {0, 0};  // setpoints, rad
+  double theta[2] = {0, 0};   // rad
+  double tau[2] = {0, 0};     // N·m
+};
+
+constexpr std::size_t kPlotCapacity = 12000;  // samples: 120 s at the 10 ms plot period
+constexpr std::size_t kTraceCapacity = 4000;  // joint-plane trace points
+constexpr double kPlotPeriod = 0.01;          // s of simulated time between samples
+
+}  // namespace fivebar::ui

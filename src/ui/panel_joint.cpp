@@ -1,0 +1,157 @@
+// Joint-space panel, (θ1, θ2) plane (paper Fig. 2a, centre): the assemblable inputs,
+// the loci, the ROBOT point with E_q̇ and E_τ, the setpoint and the trajectory trace.
+// Forward mode: drag ROBOT. Control tab: click to set the setpoint (snapping onto a
+// nearby locus, at the exact singular θ2 for the clicked θ1).
+#include "ui/app.hpp"
+#include "ui/draw2d.hpp"
+#include "ui/interaction.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fivebar::ui {
+
+namespace {
+constexpr double kQdotToRadians = 0.06;  // rad per (rad/s per m/s)
+constexpr double kTauToRadians = 2.0;    // rad per (N·m per N)
+constexpr int kJointShadeCells = 144;
+
+Vec2 wrapped(const Vec2& q) { return Vec2(wrapTwoPi(q.x()), wrapTwoPi(q.y())); }
+}  // namespace
+
+void App::fitJoint(const Rect& r) {
+  jointView_.fit(Box{Vec2(0, 0), Vec2(kTwoPi, kTwoPi)}, r, 0.06);
+  jointFitted_ = true;
+}
+
+void App::drawJointPanel() {
+  const Palette& pal = palette(opt_.theme);
+  const ImVec2 p0 = ImGui::GetCursorScreenPos();
+  ImVec2 sz = ImGui::GetContentRegionAvail();
+  sz.x = std::max(sz.x, 8.0f);
+  sz.y = std::max(sz.y, 8.0f);
+  ImGui::InvisibleButton("##joint", sz, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                                            ImGuiButtonFlags_MouseButtonMiddle);
+  const Rect r{Vec2(p0.x, p0.y), Vec2(p0.x + sz.x, p0.y + sz.y)};
+  jointRect_ = r;
+  if (!jointFitted_) fitJoint(r);
+  const bool hovered = ImGui::IsItemHovered();
+  panAndZoom(jointView_, r, hovered, Drag::PanJoint);
+
+  const ImGuiIO& io = ImGui::GetIO();
+  const Vec2 mouse(io.MousePos.x, io.MousePos.y);
+  const Vec2 robotW = wrapped(lab_.pose().q);
+  const bool settingSetpoint = tab_ == Tab::Control;
+  const bool nearRobot = (jointView_.toScreen(robotW, r) - mouse).norm() <= kHandleRadiusPx * scale_;
+  // ---- input
+  if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && drag_ == Drag::None) {
+    if (settingSetpoint) {
+      Vec2 target = jointView_.toWorld(mouse, r);
+      LocusKind kind = LocusKind::Serial;
+      const bool snapped = opt_.snapSetpoint &&
+                           snapToLocus(lab_.design(), lab_.loci(), jointView_, r, mouse, kSnapRadiusPx * scale_, target, kind);
+      if (lab_.setSetpoint(target)) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "setpoint (%.6f, %.6f) rad%s", target.x(), target.y(),
+                      snapped ? (kind == LocusKind::Serial ? " — on the serial locus (exact)"
+                                                           : " — on the parallel locus (exact)") : "");
+        lab_.post(buf);
+      }
+    } else if (lab_.mode() == KinematicsMode::Forward && nearRobot) {
+      drag_ = Drag::Robot;
+    } else if (nearRobot) {
+      lab_.post("switch to forward mode (Kinematics tab) to drag ROBOT", Severity::Info);
+    }
+  }
+  if (drag_ == Drag::Robot) {
+    if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) drag_ = Drag::None;
+    else if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) {
+      // The plane shows wrapped angles: move by the pointer's offset from the drawn point.
+      const Vec2 delta = jointView_.toWorld(mouse, r) - robotW;
+      lab_.moveInputs(lab_.pose().q + delta);
+    }
+  }
+  if ((nearRobot && hovered && lab_.mode() == KinematicsMode::Forward && !settingSetpoint) || drag_ == Drag::Robot)
+    ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
+  if (hovered && settingSetpoint) ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
+
+  // ---- drawing
+  Canvas c{ImGui::GetWindowDrawList(), r, &jointView_, scale_};
+  c.dl->PushClipRect(toIm(r.min), toIm(r.max), true);
+  c.dl->AddRectFilled(toIm(r.min), toIm(r.max), pal.canvas);
+  if (opt_.showWorkspace) {
+    if (jointRunsVersion_ != lab_.lociVersion()) {
+      jointReachableRuns(lab_.design(), Vec2(0, 0), Vec2(kTwoPi, kTwoPi), kJointShadeCells, jointRuns_);
+      jointRunsVersion_ = lab_.lociVersion();
+    }
+    for (const Run& run : jointRuns_) {
+      const Vec2 a = c.toScreen(Vec2(run.x0, run.y1)), b = c.toScreen(Vec2(run.x1, run.y0));
+      c.dl->AddRectFilled(toIm(a), toIm(b), pal.workspace);
+    }
+  }
+  const double valueScale = opt_.degrees ? 180.0 / kPi : 1.0;
+  drawGrid(c, pal, valueScale, opt_.degrees ? "°" : "");
+  c.dl->AddRect(toIm(c.toScreen(Vec2(0, kTwoPi))), toIm(c.toScreen(Vec2(kTwoPi, 0))), pal.axis, 0.0f, 0,
+                1.2f * scale_);
+  if (opt_.showLoci) {
+    const LociSet& L = lab_.loci();
+    const Sign asmNow = lab_.branch().assembly;
+    for (const LocusCurve& cv : L.curves) {
+      if (cv.plane != LociPlane::Joint) continue;
+      const bool serial = cv.kind == LocusKind::Serial;
+      const bool current = !serial || cv.assembly == Sign::Zero || cv.assembly == asmNow;
+      ImU32 col = serial ? pal.serial : pal.parallel;
+      if (!current) col = (col & 0x00FFFFFF) | (80u << 24);
+      if (cv.isolated || cv.count == 1) {
+        c.dl->AddCircleFilled(toIm(c.toScreen(L.points[cv.begin])), 3.0f * scale_, col);
+        continue;
+      }
+      drawPolyline(c, &L.points[cv.begin], static_cast<int>(cv.count), col, (current ? 2.2f : 1.2f) * scale_,
+                   serial ? kSerialStyle : kParallelStyle);
+    }
+  }
+  // Trajectory trace, broken where an angle wraps around the domain.
+  const Ring<Vec2>& tr = lab_.trace();
+  if (tr.size() >= 2) {
+    Vec2 prev = wrapped(tr[0]);
+    for (std::size_t i = 1; i < tr.size(); ++i) {
+      const Vec2 cur = wrapped(tr[i]);
+      if ((cur - prev).cwiseAbs().maxCoeff() < kPi)
+        c.dl->AddLine(toIm(c.toScreen(prev)), toIm(c.toScreen(cur)), pal.trace, 1.6f * scale_);
+      prev = cur;
+    }
+  }
+  const Ellipses& E = lab_.ellipses();
+  if (opt_.showEllipses && E.defined) {
+    drawEllipse(c, robotW, E.qdot, kQdotToRadians * opt_.ellipseScaleQ, pal.velocity, 2.0f * scale_, kVelocityStyle, "E_q̇");
+    drawEllipse(c, robotW, E.tau, kTauToRadians * opt_.ellipseScaleQ, pal.forceEll, 2.0f * scale_, kForceStyle, "E_τ");
+  }
+  // Setpoint: a cross (shape, not only colour).
+  const Vec2 sp = c.toScreen(wrapped(lab_.setpoint()));
+  const float k = 7.0f * scale_;
+  c.dl->AddLine(ImVec2(static_cast<float>(sp.x()) - k, static_cast<float>(sp.y()) - k),
+                ImVec2(static_cast<float>(sp.x()) + k, static_cast<float>(sp.y()) + k), pal.setpoint, 2.5f * scale_);
+  c.dl->AddLine(ImVec2(static_cast<float>(sp.x()) - k, static_cast<float>(sp.y()) + k),
+                ImVec2(static_cast<float>(sp.x()) + k, static_cast<float>(sp.y()) - k), pal.setpoint, 2.5f * scale_);
+  // ROBOT
+  const ImVec2 rp = toIm(c.toScreen(robotW));
+  c.dl->AddCircleFilled(rp, 6.0f * scale_, pal.robot);
+  c.dl->AddCircle(rp, 6.0f * scale_, pal.jointOutline, 0, 1.5f * scale_);
+  drawLabel(c, Vec2(rp.x + 9 * scale_, rp.y - 20 * scale_), pal.text, "ROBOT");
+  if (opt_.showLegend) drawLegend(false, r);
+  if (hovered) {
+    const Vec2 w = jointView_.toWorld(mouse, r);
+    char buf[64];
+    if (opt_.degrees) std::snprintf(buf, sizeof buf, "θ1 %.2f°  θ2 %.2f°", w.x() * valueScale, w.y() * valueScale);
+    else std::snprintf(buf, sizeof buf, "θ1 %.4f  θ2 %.4f rad", w.x(), w.y());
+    drawLabel(c, Vec2(r.min.x() + 6 * scale_, r.max.y() - 40 * scale_), pal.textDim, buf);
+  }
+  c.dl->PopClipRect();
+  ImGui::SetCursorScreenPos(ImVec2(static_cast<float>(r.max.x() - 44 * scale_), static_cast<float>(r.min.y() + 4 * scale_)));
+  if (ImGui::SmallButton("Fit##joint")) fitJoint(r);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Fit the whole input domain [0, 2π)² in view (F)");
+}
+
+}  // namespace fivebar::ui

@@ -1,0 +1,228 @@
+// Mechanism panel, (x, y) plane (paper Fig. 2a, left): grid, workspace, loci, the robot
+// and its other solutions, E_ẋ and E_f at P, the force arrow. Drag P (inverse mode) or
+// the bars l1 / l4 (forward mode); right-drag pans, the wheel zooms.
+#include "ui/app.hpp"
+#include "ui/draw2d.hpp"
+#include "ui/help_text.hpp"
+#include "ui/interaction.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fivebar::ui {
+
+namespace {
+
+// Display scales of the ellipses (world m per ellipse unit), chosen so that at the
+// paper's default design they are about the size of a link.
+constexpr double kXdotToMetres = 0.35;  // m per (m/s per rad/s)
+constexpr double kFToMetres = 0.006;    // m per (N per N·m)
+constexpr double kForceArrowMetresPerNewton = 0.012;
+constexpr double kMaxArrowMetres = 0.25;
+
+Rect reserveCanvas(const char* id) {
+  const ImVec2 p0 = ImGui::GetCursorScreenPos();
+  ImVec2 sz = ImGui::GetContentRegionAvail();
+  sz.x = std::max(sz.x, 8.0f);
+  sz.y = std::max(sz.y, 8.0f);
+  ImGui::InvisibleButton(id, sz, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                                     ImGuiButtonFlags_MouseButtonMiddle);
+  return Rect{Vec2(p0.x, p0.y), Vec2(p0.x + sz.x, p0.y + sz.y)};
+}
+
+void drawRobot(const Canvas& c, const Design& d, const Pose& s, ImU32 link, ImU32 joint, ImU32 outline,
+               float width, bool labels, ImU32 text) {
+  const Vec2 a1(0, 0), a2(d.l5, 0);
+  const ImVec2 pa1 = toIm(c.toScreen(a1)), pa2 = toIm(c.toScreen(a2));
+  const ImVec2 pb1 = toIm(c.toScreen(s.b1)), pb2 = toIm(c.toScreen(s.b2)), pp = toIm(c.toScreen(s.p));
+  c.dl->AddLine(pa1, pb1, link, width);
+  c.dl->AddLine(pb1, pp, link, width);
+  c.dl->AddLine(pa2, pb2, link, width);
+  c.dl->AddLine(pb2, pp, link, width);
+  const struct { const char* name; ImVec2 at; } joints[] = {
+      {"A1", pa1}, {"A2", pa2}, {"B1", pb1}, {"B2", pb2}, {"P", pp}};
+  for (const auto& j : joints) {
+    c.dl->AddCircleFilled(j.at, 4.5f * c.scale, joint);
+    c.dl->AddCircle(j.at, 4.5f * c.scale, outline, 0, 1.2f * c.scale);
+    if (labels) drawLabel(c, Vec2(j.at.x + 7 * c.scale, j.at.y - 19 * c.scale), text, j.name);
+  }
+}
+
+}  // namespace
+
+void App::fitMechanism(const Rect& r) {
+  const Design& d = lab_.design();
+  const double reach = std::max(d.l1 + d.l2, d.l4 + d.l3);
+  mechView_.fit(Box{Vec2(std::min(0.0, d.l5 - d.l4 - d.l3) - 0.02, -reach),
+                    Vec2(std::max(d.l5, d.l1 + d.l2) + 0.02, reach)}, r, 0.05);
+  mechFitted_ = true;
+}
+
+void App::drawMechanismPanel() {
+  const Palette& pal = palette(opt_.theme);
+  const Rect r = reserveCanvas("##mechanism");
+  mechRect_ = r;
+  if (!mechFitted_) fitMechanism(r);
+  const bool hovered = ImGui::IsItemHovered();
+  panAndZoom(mechView_, r, hovered, Drag::PanMechanism);
+
+  const ImGuiIO& io = ImGui::GetIO();
+  const Vec2 mouse(io.MousePos.x, io.MousePos.y);
+  const bool inverse = lab_.mode() == KinematicsMode::Inverse;
+  const double grab = kHandleRadiusPx * scale_;
+  // ---- input: grab and drag (acts on the lab before drawing, so the picture is current)
+  const MechanismHandle hit = hitMechanism(lab_.design(), lab_.pose(), inverse, mechView_, r, mouse, grab);
+  if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && drag_ == Drag::None) {
+    drag_ = hit == MechanismHandle::P ? Drag::P : hit == MechanismHandle::Link1 ? Drag::Link1
+          : hit == MechanismHandle::Link4 ? Drag::Link4 : Drag::None;
+    if (drag_ == Drag::None && !lab_.running())
+      lab_.post(inverse ? "inverse mode: drag the end-effector P" : "forward mode: drag the bar l1 or l4",
+                Severity::Info);
+  }
+  if (drag_ == Drag::P || drag_ == Drag::Link1 || drag_ == Drag::Link4) {
+    if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+      drag_ = Drag::None;
+    } else if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) {
+      const Vec2 w = mechView_.toWorld(mouse, r);
+      if (drag_ == Drag::P) {
+        lab_.moveOutput(w);
+      } else {
+        lab_.moveInputs(inputsForLinkDrag(lab_.design(), lab_.pose(),
+                                          drag_ == Drag::Link1 ? MechanismHandle::Link1 : MechanismHandle::Link4, w));
+      }
+    }
+  }
+  if ((hit != MechanismHandle::None && hovered) || drag_ == Drag::P || drag_ == Drag::Link1 || drag_ == Drag::Link4)
+    ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
+
+  // ---- drawing
+  Canvas c{ImGui::GetWindowDrawList(), r, &mechView_, scale_};
+  c.dl->PushClipRect(toIm(r.min), toIm(r.max), true);
+  c.dl->AddRectFilled(toIm(r.min), toIm(r.max), pal.canvas);
+  const Design& d = lab_.design();
+  if (opt_.showWorkspace) {
+    // Exact workspace rows, 2 px high.
+    const double rowPx = 2.0 * scale_;
+    double x0[4], x1[4];
+    for (double sy = r.min.y(); sy < r.max.y(); sy += rowPx) {
+      const double wy = mechView_.toWorld(Vec2(0, sy + 0.5 * rowPx), r).y();
+      const int n = workspaceIntervalsAt(d, wy, x0, x1, 4);
+      for (int i = 0; i < n; ++i) {
+        const double sx0 = mechView_.toScreen(Vec2(x0[i], wy), r).x(), sx1 = mechView_.toScreen(Vec2(x1[i], wy), r).x();
+        c.dl->AddRectFilled(ImVec2(static_cast<float>(std::max(sx0, r.min.x())), static_cast<float>(sy)),
+                            ImVec2(static_cast<float>(std::min(sx1, r.max.x())), static_cast<float>(sy + rowPx)),
+                            pal.workspace);
+      }
+    }
+  }
+  drawGrid(c, pal, 1.0, "");
+  const Branch& br = lab_.branch();
+  if (opt_.showLoci) {
+    const LociSet& L = lab_.loci();
+    for (const LocusCurve& cv : L.curves) {
+      if (cv.plane != LociPlane::Workspace || cv.isolated || cv.count < 2) continue;
+      const bool serial = cv.kind == LocusKind::Serial;
+      // Parallel loci depend on the working modes: the current ones strong, others faint.
+      const bool current = serial || ((cv.working1 == Sign::Zero || cv.working1 == br.working1) &&
+                                      (cv.working2 == Sign::Zero || cv.working2 == br.working2));
+      ImU32 col = serial ? pal.serial : pal.parallel;
+      if (!current) col = (col & 0x00FFFFFF) | (70u << 24);
+      drawPolyline(c, &L.points[cv.begin], static_cast<int>(cv.count), col, (current ? 2.2f : 1.2f) * scale_,
+                   serial ? kSerialStyle : kParallelStyle);
+    }
+  }
+  // base
+  c.dl->AddLine(toIm(c.toScreen(Vec2(0, 0))), toIm(c.toScreen(Vec2(d.l5, 0))), pal.base, 5.0f * scale_);
+  if (opt_.showGhosts) {
+    const Pose& now = lab_.pose();
+    auto same = [&](const Pose& g) { return (g.p - now.p).norm() < 1e-9 && (g.b1 - now.b1).norm() < 1e-9 &&
+                                            (g.b2 - now.b2).norm() < 1e-9; };
+    if (!inverse) {
+      const ForwardSolutions& fk = lab_.forwardSolutions();
+      for (int k = 0; k < fk.count; ++k)
+        if (!same(fk.pose[k])) drawRobot(c, d, fk.pose[k], pal.ghost, pal.ghost, pal.ghost, 2.0f * scale_, false, 0);
+    } else {
+      const InverseSolutions& ik = lab_.inverseSolutions();
+      for (int k = 0; k < ik.count; ++k)
+        if (!same(ik.pose[k])) drawRobot(c, d, ik.pose[k], pal.ghost, pal.ghost, pal.ghost, 2.0f * scale_, false, 0);
+    }
+  }
+  const Pose& s = lab_.pose();
+  const Ellipses& E = lab_.ellipses();
+  if (opt_.showEllipses && E.defined) {
+    drawEllipse(c, s.p, E.xdot, kXdotToMetres * opt_.ellipseScaleX, pal.velocity, 2.0f * scale_, kVelocityStyle, "E_ẋ");
+    drawEllipse(c, s.p, E.f, kFToMetres * opt_.ellipseScaleX, pal.forceEll, 2.0f * scale_, kForceStyle, "E_f");
+  }
+  drawRobot(c, d, s, pal.link, pal.joint, pal.jointOutline, 4.0f * scale_, true, pal.text);
+  const Vec2 f = lab_.force();
+  if (f.norm() > 0.0) {
+    const double len = std::min(kMaxArrowMetres, f.norm() * kForceArrowMetresPerNewton);
+    drawArrow(c, s.p, s.p + len * f.normalized(), pal.forceArrow, 3.0f * scale_);
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "f = %.3g N", f.norm());
+    drawLabel(c, c.toScreen(s.p + len * f.normalized()) + Vec2(6 * scale_, 0), pal.forceArrow, buf);
+  }
+  if (opt_.showLegend) drawLegend(true, r);
+  c.dl->PopClipRect();
+  // Fit button in the corner.
+  ImGui::SetCursorScreenPos(ImVec2(static_cast<float>(r.max.x() - 44 * scale_), static_cast<float>(r.min.y() + 4 * scale_)));
+  if (ImGui::SmallButton("Fit##mech")) fitMechanism(r);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Fit the robot and its workspace in view (F)");
+}
+
+void App::drawLegend(bool mechanism, const Rect& r) {
+  const Palette& pal = palette(opt_.theme);
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  struct Entry { ImU32 col; LineStyle style; const char* name; const char* tip; bool fill; };
+  const Entry mech[] = {
+      {pal.serial, kSerialStyle, "serial locus (det B = 0)", help::kSerial, false},
+      {pal.parallel, kParallelStyle, "parallel locus (det A = 0)", help::kParallel, false},
+      {pal.velocity, kVelocityStyle, "E_ẋ  velocity", help::kXdot, false},
+      {pal.forceEll, kForceStyle, "E_f  force", help::kF, false},
+      {pal.workspace | 0xA0000000u, LineStyle::Solid, "workspace", help::kWorkspace, true},
+      {pal.forceArrow, LineStyle::Solid, "external force f", help::kForce, false},
+      {pal.ghost | 0xFF000000u, LineStyle::Solid, "other solutions", help::kGhost, false},
+  };
+  const Entry joint[] = {
+      {pal.serial, kSerialStyle, "serial locus (det B = 0)", help::kSerial, false},
+      {pal.parallel, kParallelStyle, "parallel locus (det A = 0)", help::kParallel, false},
+      {pal.velocity, kVelocityStyle, "E_q̇  velocity", help::kQdot, false},
+      {pal.forceEll, kForceStyle, "E_τ  torque", help::kTau, false},
+      {pal.workspace | 0xA0000000u, LineStyle::Solid, "assemblable inputs", help::kJointRegion, true},
+      {pal.setpoint, LineStyle::Solid, "setpoint θd", help::kSetpoint, false},
+      {pal.trace, LineStyle::Solid, "trajectory", help::kTrace, false},
+  };
+  const Entry* items = mechanism ? mech : joint;
+  const int n = 7;
+  const float lh = ImGui::GetTextLineHeight() + 2.0f * scale_;
+  float w = 0;
+  for (int i = 0; i < n; ++i) w = std::max(w, ImGui::CalcTextSize(items[i].name).x);
+  // Bottom-left corner: the robot and the loci mostly live in the upper part.
+  const ImVec2 origin(static_cast<float>(r.min.x() + 6 * scale_),
+                      static_cast<float>(r.max.y() - n * lh - 30 * scale_));
+  const ImVec2 end(origin.x + w + 44 * scale_, origin.y + n * lh + 6 * scale_);
+  dl->AddRectFilled(origin, end, (pal.canvas & 0x00FFFFFF) | 0xD0000000u, 4.0f);
+  const Vec2 mouse(ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y);
+  for (int i = 0; i < n; ++i) {
+    const float y = origin.y + 3 * scale_ + i * lh + lh * 0.5f;
+    const ImVec2 a(origin.x + 6 * scale_, y), b(origin.x + 32 * scale_, y);
+    if (items[i].fill) {
+      dl->AddRectFilled(ImVec2(a.x, y - 5 * scale_), ImVec2(b.x, y + 5 * scale_), items[i].col);
+    } else {
+      strokeScreenSegment(dl, a, b, items[i].col, 2.5f * scale_, items[i].style, scale_);
+    }
+    dl->AddText(ImVec2(b.x + 6 * scale_, y - ImGui::GetTextLineHeight() * 0.5f), pal.text, items[i].name);
+    const Rect row{Vec2(origin.x, y - lh * 0.5), Vec2(end.x, y + lh * 0.5)};
+    if (row.contains(mouse) && ImGui::IsWindowHovered()) {
+      ImGui::BeginTooltip();
+      ImGui::PushTextWrapPos(ImGui::GetFontSize() * 24.0f);
+      ImGui::TextUnformatted(items[i].tip);
+      ImGui::PopTextWrapPos();
+      ImGui::EndTooltip();
+    }
+  }
+}
+
+}  // namespace fivebar::ui
