@@ -19,6 +19,8 @@ namespace {
 constexpr int kMaxProjectionIters = 4;
 // Newton stops when |g|∞ is at round-off of the bar lengths (64 ulp of their sum).
 constexpr double kProjectionUlps = 64.0;
+// Below this residual (relative to the bar lengths) one Newton step is final.
+constexpr double kOneNewtonResidual = 1e-9;
 
 struct Deriv {
   Vec4 dq, dqd;
@@ -56,6 +58,9 @@ Mat2 inv2(const Mat2& a, double det) {
 }
 
 // Projects q onto g = 0 and q̇ onto G q̇ = 0 (mass-weighted). False if S is singular.
+// After an RK4 step |g| is ~1e-13 m, so one Newton step leaves ~|g|²/l ≈ 1e-25 m: the
+// terms are then not re-evaluated (G at the uncorrected q is used for the velocity
+// projection, an O(|Δq|) ≈ 1e-13 relative difference). Larger residuals iterate.
 bool project(const Model& m, Vec4& q, Vec4& qd) {
   const Design& d = m.design;
   const double tol = kProjectionUlps * std::numeric_limits<double>::epsilon() *
@@ -65,13 +70,15 @@ bool project(const Model& m, Vec4& q, Vec4& qd) {
     detail::evalTerms(d, m.dynamics, q, t);
     if (!(std::fabs(t.detS) > detail::kRankTol * t.scaleS)) return false;
     const Vec2 g = closureFromTerms(d, t);
-    if (g.cwiseAbs().maxCoeff() <= tol || it == kMaxProjectionIters) break;
+    const double gmax = g.cwiseAbs().maxCoeff();
+    if (gmax <= tol || it == kMaxProjectionIters) break;
     const Vec2 mu = inv2(t.S, t.detS) * g;
     const Vec2 d1 = t.W1 * mu, d2 = t.W2 * mu;
     q[kTheta1] -= d1.x();
     q[kAlpha1] -= d1.y();
     q[kTheta2] -= d2.x();
     q[kAlpha2] -= d2.y();
+    if (gmax <= kOneNewtonResidual * (d.l1 + d.l2 + d.l3 + d.l4 + d.l5)) break;
   }
   const Vec2 v = t.G1 * Vec2(qd[kTheta1], qd[kAlpha1]) + t.G2 * Vec2(qd[kTheta2], qd[kAlpha2]);
   const Vec2 mu = inv2(t.S, t.detS) * v;

@@ -38,7 +38,7 @@ class Reader {
   }
 
   bool object(const Json& j, const std::string& path, std::initializer_list<const char*> keys) {
-    if (!j.is_object()) return fail(path, "must be an object");
+    if (!j.is_object()) return fail(path.empty() ? "(top level)" : path, "must be an object");
     for (auto it = j.begin(); it != j.end(); ++it) {
       bool known = false;
       for (const char* k : keys) known = known || it.key() == k;
@@ -318,7 +318,7 @@ ScenarioParse parseScenario(const std::string& text) {
   }
   Reader r;
   Scenario s;
-  if (!r.object(j, "(top level)", {"version", "design", "dynamics", "control", "initial", "events",
+  if (!r.object(j, "", {"version", "design", "dynamics", "control", "initial", "events",
                                     "duration", "output_dt", "dt", "lab"})) {
     out.message = r.error;
     return out;

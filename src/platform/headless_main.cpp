@@ -1,12 +1,18 @@
 // fivebar-headless: the lab without a display or a GPU.
 //   render   --png OUT.png [--width W] [--height H] [--scale S] [--frames N]
-//            renders the whole UI offscreen with OSMesa (llvmpipe) and writes a PNG
-// Exit status: 0 ok, 1 runtime failure, 2 bad command line.
+//            [--scenario FILE.json [--time T]] [--state OUT.json]
+//            renders the whole UI offscreen with OSMesa (llvmpipe) and writes a PNG; with a
+//            scenario, the lab is loaded from it and simulated to time T first
+//   simulate --scenario FILE.json [--csv OUT.csv|-]   runs a scenario, writes the CSV
+// Exit status: 0 ok, 1 runtime failure or invalid input file, 2 bad command line.
+#include "io/scenario.hpp"
+#include "io/simulate_command.hpp"
 #include "platform/headless_render.hpp"
 
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -14,8 +20,9 @@ namespace {
 
 void usage(FILE* to) {
   std::fprintf(to,
-               "usage: fivebar-headless render --png OUT.png [--width W] [--height H] [--scale S]"
-               " [--frames N]\n");
+               "usage: fivebar-headless render --png OUT.png [--width W] [--height H] [--scale S] [--frames N]\n"
+               "                               [--scenario FILE.json [--time T]] [--state OUT.json]\n"
+               "       fivebar-headless simulate --scenario FILE.json [--csv OUT.csv|-]\n");
 }
 
 bool parseNumber(const std::string& text, double lo, double hi, double& out) {
@@ -26,14 +33,39 @@ bool parseNumber(const std::string& text, double lo, double hi, double& out) {
   return true;
 }
 
+bool readFile(const std::string& path, std::string& text, std::string& error) {
+  FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) { error = path + ": cannot open"; return false; }
+  text.clear();
+  char buf[65536];
+  size_t n = 0;
+  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) {
+    text.append(buf, n);
+    if (text.size() > fivebar::kMaxScenarioBytes) {
+      std::fclose(f);
+      error = path + ": larger than 1 MiB, not a scenario";
+      return false;
+    }
+  }
+  std::fclose(f);
+  return true;
+}
+
 int runRender(const std::vector<std::string>& args) {
   fivebar::platform::RenderOptions opt;
+  std::string scenarioPath;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     const bool hasValue = i + 1 < args.size();
     double v = 0.0;
     if (a == "--png" && hasValue) {
       opt.pngPath = args[++i];
+    } else if (a == "--state" && hasValue) {
+      opt.statePath = args[++i];
+    } else if (a == "--scenario" && hasValue) {
+      scenarioPath = args[++i];
+    } else if (a == "--time" && hasValue && parseNumber(args[++i], 0, fivebar::kMaxDuration, v)) {
+      opt.time = v;
     } else if (a == "--width" && hasValue && parseNumber(args[++i], 64, 8192, v)) {
       opt.width = static_cast<int>(v);
     } else if (a == "--height" && hasValue && parseNumber(args[++i], 64, 8192, v)) {
@@ -53,6 +85,17 @@ int runRender(const std::vector<std::string>& args) {
     return 2;
   }
   std::string error;
+  if (!scenarioPath.empty()) {
+    if (!readFile(scenarioPath, opt.scenarioText, error)) {
+      std::fprintf(stderr, "render: %s\n", error.c_str());
+      return 1;
+    }
+    const fivebar::ScenarioParse parsed = fivebar::parseScenario(opt.scenarioText);
+    if (!parsed.ok) {
+      std::fprintf(stderr, "render: %s: %s\n", scenarioPath.c_str(), parsed.message.c_str());
+      return 1;
+    }
+  }
   if (!fivebar::platform::renderToPng(opt, error)) {
     std::fprintf(stderr, "render: %s\n", error.c_str());
     return 1;
@@ -70,7 +113,8 @@ int main(int argc, char** argv) {
   const std::string cmd = argv[1];
   const std::vector<std::string> args(argv + 2, argv + argc);
   if (cmd == "render") return runRender(args);
-  if (cmd == "--help" || cmd == "-h") {
+  if (cmd == "simulate") return fivebar::runSimulateCommand(args, std::cout, std::cerr);
+  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
     usage(stdout);
     return 0;
   }

@@ -50,7 +50,16 @@ bool renderToPng(const RenderOptions& opt, std::string& error) {
   if (ok) {
     ui::App app;
     app.setScale(opt.scale);
-    for (long f = 0; f < opt.frames; ++f) {
+    if (!opt.scenarioText.empty()) {
+      if (!app.loadScenarioText(opt.scenarioText)) {
+        error = app.lab().lastMessage() ? app.lab().lastMessage()->text : "scenario not loaded";
+        ok = false;
+      } else if (opt.time > 0.0 && !app.lab().runUntil(opt.time)) {
+        error = "the simulation stopped before t = " + std::to_string(opt.time) + " s";
+        ok = false;
+      }
+    }
+    for (long f = 0; ok && f < opt.frames; ++f) {
       const auto t0 = std::chrono::steady_clock::now();
       ImGui_ImplOpenGL3_NewFrame();
       ImGui::NewFrame();
@@ -64,6 +73,11 @@ bool renderToPng(const RenderOptions& opt, std::string& error) {
       glFinish();
       cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     }
+    if (ok && !opt.statePath.empty()) {
+      FILE* out = std::fopen(opt.statePath.c_str(), "w");
+      if (!out) { error = "cannot write " + opt.statePath; ok = false; }
+      else { std::fputs(app.stateJson().c_str(), out); std::fputc('\n', out); std::fclose(out); }
+    }
     std::vector<std::uint8_t> rgba(buffer.size());
     glReadPixels(0, 0, opt.width, opt.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
     // GL rows run bottom-up, PNG rows top-down.
@@ -72,7 +86,9 @@ bool renderToPng(const RenderOptions& opt, std::string& error) {
     for (int y = 0; y < opt.height; ++y)
       std::copy_n(rgba.data() + (opt.height - 1 - y) * stride, stride, flipped.data() + y * stride);
     for (size_t i = 3; i < flipped.size(); i += 4) flipped[i] = 255;  // opaque
-    if (!stbi_write_png(opt.pngPath.c_str(), opt.width, opt.height, 4, flipped.data(),
+    if (!ok) {
+      // error already set
+    } else if (!stbi_write_png(opt.pngPath.c_str(), opt.width, opt.height, 4, flipped.data(),
                         static_cast<int>(stride))) {
       error = "cannot write " + opt.pngPath;
       ok = false;

@@ -11,6 +11,9 @@ struct RenderOptions {
   int height = 800;   // px
   float scale = 1.0f; // UI scale (as devicePixelRatio in the browser)
   long frames = 3;    // frames drawn before the capture (ImGui settles layout in 2)
+  std::string scenarioText;  // a scenario file's JSON ("" = the default lab)
+  double time = 0.0;         // s of simulated time to run the scenario before the capture
+  std::string statePath;     // if set, the app state JSON is written there too
 };
 
 // Renders opt.frames frames at 60 Hz app time and writes the last one as PNG.

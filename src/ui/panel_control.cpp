@@ -57,18 +57,29 @@ bool numberField(const char* label, double& v, const char* fmt = "%.6g") {
   return false;
 }
 
-void matrixTable(const char* id, const char* name, const Mat2& m) {
-  ImGui::TextUnformatted(name);
-  if (ImGui::BeginTable(id, 2, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
-    for (int i = 0; i < 2; ++i) {
-      ImGui::TableNextRow();
-      for (int j = 0; j < 2; ++j) {
-        ImGui::TableSetColumnIndex(j);
-        ImGui::Text("%+.5f", m(i, j));
-      }
-    }
-    ImGui::EndTable();
+// One or two 2×2 matrices side by side, each with a title, in fixed-width columns.
+void matrixPair(const char* id, const char* nameA, const Mat2* a, const char* nameB, const Mat2* b,
+                const char* missingB = nullptr) {
+  const float cw = ImGui::GetFontSize() * 5.2f;
+  const float x0 = ImGui::GetCursorPosX();
+  ImGui::TextUnformatted(nameA);
+  if (nameB) {
+    ImGui::SameLine(x0 + cw * 2.25f + 3.0f * ImGui::GetStyle().CellPadding.x * 2.0f);
+    ImGui::TextUnformatted(nameB);
   }
+  if (!ImGui::BeginTable(id, 5, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_NoHostExtendX)) return;
+  for (int c = 0; c < 5; ++c) ImGui::TableSetupColumn(nullptr, ImGuiTableColumnFlags_WidthFixed, c == 2 ? cw * 0.25f : cw);
+  for (int i = 0; i < 2; ++i) {
+    ImGui::TableNextRow();
+    for (int j = 0; j < 2; ++j) {
+      ImGui::TableSetColumnIndex(j);
+      if (a) ImGui::Text("%+.5f", (*a)(i, j));
+      ImGui::TableSetColumnIndex(3 + j);
+      if (b) ImGui::Text("%+.5f", (*b)(i, j));
+      else if (missingB && i == 0 && j == 0) ImGui::TextDisabled("%s", missingB);
+    }
+  }
+  ImGui::EndTable();
 }
 
 ImVec4 col4(ImU32 c) { return ImGui::ColorConvertU32ToFloat4(c); }
@@ -334,25 +345,12 @@ void App::drawJacobianTab() {
               k.serialProximity[1]);
   helpMarker("Scale-free nearness: the sine of the angle between bars l2 and l3 (parallel), and between "
              "the two bars of each leg (serial). 0 = on the singularity, 1 = perpendicular bars.");
-  matrixTable("##A", "A = ∂C/∂x (eq. 10) [m]", k.m.A);
-  ImGui::SameLine();
-  ImGui::BeginGroup();
-  matrixTable("##B", "B = ∂C/∂q [m²/rad]", k.m.B);
-  ImGui::EndGroup();
+  matrixPair("##AB", "A = ∂C/∂x [m]", &k.m.A, "B = ∂C/∂q [m²/rad]", &k.m.B);
   ImGui::Text("det A = %+.6e    det B = %+.6e", k.m.detA, k.m.detB);
-  if (k.J) {
-    matrixTable("##J", "J = −A⁻¹B [m/rad]", *k.J);
-  } else {
-    ImGui::TextColored(col4(pal.parallel), "J does not exist (det A = 0): E_ẋ and E_τ unbounded");
-  }
-  if (k.Jinv) {
-    if (k.J) ImGui::SameLine();
-    ImGui::BeginGroup();
-    matrixTable("##Ji", "J_inv = −B⁻¹A [rad/m]", *k.Jinv);
-    ImGui::EndGroup();
-  } else {
-    ImGui::TextColored(col4(pal.serial), "J_inv does not exist (det B = 0): E_q̇ and E_f unbounded");
-  }
+  matrixPair("##J", "J = −A⁻¹B [m/rad]", k.J ? &*k.J : nullptr, "J_inv = −B⁻¹A [rad/m]", k.Jinv ? &*k.Jinv : nullptr,
+             "does not exist");
+  if (!k.J) ImGui::TextColored(col4(pal.parallel), "J does not exist (det A = 0): E_ẋ and E_τ unbounded");
+  if (!k.Jinv) ImGui::TextColored(col4(pal.serial), "J_inv does not exist (det B = 0): E_q̇ and E_f unbounded");
   const Ellipses& E = lab_.ellipses();
   if (E.defined) {
     if (E.jUnbounded) ImGui::Text("singular values of J: ∞, %.6g", E.svdJ.s.y());
@@ -363,7 +361,9 @@ void App::drawJacobianTab() {
   const Vec2 f = lab_.force();
   const StaticsResult& st = lab_.statics();
   ImGui::Text("Statics for f = (%.4f, %.4f) N", f.x(), f.y());
-  if (st.result == StaticsCase::Unique) {
+  if (f.norm() == 0.0) {
+    ImGui::TextDisabled("no external force: τ = 0 holds the robot (set f in the Control tab)");
+  } else if (st.result == StaticsCase::Unique) {
     ImGui::Text("τ = −Jᵀf = (%+.6f, %+.6f) N·m   (eq. 4)", st.tau.x(), st.tau.y());
   } else if (st.result == StaticsCase::Line) {
     ImGui::TextColored(col4(pal.ok), "resisted by a whole line of torques (eq. 8, 15):");
