@@ -15,6 +15,7 @@
 #include "fivebar/kinetostatics.hpp"
 #include "fivebar/statics.hpp"
 
+#include <Eigen/LU>
 #include <Eigen/SVD>
 
 #include <array>
