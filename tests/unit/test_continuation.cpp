@@ -46,7 +46,7 @@ TEST_CASE("FK mode keeps the assembly mode and reports a serial crossing (theta1
   CHECK(back.branch == b);
 }
 
-TEST_CASE("FK mode stops at the parallel locus: unreachable with the reason, drag stops at the edge") {
+TEST_CASE("FK mode stops at the parallel locus: unreachable with the reason / drag stops at the edge") {
   const Design d;
   const Pose start = poseOn(d, Vec2(0.4, 4.0), Sign::Minus);
   const Branch b = branchOf(d, start);

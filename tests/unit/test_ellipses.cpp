@@ -40,7 +40,7 @@ struct At {
 
 // ---- serial singularity (0.4, 3.263642…), leg 1 extended: E_xdot, E_tau segments ----
 
-TEST_CASE("S1v: input velocities perpendicular to E_tau (q_dot = (theta1_dot, 0)) do not move P") {
+TEST_CASE("S1v: input velocities perpendicular to E_tau (q_dot = (theta1_dot / 0)) do not move P") {
   const At s(paperSerialPose());
   REQUIRE(s.e.defined);
   CHECK(s.e.tau.segment());
@@ -62,7 +62,7 @@ TEST_CASE("S1f: every external force is balanced by torques with tau1 = 0 (E_tau
   }
 }
 
-TEST_CASE("S2v: E_xdot is a segment perpendicular to the extended chain; P cannot move along it") {
+TEST_CASE("S2v: E_xdot is a segment perpendicular to the extended chain - P cannot move along it") {
   const At s(paperSerialPose());
   CHECK(s.e.xdot.segment());
   CHECK(s.e.xdot.minor.length == 0.0);
@@ -74,7 +74,7 @@ TEST_CASE("S2v: E_xdot is a segment perpendicular to the extended chain; P canno
   CHECK(parallelDirs(s.e.f.major.dir, chain));
 }
 
-TEST_CASE("S2f: forces perpendicular to E_xdot (f = -10 (cos 0.4, sin 0.4)) need zero torque") {
+TEST_CASE("S2f: forces perpendicular to E_xdot (f = -10 (cos 0.4 / sin 0.4)) need zero torque") {
   const At s(paperSerialPose());
   const Vec2 f = -10.0 * unit(kPaperSerialTheta1);  // Section IV-A's force
   StaticsResult st;
@@ -100,7 +100,7 @@ TEST_CASE("P1v: with the actuators locked P still admits velocities perpendicula
   CHECK(parallelDirs(s.e.xdot.major.dir, xdot));
 }
 
-TEST_CASE("P1f: forces along E_f are resisted, forces perpendicular to it are not") {
+TEST_CASE("P1f: forces along E_f are resisted / forces perpendicular to it are not") {
   const At s(paperParallelPose());
   StaticsResult st;
   solveStatics(s.k, 10.0 * s.e.f.major.dir, st);
@@ -137,7 +137,7 @@ TEST_CASE("P2f: torques perpendicular to E_qdot transmit no force to P") {
 
 // ---- identities ----
 
-TEST_CASE("semi-axes are the singular values of J; the true ellipse dualities hold") {
+TEST_CASE("semi-axes are the singular values of J - the true ellipse dualities hold") {
   const Design d;
   for (const Pose& p : randomPoses(d, kRandomPoses, 11)) {
     Kinetostatics k;
@@ -169,7 +169,7 @@ TEST_CASE("semi-axes are the singular values of J; the true ellipse dualities ho
   }
 }
 
-TEST_CASE("ellipses at a 'both' singularity are reported undefined, never NaN") {
+TEST_CASE("ellipses at a 'both' singularity are reported undefined / never NaN") {
   const Design d;
   // Leg 1 extended and bars l2, l3 aligned at once: B2 = 0.6 u(θ1) with |B2 − A2| = l4.
   const double t1 = std::acos((0.36 + d.l5 * d.l5 - d.l4 * d.l4) / (2.0 * 0.6 * d.l5));

@@ -18,7 +18,7 @@ constexpr double kAngleTol = 1e-9;  // rad (IK angles of a pose 1e-12 m from a f
 constexpr int kRandomPoses = 5000;
 }  // namespace
 
-TEST_CASE("FK(IK(P)) = P and IK(FK(q)) contains q, with labels, at thousands of configurations") {
+TEST_CASE("FK(IK(P)) = P and IK(FK(q)) contains q / with labels / at thousands of configurations") {
   std::mt19937 rng(21);
   for (int design = 0; design < 3; ++design) {
     const Design d = design == 0 ? Design{} : randomDesign(rng);
@@ -72,7 +72,7 @@ TEST_CASE("FK with B1 = B2 and l2 = l3 is indeterminate") {
   CHECK(describe(fk.reach, true).find("indeterminate") != std::string::npos);
 }
 
-TEST_CASE("NaN and infinite inputs give no solutions and a reason, never NaN") {
+TEST_CASE("NaN and infinite inputs give no solutions and a reason / never NaN") {
   const Design d;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();

@@ -22,7 +22,7 @@ constexpr double kFarFromSingular = 0.05;  // FD only where both proximities exc
 constexpr int kRandomPoses = 4000;
 }  // namespace
 
-TEST_CASE("paper Section IV-B: the parallel singularity at theta1 = 1.3508 (eqs. 10, 12, 13)") {
+TEST_CASE("paper Section IV-B: the parallel singularity at theta1 = 1.3508 (eqs. 10 / 12 / 13)") {
   const Design d;
   const Pose s = paperParallelPose(d);
   INFO("theta2* = " << s.q.y());
@@ -63,7 +63,7 @@ TEST_CASE("paper Section IV-A: the serial singularity at theta1 = 0.4 has chain 
   CHECK(!k.Jinv.has_value());
 }
 
-TEST_CASE("J * J_inv = I and J = -A^-1 B at thousands of random configurations") {
+TEST_CASE("J times J_inv = I and J = -A^-1 B at thousands of random configurations") {
   const Design d;
   for (const Pose& s : randomPoses(d, kRandomPoses)) {
     Kinetostatics k;

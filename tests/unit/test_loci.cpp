@@ -271,11 +271,11 @@ TEST_CASE("paper Section IV: exact singular theta2 for theta1 = 0.4 (serial) and
   }
 }
 
-TEST_CASE("loci of the paper's design: tags, vertices on the loci, ends, brute-force scan, [0,2pi)^2") {
+TEST_CASE("loci of the paper's design: tags / vertices on the loci / ends / brute-force scan / 0..2pi") {
   checkDesignLoci(Design{}, JointDomain::ZeroToTwoPi);
 }
 
-TEST_CASE("loci in the [-pi, pi)^2 domain") { checkDesignLoci(Design{}, JointDomain::MinusPiToPi); }
+TEST_CASE("loci in the -pi..pi domain") { checkDesignLoci(Design{}, JointDomain::MinusPiToPi); }
 
 TEST_CASE("loci at 20 random valid designs match the brute-force scan") {
   std::mt19937 rng(2024);
@@ -309,7 +309,7 @@ TEST_CASE("loci tags: the paper's design has red serial and blue parallel curves
   CHECK(L.points.size() == n);
 }
 
-TEST_CASE("degenerate designs: invalid design leaves the set empty; l1 = l2 folded locus is a point") {
+TEST_CASE("degenerate designs: invalid design leaves the set empty - l1 = l2 folded locus is a point") {
   LociSet L;
   Design bad;
   bad.l5 = 5.0;  // cannot assemble

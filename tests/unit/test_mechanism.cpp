@@ -17,7 +17,7 @@ constexpr double kClosureTol = 1e-12;
 constexpr int kRandomPoses = 2000;
 }  // namespace
 
-TEST_CASE("FiveBarMechanism: C(x, q) = 0 at every FK/IK solution, A and B as eq. (10)") {
+TEST_CASE("FiveBarMechanism: C(x / q) = 0 at every FK/IK solution / A and B as eq. (10)") {
   const Design d;
   const FiveBarMechanism mech(d);
   const ParallelMechanism<2>& m = mech;  // through the interface
@@ -41,7 +41,7 @@ TEST_CASE("FiveBarMechanism: C(x, q) = 0 at every FK/IK solution, A and B as eq.
   CHECK(none.reach.why == Reach::TooFar);
 }
 
-TEST_CASE("generic JacobiSVD path = closed-form 2x2 path: classification, ellipses, statics") {
+TEST_CASE("generic JacobiSVD path = closed-form 2x2 path: classification / ellipses / statics") {
   const Design d;
   std::vector<Pose> poses = randomPoses(d, kRandomPoses, 32);
   poses.push_back(paperSerialPose(d));

@@ -41,7 +41,7 @@ TEST_CASE("paper eq. (15)-(16): the paper's force is resisted by the torque line
   }
 }
 
-TEST_CASE("paper Section IV-B: the force (-3.6381, 7.4790) cannot be resisted") {
+TEST_CASE("paper Section IV-B: the force (-3.6381 / 7.4790) cannot be resisted") {
   const Design d;
   Kinetostatics k;
   computeKinetostatics(d, paperParallelPose(d), k);
@@ -71,7 +71,7 @@ TEST_CASE("regular configurations: tau = -J^T f (eq. 4) and f = -J_inv^T tau (eq
   }
 }
 
-TEST_CASE("'both' singularity: handled, resistibility still by range(A^T)") {
+TEST_CASE("'both' singularity: handled / resistibility still by range(A^T)") {
   const Design d;
   const double t1 = std::acos((0.36 + d.l5 * d.l5 - d.l4 * d.l4) / (2.0 * 0.6 * d.l5));
   const Vec2 b2 = 0.6 * unit(t1);
@@ -87,7 +87,7 @@ TEST_CASE("'both' singularity: handled, resistibility still by range(A^T)") {
   CHECK(st.result == StaticsCase::NotResistible);
 }
 
-TEST_CASE("statics with a NaN force reports not resistible, never NaN") {
+TEST_CASE("statics with a NaN force reports not resistible / never NaN") {
   const Design d;
   Kinetostatics k;
   computeKinetostatics(d, paperSerialPose(d), k);

@@ -37,7 +37,7 @@ void checkAgainstEigen(const Mat2& M) {
 }
 }  // namespace
 
-TEST_CASE("closed-form SVD matches JacobiSVD on random, rank-1, diagonal and special matrices") {
+TEST_CASE("closed-form SVD matches JacobiSVD on random / rank-1 / diagonal and special matrices") {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int i = 0; i < kSamples; ++i) {
