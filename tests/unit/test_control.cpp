@@ -47,7 +47,7 @@ TEST_CASE("PI-D torque is eq. (11) term by term") {
   CHECK(computeControlTorque(m.design, m.dynamics, m.control, s.q, s.qd, s.integral, sp).norm() == 0.0);
 }
 
-TEST_CASE("torque limits clamp each actuator; 0 means unlimited") {
+TEST_CASE("torque limits clamp each actuator, 0 means unlimited") {
   Model m;
   m.control.torqueLimit = {{0.5, 0.0}};
   const State s = stateAt(m, Vec2(1.2, 2.0), Vec2::Zero());
