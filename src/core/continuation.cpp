@@ -14,6 +14,35 @@ bool matches(Sign want, Sign have) { return want == Sign::Zero || have == Sign::
 // Tracked label after a move: the pose's own label unless it is exactly Zero.
 Sign track(Sign before, Sign now) { return now == Sign::Zero ? before : now; }
 
+bool accept(const Design& d, const Pose& next, Branch& tracked, DragMode mode, KinematicStep& out);
+
+// IK at P = A_leg with equal bars of that leg: keep θ_leg from prev, solve the other leg
+// (circle(Aj, lj) ∩ circle(P, l_distal)) on the tracked working mode, nearest to prev.
+bool indeterminateLeg(const Design& d, const Pose& prev, const Branch& tracked, const Vec2& p, int leg,
+                      Pose& next) {
+  const bool first = leg == 1;
+  const Vec2 aj = first ? Vec2(d.l5, 0.0) : Vec2(0.0, 0.0);
+  const double lj = first ? d.l4 : d.l1, dj = first ? d.l3 : d.l2;
+  const Vec2 e = p - aj;
+  const double D = e.norm();
+  if (!(D > 0.0) || D > lj + dj || D < std::fabs(lj - dj)) return false;
+  const Vec2 u = e / D;
+  const double a = (lj * lj - dj * dj + D * D) / (2.0 * D);
+  const double h2 = lj * lj - a * a;
+  const double h = h2 > 0.0 ? std::sqrt(h2) : 0.0;
+  // cross(Bj − Aj, P − Bj) = −h·D for the +perp solution: working "+" is the −perp one.
+  const Sign want = first ? tracked.working2 : tracked.working1;
+  const Vec2 plus = aj + a * u - h * perp(u), minus = aj + a * u + h * perp(u);
+  const Vec2 prevBj = first ? prev.b2 : prev.b1;
+  const Vec2 bj = want == Sign::Plus    ? plus
+                  : want == Sign::Minus ? minus
+                  : ((plus - prevBj).squaredNorm() <= (minus - prevBj).squaredNorm() ? plus : minus);
+  const double tj = std::atan2(bj.y() - aj.y(), bj.x() - aj.x());
+  if (first) next = Pose{Vec2(prev.q.x(), tj), p, jointB1(d, prev.q.x()), bj};
+  else next = Pose{Vec2(tj, prev.q.y()), p, bj, jointB2(d, prev.q.y())};
+  return true;
+}
+
 // One unsubdivided move; `out` accumulates the label-change flags.
 bool stepOnce(const Design& d, const Pose& prev, Branch& tracked, DragMode mode, const Vec2& target,
               KinematicStep& out) {
@@ -31,6 +60,12 @@ bool stepOnce(const Design& d, const Pose& prev, Branch& tracked, DragMode mode,
     next = fk.pose[best < 0 ? 0 : best];
   } else {
     const InverseSolutions ik = solveInverse(d, target);
+    if (ik.count == 0 && ik.reach.why == Reach::Indeterminate) {
+      // P = Ai with equal bars: θi is free, so keep the previous one (the drag goes on).
+      if (!indeterminateLeg(d, prev, tracked, target, ik.reach.leg, next)) { out.reach = ik.reach; return false; }
+      next.q = Vec2(unwrapNear(next.q.x(), prev.q.x()), unwrapNear(next.q.y(), prev.q.y()));
+      return accept(d, next, tracked, mode, out);
+    }
     if (ik.count == 0) { out.reach = ik.reach; return false; }
     int best = -1;
     double bestDist = 0.0;
@@ -43,6 +78,10 @@ bool stepOnce(const Design& d, const Pose& prev, Branch& tracked, DragMode mode,
     next = ik.pose[best < 0 ? 0 : best];
     next.q = Vec2(unwrapNear(next.q.x(), prev.q.x()), unwrapNear(next.q.y(), prev.q.y()));
   }
+  return accept(d, next, tracked, mode, out);
+}
+
+bool accept(const Design& d, const Pose& next, Branch& tracked, DragMode mode, KinematicStep& out) {
   const Branch lab = branchOf(d, next);
   const Branch after{track(tracked.assembly, lab.assembly), track(tracked.working1, lab.working1),
                      track(tracked.working2, lab.working2)};

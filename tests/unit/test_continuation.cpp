@@ -142,3 +142,22 @@ TEST_CASE("continuation with a NaN target reports it and keeps the previous pose
   CHECK(!dr.reachedTarget);
   CHECK(dr.step.pose.q.allFinite());
 }
+
+TEST_CASE("IK drag straight through A1 with l1 = l2 keeps theta1 (indeterminate point) and goes on") {
+  const Design d;  // l1 = l2: at P = A1 leg 1 folds onto A1 and θ1 is free
+  // Leg 2 must reach A1: shorten the base.
+  Design e = d;
+  e.l5 = 0.3;
+  const InverseSolutions ik = solveInverse(e, Vec2(-0.02, 0.0));
+  REQUIRE(ik.count == 4);
+  const Pose start = ik.pose[0];
+  KinematicStep r;
+  continueInverse(e, start, branchOf(e, start), Vec2(0.0, 0.0), r);  // exactly onto A1
+  CHECK(r.status != StepStatus::Unreachable);
+  CHECK(closureError(e, r.pose) < kPosTol);
+  CHECK(r.pose.q.x() == Approx(start.q.x()).margin(0.2));
+  DragResult dr;
+  dragFarthest(e, start, branchOf(e, start), DragMode::Inverse, Vec2(0.02, 0.0), dr);
+  CHECK(dr.reachedTarget);
+  CHECK(closureError(e, dr.step.pose) < kPosTol);
+}
