@@ -5,6 +5,8 @@
 //   IK mode: new P, keep both working modes; the assembly mode may change (parallel crossing,
 //            det A changes sign), which is reported. The branch ends at the boundary of a
 //            leg's annulus (|P − Ai| = li ± l_distal): the serial locus.
+// IK mode through P = Ai with equal bars of leg i (Reach::Indeterminate, θi free) keeps the
+// previous θi and goes on.
 // A step is subdivided (≤ kMaxSubstep rad in FK, ≤ kMaxSubstepFrac·(l1+l2+l3+l4) m in IK) so a
 // thin unreachable gap or two crossings in one mouse move are not jumped over.
 // The kept label is never Zero in `branch`: exactly on a singularity the pose's own label

@@ -88,7 +88,8 @@ struct SingularSetpoint {
   LocusKind kind = LocusKind::Serial;
   int leg = 0;          // serial: 1 or 2
   Alignment alignment = Alignment::Extended;
-  int root = 0;         // +1 / −1: which intersection (the two roots of the same locus)
+  int root = 0;         // +1 / −1: which of the two circle intersections; +1 = left of the
+                        // directed line A2→P (serial leg 1), A2→B1 (serial leg 2, parallel)
   Pose pose;            // the singular configuration, q = (θ1, θ2)
   Branch labels;        // branchOf(pose): the singular label is Zero
 };
