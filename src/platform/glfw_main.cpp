@@ -82,6 +82,16 @@ void frameOnce() {
 #endif
 }
 
+#ifdef __EMSCRIPTEN__
+// Emscripten 3.1.6's GLFW passes the DOM wheel deltas raw (pixels, positive = down)
+// instead of GLFW's notches (positive = up): convert, 100 px = one notch.
+void onWebScroll(GLFWwindow*, double dx, double dy) {
+  ImGuiIO& io = ImGui::GetIO();
+  io.MouseWheelH += static_cast<float>(-dx / 100.0);
+  io.MouseWheel += static_cast<float>(-dy / 100.0);
+}
+#endif
+
 void onGlfwError(int code, const char* what) { std::fprintf(stderr, "GLFW error %d: %s\n", code, what); }
 
 }  // namespace
@@ -140,6 +150,7 @@ int main(int argc, char** argv) {
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init(glsl);
 #ifdef __EMSCRIPTEN__
+  glfwSetScrollCallback(window, onWebScroll);  // replaces the backend's, see onWebScroll
   fivebar::platform::installWebHandlers();
   emscripten_set_main_loop(frameOnce, 0, false);
   return 0;

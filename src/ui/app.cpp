@@ -75,6 +75,7 @@ void App::frame(double elapsedSeconds) {
   // Update, then draw: the simulation advances here, on its fixed step, before any panel.
   lab_.advance(elapsedSeconds);
   handleKeyboard();
+  widgets_.clear();
   layoutAndDraw();
   if (!pendingLab_.empty() && mechFitted_ && jointFitted_) {
     applyLabJson(pendingLab_);  // views in a scenario need the panels' rectangles first
@@ -84,6 +85,11 @@ void App::frame(double elapsedSeconds) {
   ++stats_.frames;
   stats_.lastFrameCpuMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void App::mark(const std::string& name) {
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  widgets_[name] = Rect{Vec2(a.x, a.y), Vec2(b.x, b.y)};
 }
 
 void App::handleKeyboard() {
@@ -96,6 +102,8 @@ void App::handleKeyboard() {
     if (ch == ' ') lab_.togglePause();
     else if (ch == 'r' || ch == 'R') lab_.reset();
     else if (ch == 'f' || ch == 'F') mechFitted_ = jointFitted_ = false;
+    else if (ch == 'm' || ch == 'M')
+      lab_.setMode(lab_.mode() == KinematicsMode::Forward ? KinematicsMode::Inverse : KinematicsMode::Forward);
     else if (ch >= '1' && ch < '1' + kTabCount) requestTab_ = ch - '1';
   }
 }
@@ -280,8 +288,11 @@ std::string App::stateJson() const {
   j["theme"] = opt_.theme == ThemeKind::Dark ? "dark" : "light";
   j["degrees"] = opt_.degrees;
   j["views"] = {{"mechanism", viewJson(mechView_)}, {"joint", viewJson(jointView_)}};
-  j["panels"] = {{"mechanism", {mechRect_.min.x(), mechRect_.min.y(), mechRect_.max.x(), mechRect_.max.y()}},
-                 {"joint", {jointRect_.min.x(), jointRect_.min.y(), jointRect_.max.x(), jointRect_.max.y()}}};
+  auto rect = [](const Rect& r) { return json{r.min.x(), r.min.y(), r.max.x(), r.max.y()}; };
+  j["panels"] = {{"mechanism", rect(mechRect_)}, {"joint", rect(jointRect_)}, {"plots", rect(plotsRect_)}};
+  json w = json::object();
+  for (const auto& [name, r] : widgets_) w[name] = rect(r);
+  j["widgets"] = w;
   return j.dump();
 }
 

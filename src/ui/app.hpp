@@ -11,6 +11,7 @@
 #include "ui/workspace_fill.hpp"
 
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -93,6 +94,9 @@ class App {
   void fitMechanism(const Rect& r);
   void fitJoint(const Rect& r);
   void applyLabJson(const std::string& labJson);
+  // Records the screen rectangle of the last widget under a stable name, published in the
+  // state JSON ("widgets") so browser tests can click real widgets like a student.
+  void mark(const std::string& name);
 
   Lab lab_;
   UiOptions opt_;
@@ -109,6 +113,8 @@ class App {
   long jointRunsVersion_ = -1;
   bool jointRunsDegrees_ = false;
   std::string pendingLab_;
+  std::map<std::string, Rect> widgets_;
+  Rect plotsRect_;
 };
 
 }  // namespace fivebar::ui

@@ -104,7 +104,9 @@ void App::drawControlPanel() {
     ImGuiTabItemFlags flags = requestTab_ == i ? ImGuiTabItemFlags_SetSelected : 0;
     char label[32];
     std::snprintf(label, sizeof label, "%s", tabName(static_cast<Tab>(i)));
-    if (ImGui::BeginTabItem(label, nullptr, flags)) {
+    const bool open = ImGui::BeginTabItem(label, nullptr, flags);
+    mark(std::string("tab.") + label);
+    if (open) {
       tab_ = static_cast<Tab>(i);
       ImGui::BeginChild("##tab", ImVec2(0, 0), false);
       switch (tab_) {
@@ -128,9 +130,11 @@ void App::drawKinematicsTab() {
   ImGui::TextUnformatted("Mode");
   ImGui::SameLine();
   if (ImGui::RadioButton("forward", &mode, 0)) lab_.setMode(KinematicsMode::Forward);
+  mark("mode.forward");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Forward kinematics: set θ1, θ2 (drag ROBOT or the bars l1, l4); P follows");
   ImGui::SameLine();
   if (ImGui::RadioButton("inverse", &mode, 1)) lab_.setMode(KinematicsMode::Inverse);
+  mark("mode.inverse");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Inverse kinematics: set P = (x, y) (drag P); θ1, θ2 follow");
   if (running) ImGui::TextColored(col4(palette(opt_.theme).warning), "The control simulation is running: pause it to move the robot by hand.");
   ImGui::Separator();
@@ -212,6 +216,7 @@ void App::drawDesignTab() {
     float v = static_cast<float>(*len[i]);
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 11);
     if (ImGui::SliderFloat("##s", &v, 0.02f, 1.0f, "%.4f m")) { *len[i] = v; changed = true; }
+    mark("design.l" + std::to_string(i + 1));
     ImGui::SameLine();
     double t = *len[i];
     if (numberField(names[i], t, "%.6g")) { *len[i] = t; changed = true; }
@@ -219,6 +224,7 @@ void App::drawDesignTab() {
   }
   if (changed) lab_.setDesign(d);
   if (ImGui::Button("Reset to the paper's design (0.2, 0.2, 0.2, 0.2, 0.48 m)")) lab_.resetDesign();
+  mark("design.reset");
   const Message* m = lab_.lastMessage();
   if (m && m->severity == Severity::Error && m->text.rfind("design not applied", 0) == 0 &&
       lab_.wallClock() - m->wallTime < 6.0)
@@ -253,8 +259,10 @@ void App::drawControlTab() {
   } else {
     if (ImGui::Button(lab_.simulationActive() ? "Resume (space)" : "Start control simulation (space)")) lab_.start();
   }
+  mark("control.start_pause");
   ImGui::SameLine();
   if (ImGui::Button("Reset (R)")) lab_.reset();
+  mark("control.reset");
   ImGui::SameLine();
   ImGui::Text("t = %.3f s", lab_.simTime());
   float speed = static_cast<float>(lab_.speed());
@@ -319,10 +327,12 @@ void App::drawControlTab() {
   const Ellipses& E = lab_.ellipses();
   ImGui::BeginDisabled(!E.defined);
   if (ImGui::Button("along E_f")) lab_.setForce(mag * E.f.major.dir);
+  mark("force.along_Ef");
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("Direction of the long axis of E_f (at a parallel singularity: along bars l2–l3, angle φ of eq. 12)");
   ImGui::SameLine();
   if (ImGui::Button("along the zero axis of E_ẋ")) lab_.setForce(mag * E.xdot.minor.dir);
+  mark("force.along_Exdot_zero");
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("Direction of the short axis of E_ẋ (at a serial singularity: the direction P cannot move)");
   ImGui::EndDisabled();
@@ -330,6 +340,7 @@ void App::drawControlTab() {
   if (ImGui::Button("−f")) lab_.setForce(-f);
   ImGui::SameLine();
   if (ImGui::Button("remove")) lab_.setForce(Vec2::Zero());
+  mark("force.remove");
   ImGui::Separator();
   const State& st = lab_.simState();
   ImGui::Text("τ1 = %+.6f N·m   τ2 = %+.6f N·m   |τ| = %.3g", st.tau.x(), st.tau.y(), st.tau.norm());

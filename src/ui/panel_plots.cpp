@@ -103,6 +103,7 @@ void App::drawPlotsWindow() {
   sz.x = std::max(sz.x, 40.0f);
   sz.y = std::max(sz.y, 40.0f);
   ImGui::InvisibleButton("##plots", sz);
+  plotsRect_ = Rect{Vec2(p0.x, p0.y), Vec2(p0.x + sz.x, p0.y + sz.y)};
   const bool hovered = ImGui::IsItemHovered();
   // The time window: the latest samples, or frozen where it was when paused.
   static double frozenEnd = 0.0;

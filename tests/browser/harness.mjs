@@ -140,3 +140,70 @@ export function nonBackgroundFraction(img, bg = [26, 26, 31], tol = 6) {
   }
   return n / (img.width * img.height);
 }
+
+// ---- acting on the canvas like a student (ImGui 1.86 has no input queue: give it frames)
+
+// Screen px (canvas backing store) of a world point in a panel: "mechanism" or "joint".
+export function worldToScreen(s, panel, w) {
+  const [x0, y0, x1, y1] = s.panels[panel];
+  const v = s.views[panel];
+  return [0.5 * (x0 + x1) + (w[0] - v.center[0]) * v.ppu, 0.5 * (y0 + y1) - (w[1] - v.center[1]) * v.ppu];
+}
+
+export function screenToWorld(s, panel, p) {
+  const [x0, y0, x1, y1] = s.panels[panel];
+  const v = s.views[panel];
+  return [v.center[0] + (p[0] - 0.5 * (x0 + x1)) / v.ppu, v.center[1] - (p[1] - 0.5 * (y0 + y1)) / v.ppu];
+}
+
+export function centreOf(rect) { return [0.5 * (rect[0] + rect[2]), 0.5 * (rect[1] + rect[3])]; }
+
+// Canvas px → page CSS px (they differ at devicePixelRatio ≠ 1).
+async function toPage(page, p) {
+  const dpr = await page.evaluate(() => window.devicePixelRatio);
+  return [p[0] / dpr, p[1] / dpr];
+}
+
+export async function drag(page, from, to, steps = 12) {
+  const a = await toPage(page, from), b = await toPage(page, to);
+  await page.mouse.move(a[0], a[1]);
+  await waitFrames(page, 2);
+  await page.mouse.down();
+  await waitFrames(page, 2);
+  for (let i = 1; i <= steps; i++) {
+    await page.mouse.move(a[0] + (b[0] - a[0]) * i / steps, a[1] + (b[1] - a[1]) * i / steps);
+    await waitFrames(page, 1);
+  }
+  await page.mouse.up();
+  await waitFrames(page, 2);
+}
+
+export async function click(page, at) {
+  const a = await toPage(page, at);
+  await page.mouse.move(a[0], a[1]);
+  await waitFrames(page, 2);
+  await page.mouse.down();
+  await waitFrames(page, 2);
+  await page.mouse.up();
+  await waitFrames(page, 2);
+}
+
+export async function clickWidget(page, name) {
+  const s = await state(page);
+  if (!s.widgets[name]) throw new Error(`widget ${name} is not on screen (have: ${Object.keys(s.widgets).join(', ')})`);
+  await click(page, centreOf(s.widgets[name]));
+}
+
+export async function typeKey(page, key) {
+  await page.keyboard.press(key);
+  await waitFrames(page, 2);
+}
+
+// Every number in a JSON value is finite (NaN and ±inf would appear as null).
+export function allFinite(v, path = '$') {
+  if (v === null) return [path];
+  if (typeof v === 'number') return Number.isFinite(v) ? [] : [path];
+  if (Array.isArray(v)) return v.flatMap((x, i) => allFinite(x, `${path}[${i}]`));
+  if (typeof v === 'object') return Object.entries(v).flatMap(([k, x]) => allFinite(x, `${path}.${k}`));
+  return [];
+}
