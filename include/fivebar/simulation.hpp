@@ -13,11 +13,13 @@
 //   Setpoint θd and force f are held constant over a step; they change only between
 //   steps (events at t = n·dt), so results do not depend on frame rate or wall time.
 //
-// Why RK4 at 1 ms: the fastest closed-loop mode of the default robot under PI-D has
-// |λ|·dt ≈ 0.03 (stable region of RK4 is ≈ 2.8), the local error is O(dt⁵) and the
-// measured relative energy drift of passive frictionless motion over 10 s is ~1e-12,
-// far below the required 1e-8; a step costs 4 dynamics evaluations (~200 flops each)
-// plus the projection.
+// Why RK4 at 1 ms: the stiffest closed-loop mode of the default robot under PI-D is
+// bounded by D/J + √(P/J) ≈ 340 1/s (J = m l²/3 = 0.0067 kg·m² of bar l1 alone), i.e.
+// |λ|·dt ≤ 0.34, well inside RK4's stability region (≈ 2.8; checkModel rejects gains that
+// leave it). The local error is O(dt⁵): the measured relative energy drift of passive
+// frictionless motion over 10 s is ~5e-12 (required ≤ 1e-8) and halving dt changes θ(2 s)
+// by ~1e-10 rad. A step costs 4 dynamics evaluations (a few hundred flops each, the
+// sin/cos of the stages by angle addition from the first) plus one projection.
 //
 // Determinism: no allocation, no randomness, no wall clock; the same Model and State give
 // bit-identical results (the build uses -ffp-contract=off). Saving a State (it is a plain
@@ -49,7 +51,11 @@ struct Model {
   double dt = kDefaultDt;  // s, fixed step
 };
 
-// Design, dynamics, control and dt valid; the message names the part ("dynamics.mass[2] ...").
+// Design, dynamics, control and dt valid, and not too stiff for the fixed step: the
+// closed-loop rate D/J + √(P/J) (J = m l²/3 of the actuated bar, a lower bound of the
+// reduced inertia; computed torque: D + √P) and the friction rate Σc/(m l²/12) must stay
+// below kMaxStiffness/dt. The message names the part ("dynamics.mass[2] ...").
+constexpr double kMaxStiffness = 2.5;  // h·|λ|, RK4's stability boundary is ≈ 2.8
 Check checkModel(const Model& m);
 
 // The mutable simulation state. Plain data: copy it to save, assign it to restore.
@@ -112,7 +118,7 @@ Outputs observe(const Model& m, const State& s);
 // model) are unchanged and the message says why. They keep s.tau current.
 Check setSetpoint(const Model& m, State& s, const Vec2& setpoint);  // finite, |θd| ≤ kMaxSetpoint, FK-reachable
 Check setForce(const Model& m, State& s, const Vec2& force);        // finite, |fi| ≤ kMaxForce
-Check setControl(Model& m, State& s, const ControlParams& c);       // checkControl
-Check setDynamics(Model& m, State& s, const DynamicsParams& p);     // checkDynamics
+Check setControl(Model& m, State& s, const ControlParams& c);       // checkControl + checkModel
+Check setDynamics(Model& m, State& s, const DynamicsParams& p);     // checkDynamics + checkModel
 
 }  // namespace fivebar

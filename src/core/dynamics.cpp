@@ -136,6 +136,29 @@ void evalTerms(const Design& d, const DynamicsParams& p, const Vec4& q, Terms& t
     t.s[i] = std::sin(q[i]);
     t.c[i] = std::cos(q[i]);
   }
+  finishTerms(d, p, t);
+}
+
+void evalTermsOffset(const Design& d, const DynamicsParams& p, const Terms& base, const Vec4& q,
+                     const Vec4& delta, Terms& t) {
+  for (int i = 0; i < 4; ++i) {
+    const double x = delta[i];
+    if (!(std::fabs(x) <= kMaxOffset)) {  // large (or NaN) increment: plain libm
+      t.s[i] = std::sin(q[i]);
+      t.c[i] = std::cos(q[i]);
+      continue;
+    }
+    // Taylor to x⁹ / x⁸: truncation < 3e-17 for |x| ≤ 0.1 (well below one ulp of 1).
+    const double x2 = x * x;
+    const double sx = x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0 * (1.0 - x2 / 72.0))));
+    const double cx = 1.0 - x2 / 2.0 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0 * (1.0 - x2 / 56.0)));
+    t.s[i] = base.s[i] * cx + base.c[i] * sx;
+    t.c[i] = base.c[i] * cx - base.s[i] * sx;
+  }
+  finishTerms(d, p, t);
+}
+
+void finishTerms(const Design& d, const DynamicsParams& p, Terms& t) {
   const double m1 = p.mass[0], m2 = p.mass[1], m3 = p.mass[2], m4 = p.mass[3];
   // cos(θ1 − α1), cos(θ2 − α2)
   const double c1 = t.c[kTheta1] * t.c[kAlpha1] + t.s[kTheta1] * t.s[kAlpha1];

@@ -24,6 +24,15 @@ struct Terms {
 
 // Positions only: trig, M, G, W, S.
 void evalTerms(const Design& d, const DynamicsParams& p, const Vec4& q4, Terms& t);
+// The same at q4 = base q + delta, with sin/cos by the angle-addition formulas from `base`
+// and short Taylor series of the increments (|delta_i| ≤ kMaxOffset; larger ones use libm).
+// The RK4 stages and the projection lie within a step of the stage-1 point, so this saves
+// most trigonometric calls of a step (they dominate its cost).
+constexpr double kMaxOffset = 0.1;  // rad
+void evalTermsOffset(const Design& d, const DynamicsParams& p, const Terms& base, const Vec4& q4,
+                     const Vec4& delta, Terms& t);
+// M, G, W, S from t.s, t.c.
+void finishTerms(const Design& d, const DynamicsParams& p, Terms& t);
 
 // Generalised forces Q − h with τ, f (q4 order).
 Vec4 forcesMinusBias(const Design& d, const DynamicsParams& p, const Terms& t, const Vec4& qd4,

@@ -30,11 +30,10 @@ struct Deriv {
 bool finite4(const Vec4& v) { return v.allFinite(); }
 bool finite2v(const Vec2& v) { return v.allFinite(); }
 
-bool evalDeriv(const Model& m, const Vec4& q, const Vec4& qd, const Vec2& z, const State& s,
-               Deriv& out) {
+// ẋ at (q, q̇, z) with the configuration terms t already evaluated at q.
+bool evalDeriv(const Model& m, const detail::Terms& t, const Vec4& q, const Vec4& qd, const Vec2& z,
+               const State& s, Deriv& out) {
   const Vec2 tau = computeControlTorque(m.design, m.dynamics, m.control, q, qd, z, s.setpoint);
-  detail::Terms t;
-  detail::evalTerms(m.design, m.dynamics, q, t);
   Vec2 lambda;
   if (!detail::solveAccelerations(t, detail::forcesMinusBias(m.design, m.dynamics, t, qd, tau, s.force),
                                   detail::gdotQd(m.design, t, qd), out.dqd, lambda))
@@ -61,13 +60,17 @@ Mat2 inv2(const Mat2& a, double det) {
 // After an RK4 step |g| is ~1e-13 m, so one Newton step leaves ~|g|²/l ≈ 1e-25 m: the
 // terms are then not re-evaluated (G at the uncorrected q is used for the velocity
 // projection, an O(|Δq|) ≈ 1e-13 relative difference). Larger residuals iterate.
-bool project(const Model& m, Vec4& q, Vec4& qd) {
+// `base`/`q0`: the step's stage-1 terms and angles (the first evaluation is an offset from them).
+bool project(const Model& m, const detail::Terms& base, const Vec4& q0, Vec4& q, Vec4& qd) {
   const Design& d = m.design;
   const double tol = kProjectionUlps * std::numeric_limits<double>::epsilon() *
                      (d.l1 + d.l2 + d.l3 + d.l4 + d.l5);
   detail::Terms t;
   for (int it = 0;; ++it) {
-    detail::evalTerms(d, m.dynamics, q, t);
+    if (it == 0)
+      detail::evalTermsOffset(d, m.dynamics, base, q, q - q0, t);
+    else
+      detail::evalTerms(d, m.dynamics, q, t);
     if (!(std::fabs(t.detS) > detail::kRankTol * t.scaleS)) return false;
     const Vec2 g = closureFromTerms(d, t);
     const double gmax = g.cwiseAbs().maxCoeff();
@@ -136,6 +139,40 @@ Check checkModel(const Model& m) {
                   m.dt, kMinDt, kMaxDt);
     return {false, buf};
   }
+  // Stiffness vs the fixed step. The reduced inertia seen by actuator i is at least that of
+  // its own bar about its pivot, J = m l²/3 (the other bars only add kinetic energy), so the
+  // closed-loop rates are bounded by D/J + √(P/J) (computed torque: D + √P, the gains being
+  // accelerations). Friction damps a rod at most at rate Σc / (m l²/12).
+  char buf[300];
+  if (m.control.type != ControlType::None) {
+    const double J[2] = {m.dynamics.mass[0] * m.design.l1 * m.design.l1 / 3.0,
+                         m.dynamics.mass[3] * m.design.l4 * m.design.l4 / 3.0};
+    for (int i = 0; i < 2; ++i) {
+      const size_t k = static_cast<size_t>(i);
+      const double j = m.control.type == ControlType::ComputedTorque ? 1.0 : J[i];
+      const double rate = m.control.D[k] / j + std::sqrt(m.control.P[k] / j);
+      if (rate * m.dt > kMaxStiffness) {
+        std::snprintf(buf, sizeof buf,
+                      "control.P[%d] = %g, D[%d] = %g: too stiff for dt = %g s (closed-loop rate up to "
+                      "%.3g 1/s, the integrator allows %.3g 1/s); lower the gains or dt",
+                      i, m.control.P[k], i, m.control.D[k], m.dt, rate, kMaxStiffness / m.dt);
+        return {false, buf};
+      }
+    }
+  }
+  const Friction& f = m.dynamics.friction;
+  const double len[4] = {m.design.l1, m.design.l2, m.design.l3, m.design.l4};
+  double jMin = 1e300;
+  for (int i = 0; i < 4; ++i)
+    jMin = std::fmin(jMin, m.dynamics.mass[static_cast<size_t>(i)] * len[i] * len[i] / 12.0);
+  const double damping = (f.A1 + f.A2 + f.B1 + f.B2 + f.P) / jMin;
+  if (damping * m.dt > kMaxStiffness) {
+    std::snprintf(buf, sizeof buf,
+                  "dynamics.friction: too strong for dt = %g s (damping rate up to %.3g 1/s, the "
+                  "integrator allows %.3g 1/s); lower the friction or dt",
+                  m.dt, damping, kMaxStiffness / m.dt);
+    return {false, buf};
+  }
   return {};
 }
 
@@ -197,20 +234,27 @@ Check checkState(const Model& m, const State& s) {
 
 StepResult step(const Model& m, State& s) {
   const double h = m.dt;
+  const Design& d = m.design;
+  const DynamicsParams& p = m.dynamics;
+  constexpr StepResult kLocked{false, "the loop locked: all four bars are parallel (constraints lose rank)"};
+  detail::Terms t1, t2, t3, t4;
   Deriv k1, k2, k3, k4;
-  if (!evalDeriv(m, s.q, s.qd, s.integral, s, k1) ||
-      !evalDeriv(m, s.q + 0.5 * h * k1.dq, s.qd + 0.5 * h * k1.dqd, s.integral + 0.5 * h * k1.dz,
-                 s, k2) ||
-      !evalDeriv(m, s.q + 0.5 * h * k2.dq, s.qd + 0.5 * h * k2.dqd, s.integral + 0.5 * h * k2.dz,
-                 s, k3) ||
-      !evalDeriv(m, s.q + h * k3.dq, s.qd + h * k3.dqd, s.integral + h * k3.dz, s, k4))
-    return {false, "the loop locked: all four bars are parallel (constraints lose rank)"};
+  detail::evalTerms(d, p, s.q, t1);
+  if (!evalDeriv(m, t1, s.q, s.qd, s.integral, s, k1)) return kLocked;
+  const Vec4 dq2 = 0.5 * h * k1.dq, q2 = s.q + dq2;
+  detail::evalTermsOffset(d, p, t1, q2, dq2, t2);
+  if (!evalDeriv(m, t2, q2, s.qd + 0.5 * h * k1.dqd, s.integral + 0.5 * h * k1.dz, s, k2)) return kLocked;
+  const Vec4 dq3 = 0.5 * h * k2.dq, q3 = s.q + dq3;
+  detail::evalTermsOffset(d, p, t1, q3, dq3, t3);
+  if (!evalDeriv(m, t3, q3, s.qd + 0.5 * h * k2.dqd, s.integral + 0.5 * h * k2.dz, s, k3)) return kLocked;
+  const Vec4 dq4 = h * k3.dq, q4 = s.q + dq4;
+  detail::evalTermsOffset(d, p, t1, q4, dq4, t4);
+  if (!evalDeriv(m, t4, q4, s.qd + h * k3.dqd, s.integral + h * k3.dz, s, k4)) return kLocked;
   const double w = h / 6.0;
   Vec4 q = s.q + w * (k1.dq + 2.0 * k2.dq + 2.0 * k3.dq + k4.dq);
   Vec4 qd = s.qd + w * (k1.dqd + 2.0 * k2.dqd + 2.0 * k3.dqd + k4.dqd);
   const Vec2 z = s.integral + w * (k1.dz + 2.0 * k2.dz + 2.0 * k3.dz + k4.dz);
-  if (!project(m, q, qd))
-    return {false, "the loop locked: all four bars are parallel (constraints lose rank)"};
+  if (!project(m, t1, s.q, q, qd)) return kLocked;
   if (!finite4(q) || !finite4(qd) || !finite2v(z))
     return {false, "the motion diverged (non-finite state)"};
   State n = s;
@@ -267,6 +311,10 @@ Check setForce(const Model& m, State& s, const Vec2& f) {
 Check setControl(Model& m, State& s, const ControlParams& c) {
   const Check cc = checkControl(c);
   if (!cc.ok) return {false, "control." + cc.message};
+  Model candidate = m;
+  candidate.control = c;
+  const Check mc = checkModel(candidate);
+  if (!mc.ok) return mc;
   m.control = c;
   s.tau = torqueAt(m, s);
   return {};
@@ -275,6 +323,10 @@ Check setControl(Model& m, State& s, const ControlParams& c) {
 Check setDynamics(Model& m, State& s, const DynamicsParams& p) {
   const Check dc = checkDynamics(p);
   if (!dc.ok) return {false, "dynamics." + dc.message};
+  Model candidate = m;
+  candidate.dynamics = p;
+  const Check mc = checkModel(candidate);
+  if (!mc.ok) return mc;
   m.dynamics = p;
   s.tau = torqueAt(m, s);
   return {};

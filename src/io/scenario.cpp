@@ -219,7 +219,7 @@ void validate(Reader& r, const Scenario& s) {
   if (!onGrid(s.outputDt, dt, n)) { r.fail("output_dt", "must be a multiple of dt = " + num(dt) + " s"); return; }
   if (s.outputDt > s.duration) { r.fail("output_dt", "must not exceed duration"); return; }
   const Check mc = checkModel(m);
-  if (!mc.ok) { r.fail("model", mc.message); return; }
+  if (!mc.ok) { r.error = mc.message; return; }  // starts with its key path
   ScenarioRun run;
   const Check sc = startScenario(s, run);
   if (!sc.ok) { r.error = "initial." + sc.message; return; }

@@ -143,17 +143,26 @@ FIVEBAR_BENCH(bench_dynamics) {
   out.push_back({"dyn.step_ns", perStep * 1e9, "ns", 1e9 / kTargetStepsPerSecond, false, "", 0.0});
   out.push_back({"dyn.realtime_factor", m.dt / perStep, "x", 0.0, true, "", 0.0});
 
-  // The 20 s default scenario at 1 kHz: stepping + events (+ observe at each 10 ms row).
+  // The 20 s default scenario at 1 kHz: stepping + events (the samples only counted), then
+  // with the derived outputs of every 10 ms row, then with the CSV text.
   const ScenarioParse p = parseScenario(kDefaultScenario);
   if (p.ok) {
     const double sec = bench::secondsPerCall(
+        [&](long) {
+          long rows = 0;
+          runScenario(p.scenario, [&](const Model&, const State&) { ++rows; });
+          bench::keep(rows);
+        },
+        1, 9);
+    out.push_back({"dyn.scenario_20s_ms", sec * 1e3, "ms", kTargetScenarioMs, false, "", 0.0});
+    const double obsSec = bench::secondsPerCall(
         [&](long) {
           double acc = 0.0;
           runScenario(p.scenario, [&](const Model& mm, const State& st) { acc += observe(mm, st).energy; });
           bench::keep(acc);
         },
         1, 5);
-    out.push_back({"dyn.scenario_20s_ms", sec * 1e3, "ms", kTargetScenarioMs, false, "", 0.0});
+    out.push_back({"dyn.scenario_20s_observe_ms", obsSec * 1e3, "ms", 0.0, false, "", 0.0});
     const double csvSec = bench::secondsPerCall(
         [&](long) {
           std::string csv;

@@ -127,6 +127,8 @@ TEST_CASE("bad scenarios are rejected with a message naming the key, and nothing
       {edited(R"("type":"pid")", R"("type":"PID")"), "control.type"},
       {edited(R"("P":[10,10])", R"("P":[10,-3])"), "control.P[1]"},
       {edited(R"("D":[2,2])", R"("D":[2,true])"), "control.D[1]"},
+      {edited(R"("P":[10,10])", R"("P":[10,1e6])"), "control.P[1]"},  // too stiff for dt
+      {edited(R"("B1":0.0005)", R"("B1":60)"), "dynamics.friction"},   // too stiff for dt
       {edited(R"("I":[1,1])", R"("I":[1,1e400])"), "not valid JSON"},
       {edited(R"("theta":[1.2,2.0])", R"("theta":[3.14159,0])"), "initial.theta"},  // unreachable
       {edited(R"("assembly":"+")", R"("assembly":"x")"), "initial.assembly"},

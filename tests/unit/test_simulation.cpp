@@ -118,15 +118,17 @@ TEST_CASE("halving the step: RK4 converges with order 4 (θ at t = 2 s)") {
   Model passive;
   passive.control.type = ControlType::None;
   const Vec2 sp(1.0, 2.8);
+  // (8 ms is too stiff for the default PI-D gains: checkModel rejects it, so PI-D starts at 4 ms)
   struct Case {
     const Model* m;
     Vec2 omega;
     const Vec2* sp;
-  } cases[2] = {{&pid, Vec2::Zero(), &sp}, {&passive, Vec2(1.0, -1.0), nullptr}};
+    std::vector<double> dts;
+  } cases[2] = {{&pid, Vec2::Zero(), &sp, {4e-3, 2e-3, 1e-3, 5e-4}},
+                {&passive, Vec2(1.0, -1.0), nullptr, {8e-3, 4e-3, 2e-3, 1e-3, 5e-4}}};
   for (const Case& c : cases) {
     std::vector<Vec2> th;
-    for (double dt : {8e-3, 4e-3, 2e-3, 1e-3, 5e-4})
-      th.push_back(thetaAfter(*c.m, dt, 2.0, Vec2(1.2, 2.0), c.omega, c.sp));
+    for (double dt : c.dts) th.push_back(thetaAfter(*c.m, dt, 2.0, Vec2(1.2, 2.0), c.omega, c.sp));
     std::vector<double> diff;
     for (size_t i = 1; i < th.size(); ++i) diff.push_back((th[i] - th[i - 1]).norm());
     for (size_t i = 1; i < diff.size(); ++i) {
@@ -252,6 +254,26 @@ TEST_CASE("impossible initial states and models are rejected with a message") {
   bad = m;
   bad.design.l5 = 2.0;
   CHECK(checkModel(bad).message.find("design.") == 0);
+  // gains or friction too stiff for the fixed step
+  bad = m;
+  bad.control.P[1] = 1e6;
+  CHECK(checkModel(bad).message.find("control.P[1]") == 0);
+  CHECK(checkModel(bad).message.find("too stiff") != std::string::npos);
+  bad = m;
+  bad.control.D[0] = 20.0;
+  CHECK_FALSE(checkModel(bad).ok);
+  bad.dt = 1e-4;  // a smaller step makes the same gains acceptable
+  CHECK(checkModel(bad).ok);
+  bad = m;
+  bad.dynamics.friction.P = 50.0;
+  CHECK(checkModel(bad).message.find("dynamics.friction") == 0);
+  State kept;
+  REQUIRE(initStateFromAngles(m, Vec2(1.2, 2.0), Sign::Plus, Vec2::Zero(), kept).ok);
+  Model live = m;
+  ControlParams stiff;
+  stiff.P[0] = 1e6;
+  CHECK_FALSE(setControl(live, kept, stiff).ok);
+  CHECK(live.control == m.control);
   // a P start lands where the inverse kinematics says, in the requested working modes
   REQUIRE(initStateFromPoint(m, Vec2(0.24, 0.3), Sign::Minus, Sign::Plus, Vec2::Zero(), s).ok);
   const Outputs o = observe(m, s);
