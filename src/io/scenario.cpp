@@ -21,6 +21,8 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
+constexpr int kMaxJsonDepth = 64;  // arrays/objects inside each other (also inside "lab")
+
 std::string num(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%g", v);
@@ -289,7 +291,9 @@ ScenarioParse parseScenario(const std::string& text) {
   // Duplicate keys would silently overwrite each other: reject them.
   std::vector<std::vector<std::string>> keys;
   std::string duplicate;
-  const Json::parser_callback_t cb = [&](int, Json::parse_event_t ev, Json& parsed) {
+  bool tooDeep = false;
+  const Json::parser_callback_t cb = [&](int depth, Json::parse_event_t ev, Json& parsed) {
+    if (depth > kMaxJsonDepth) tooDeep = true;  // keeps dump()/destruction recursion bounded
     if (ev == Json::parse_event_t::object_start) {
       keys.emplace_back();
     } else if (ev == Json::parse_event_t::object_end) {
@@ -310,6 +314,10 @@ ScenarioParse parseScenario(const std::string& text) {
     j = Json::parse(text, cb, true, false);
   } catch (const Json::exception& e) {
     out.message = std::string("not valid JSON: ") + e.what();
+    return out;
+  }
+  if (tooDeep) {
+    out.message = "nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels";
     return out;
   }
   if (!duplicate.empty()) {

@@ -155,6 +155,12 @@ TEST_CASE("bad scenarios are rejected with a message naming the key, and nothing
     CHECK_FALSE(p.ok);
     CHECK(p.message.rfind(b.keyPath, 0) == 0);
   }
+  // hostile nesting is refused before it can exhaust the stack
+  const std::string deep = edited(R"("duration": 20)", R"("duration": 20, "lab": {"x": )" +
+                                                          std::string(100000, '[') + std::string(100000, ']') + "}");
+  const ScenarioParse d = parseScenario(deep);
+  CHECK_FALSE(d.ok);
+  CHECK(d.message.find("nesting") == 0);
   // a lab object is accepted whatever it holds
   CHECK(parseScenario(edited(R"("duration": 20)", R"("duration": 20, "lab": {"anything": [1, {"x": null}]})")).ok);
 }
