@@ -22,8 +22,13 @@
 // sin/cos of the stages by angle addition from the first) plus one projection.
 //
 // Determinism: no allocation, no randomness, no wall clock; the same Model and State give
-// bit-identical results (the build uses -ffp-contract=off). Saving a State (it is a plain
+// bit-identical results on a given build (-ffp-contract=off; native and wasm use different
+// libm sin/cos, so they agree to round-off, not bit for bit). Saving a State (it is a plain
 // copyable struct) and restoring it re-steps identically.
+//
+// Time scales worth knowing (paper defaults): the PI-D loop has a slow real pole near
+// −I/P = −0.1 1/s, so after a large setpoint step the last millirad takes tens of seconds;
+// the paper's experiments settle within ~60 s (serial) / ~100 s (parallel setpoint).
 #pragma once
 
 #include "fivebar/control.hpp"
