@@ -75,3 +75,7 @@ if(FIVEBAR_BENCH)
     endif()
   endif()
 endif()
+
+if(FIVEBAR_FUZZ)
+  include(FivebarFuzz)  # libFuzzer targets (clang++-14), see scripts/fuzz.sh
+endif()

@@ -125,8 +125,9 @@ void App::drawMechanismPanel() {
       if (cv.plane != LociPlane::Workspace || cv.isolated || cv.count < 2) continue;
       const bool serial = cv.kind == LocusKind::Serial;
       // Parallel loci depend on the working modes: the current ones strong, others faint.
-      const bool current = serial || ((cv.working1 == Sign::Zero || cv.working1 == br.working1) &&
-                                      (cv.working2 == Sign::Zero || cv.working2 == br.working2));
+      // (a Zero label on either side — on a serial singularity — matches both modes)
+      auto match = [](Sign a, Sign b) { return a == Sign::Zero || b == Sign::Zero || a == b; };
+      const bool current = serial || (match(cv.working1, br.working1) && match(cv.working2, br.working2));
       ImU32 col = serial ? pal.serial : pal.parallel;
       if (!current) col = (col & 0x00FFFFFF) | (70u << 24);
       drawPolyline(c, &L.points[cv.begin], static_cast<int>(cv.count), col, (current ? 2.2f : 1.2f) * scale_,

@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
-"""check_png.py FILE W H [--colors R,G,B:MIN ...]: asserts a PNG exists, has size W×H and is
-not blank (≥ 5 % of pixels differ from the most common colour, ≥ 8 distinct colours).
-Each --colors R,G,B:MIN also requires at least MIN pixels within ±40 per channel of that
-colour (e.g. the red of serial loci). Pure standard library (zlib), 8-bit RGB/RGBA only."""
-import struct, sys, zlib
+"""check_png.py FILE W H [--state STATE.json] [--colors R,G,B:MIN[@PANEL] ...]: asserts a PNG
+exists, has size W×H and is not blank (≥ 5 % of pixels differ from the most common colour,
+≥ 8 distinct colours). Each --colors R,G,B:MIN also requires at least MIN pixels within ±40
+per channel of that colour (e.g. the red of serial loci); with @PANEL only inside that panel's
+rectangle as the app reported it in STATE.json ("panels"). Standard library only (zlib)."""
+import json, struct, sys, zlib
 from collections import Counter
 
 
@@ -54,13 +55,25 @@ def main(argv):
     assert frac >= 0.05, f'{path}: blank ({frac:.1%} non-background pixels)'
     assert len(counts) >= 8, f'{path}: only {len(counts)} colours'
     args = argv[4:]
+    panels = {}
     for k in range(0, len(args), 2):
+        if args[k] == '--state':
+            panels = json.load(open(args[k + 1]))['panels']
+            continue
         assert args[k] == '--colors'
-        rgb, mn = args[k + 1].split(':')
+        spec, _, panel = args[k + 1].partition('@')
+        rgb, mn = spec.split(':')
         r, g, b = map(int, rgb.split(','))
-        n = sum(c for (pr, pg, pb), c in counts.items()
+        if panel:
+            x0, y0, x1, y1 = (int(v) for v in panels[panel])
+            region = Counter(px[y * w + x] for y in range(max(0, y0), min(h, y1))
+                             for x in range(max(0, x0), min(w, x1)))
+        else:
+            region = counts
+        n = sum(c for (pr, pg, pb), c in region.items()
                 if abs(pr - r) <= 40 and abs(pg - g) <= 40 and abs(pb - b) <= 40)
-        assert n >= int(mn), f'{path}: {n} pixels near ({r},{g},{b}), expected ≥ {mn}'
+        where = f' in the {panel} panel' if panel else ''
+        assert n >= int(mn), f'{path}: {n} pixels near ({r},{g},{b}){where}, expected ≥ {mn}'
     print(f'{path}: {w}x{h}, {frac:.1%} non-background, {len(counts)} colours')
 
 

@@ -18,5 +18,19 @@ if "$bin/fivebar-headless" render --png "$out/bad.png" --width -5 2>/dev/null; t
 fi
 echo "ok render rejects a bad size"
 
+# The paper's Fig. 3 (parallel singularity, inverse mode) and Fig. 4 (serial singularity,
+# forward mode): both loci colours in both panels (dark theme: serial red, parallel blue).
+serial="240,110,40"; parallel="70,150,230"
+for fig in fig3_parallel_inverse fig4_serial_forward; do
+  "$bin/fivebar-headless" render --scenario "$here/tests/scenarios/$fig.json" --png "$out/$fig.png" \
+    --state "$out/$fig.json"
+  $check "$out/$fig.png" 1280 800 --state "$out/$fig.json" \
+    --colors "$serial:400@mechanism" --colors "$parallel:150@mechanism" \
+    --colors "$serial:400@joint" --colors "$parallel:150@joint"
+  echo "ok render $fig: serial and parallel loci in both panels"
+done
+grep -q '"classification":"parallel"' "$out/fig3_parallel_inverse.json" && echo "ok fig3 is a parallel singularity"
+grep -q '"classification":"serial"' "$out/fig4_serial_forward.json" && echo "ok fig4 is a serial singularity"
+
 xvfb-run -a -s "-screen 0 1280x800x24" "$bin/fivebar" --frames 30 | tee "$out/desktop.log"
 grep -q "30 frames" "$out/desktop.log" && echo "ok desktop window under Xvfb"

@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# Command-line rows of tests/BAD_INPUT.md: `fivebar-headless simulate` with bad scenario
+# files exits 1 (2 for usage errors), prints the reason on stderr and writes no CSV.
+# Usage: tests/headless/bad_input.sh [PATH/TO/fivebar-headless]   (default build/native)
+set -uo pipefail
+here=$(cd "$(dirname "$0")/../.." && pwd)
+bin=${1:-$here/build/native/fivebar-headless}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fails=0
+
+# row NAME EXPECTED_EXIT STDERR_SUBSTRING -- simulate ARGS... (the CSV goes to $work/out.csv)
+row() {
+  local name=$1 want=$2 msg=$3; shift 4
+  rm -f "$work/out.csv"
+  "$bin" "$@" >"$work/stdout" 2>"$work/stderr"
+  local rc=$?
+  if [ $rc != "$want" ]; then
+    echo "FAIL $name: exit $rc, expected $want"; cat "$work/stderr"; fails=$((fails + 1)); return
+  fi
+  if ! grep -qF -- "$msg" "$work/stderr"; then
+    echo "FAIL $name: stderr lacks '$msg':"; cat "$work/stderr"; fails=$((fails + 1)); return
+  fi
+  if [ -e "$work/out.csv" ]; then
+    echo "FAIL $name: a CSV was written"; fails=$((fails + 1)); return
+  fi
+  if [ -s "$work/stdout" ] && [ "$want" = 1 ]; then
+    echo "FAIL $name: something was written to stdout"; fails=$((fails + 1)); return
+  fi
+  echo "ok $name"
+}
+# bad NAME FILE_CONTENT STDERR_SUBSTRING: a scenario file with that content.
+bad() {
+  printf '%s' "$2" >"$work/$1.json"
+  row "$1" 1 "$3" -- simulate --scenario "$work/$1.json" --csv "$work/out.csv"
+}
+
+bad malformed '{"design": {"l1": 0.2,, "l2": 0.2}}' "simulate: $work/malformed.json: not valid JSON: "
+head -c 300 "$here/tests/scenarios/default.json" >"$work/truncated.json"
+row truncated 1 "not valid JSON: " -- simulate --scenario "$work/truncated.json" --csv "$work/out.csv"
+python3 -c "import sys; sys.stdout.write('{\"lab\": {\"pad\": \"' + 'x' * (1 << 20) + '\"}}')" >"$work/oversized.json"
+row oversized 1 "scenario too large (> 1048576 bytes, 1 MiB)" -- simulate --scenario "$work/oversized.json" --csv "$work/out.csv"
+bad type_confused '{"design": {"l1": "0.2"}}' "design.l1: must be a number"
+bad not_object '[1, 2]' "(top level): must be an object"
+bad zero_length '{"design": {"l1": 0}}' "design.l1: must be a finite number in [0.001, 10] m, got 0"
+bad huge_length '{"design": {"l5": 1e9}}' "design.l5: must be a finite number in [0.001, 10] m, got 1e+09"
+bad cannot_assemble '{"design": {"l5": 2}}' "design: cannot assemble"
+bad zero_mass '{"dynamics": {"mass": [0.5, 0, 0.5, 0.5]}}' "dynamics.mass[1]: must be a finite number in [0.0001, 1000] kg, got 0"
+bad negative_friction '{"dynamics": {"friction": {"P": -1}}}' "dynamics.friction.P: must be a finite number in [0, 100]"
+bad huge_gain '{"control": {"P": [1e300, 10]}}' "control.P[0]: must be a finite number in [0, 1e+06], got 1e+300"
+bad stiff_gain '{"control": {"P": [100000, 10]}}' "too stiff for dt = 0.001 s"
+bad huge_force '{"events": [{"t": 0, "force": [1e9, 0]}]}' "events[0].force[0]: must be a finite number in [-1000, 1000] N, got 1e+09"
+bad unreachable_setpoint '{"events": [{"t": 0, "setpoint": [3.141592653589793, 0]}]}' "events[0].setpoint: unreachable: |B1B2| = 0.8800 m > l2 + l3 = 0.4000 m"
+bad duplicate_key '{"duration": 1, "duration": 2}' 'duplicate key "duration"'
+row missing_file 1 "simulate: $work/none.json: cannot open the file" -- simulate --scenario "$work/none.json" --csv "$work/out.csv"
+row no_scenario 2 "simulate: --scenario FILE.json is required" -- simulate --csv "$work/out.csv"
+row unknown_argument 2 "simulate: unexpected argument '--bogus'" -- simulate --bogus --csv "$work/out.csv"
+
+# Control: a good scenario does write the CSV (so the checks above can fail).
+"$bin" simulate --scenario "$here/tests/scenarios/default.json" --csv "$work/out.csv" 2>"$work/stderr"
+if [ $? = 0 ] && [ -s "$work/out.csv" ]; then echo "ok good scenario writes a CSV"
+else echo "FAIL good scenario: no CSV"; cat "$work/stderr"; fails=$((fails + 1)); fi
+
+[ $fails = 0 ] && echo "bad input: all rows ok" || echo "bad input: $fails rows FAILED"
+[ $fails = 0 ]
