@@ -1,0 +1,206 @@
+// Permalink codec (permalink.hpp): scenario ↔ "#v1=" + base64url(compact JSON).
+#include "io/permalink.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <cstdio>
+#include <string>
+
+namespace fivebar {
+
+namespace {
+
+const char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_";
+
+int valueOf(unsigned char c) {
+  if (c >= 'A' && c <= 'Z') return c - 'A';
+  if (c >= 'a' && c <= 'z') return c - 'a' + 26;
+  if (c >= '0' && c <= '9') return c - '0' + 52;
+  if (c == '-') return 62;
+  if (c == '_') return 63;
+  return -1;
+}
+
+std::string printable(unsigned char c) {
+  if (c >= 0x20 && c < 0x7f) return std::string("'") + static_cast<char>(c) + "'";
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "0x%02x", c);
+  return buf;
+}
+
+// Deepest [ / { nesting of a JSON text, outside strings; stops counting past `limit`.
+int jsonDepth(const std::string& text, int limit) {
+  int depth = 0, maxDepth = 0;
+  bool inString = false, escape = false;
+  for (const char ch : text) {
+    if (inString) {
+      if (escape) escape = false;
+      else if (ch == '\\') escape = true;
+      else if (ch == '"') inString = false;
+      continue;
+    }
+    if (ch == '"') inString = true;
+    else if (ch == '[' || ch == '{') {
+      if (++depth > maxDepth) maxDepth = depth;
+      if (maxDepth > limit) return maxDepth;
+    } else if (ch == ']' || ch == '}') {
+      --depth;
+    }
+  }
+  return maxDepth;
+}
+
+// Well-formed UTF-8 (no overlongs, no surrogates, ≤ U+10FFFF).
+bool validUtf8(const std::string& s) {
+  std::size_t i = 0;
+  const std::size_t n = s.size();
+  while (i < n) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    int len = 0;
+    std::uint32_t cp = 0;
+    if (c < 0x80) { ++i; continue; }
+    if (c >= 0xc2 && c <= 0xdf) { len = 1; cp = c & 0x1f; }
+    else if (c >= 0xe0 && c <= 0xef) { len = 2; cp = c & 0x0f; }
+    else if (c >= 0xf0 && c <= 0xf4) { len = 3; cp = c & 0x07; }
+    else return false;
+    if (i + static_cast<std::size_t>(len) >= n) return false;  // truncated sequence
+    for (int k = 1; k <= len; ++k) {
+      const unsigned char cc = static_cast<unsigned char>(s[i + static_cast<std::size_t>(k)]);
+      if ((cc & 0xc0) != 0x80) return false;
+      cp = (cp << 6) | (cc & 0x3f);
+    }
+    if ((len == 2 && cp < 0x800) || (len == 3 && (cp < 0x10000 || cp > 0x10ffff)) ||
+        (cp >= 0xd800 && cp <= 0xdfff))
+      return false;
+    i += static_cast<std::size_t>(len) + 1;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string encodeBase64Url(const std::string& bytes) {
+  std::string out;
+  out.reserve((bytes.size() * 4 + 2) / 3);
+  std::size_t i = 0;
+  for (; i + 3 <= bytes.size(); i += 3) {
+    const std::uint32_t v = (static_cast<unsigned char>(bytes[i]) << 16) |
+                            (static_cast<unsigned char>(bytes[i + 1]) << 8) |
+                            static_cast<unsigned char>(bytes[i + 2]);
+    out += kAlphabet[(v >> 18) & 63];
+    out += kAlphabet[(v >> 12) & 63];
+    out += kAlphabet[(v >> 6) & 63];
+    out += kAlphabet[v & 63];
+  }
+  const std::size_t rest = bytes.size() - i;
+  if (rest == 1) {
+    const std::uint32_t v = static_cast<unsigned char>(bytes[i]) << 16;
+    out += kAlphabet[(v >> 18) & 63];
+    out += kAlphabet[(v >> 12) & 63];
+  } else if (rest == 2) {
+    const std::uint32_t v = (static_cast<unsigned char>(bytes[i]) << 16) |
+                            (static_cast<unsigned char>(bytes[i + 1]) << 8);
+    out += kAlphabet[(v >> 18) & 63];
+    out += kAlphabet[(v >> 12) & 63];
+    out += kAlphabet[(v >> 6) & 63];
+  }
+  return out;
+}
+
+bool decodeBase64Url(const std::string& text, std::string& bytes, std::string& message) {
+  bytes.clear();
+  if (text.size() % 4 == 1) {
+    message = "the link is truncated (" + std::to_string(text.size()) +
+              " base64url characters cannot encode whole bytes)";
+    return false;
+  }
+  bytes.reserve(text.size() * 3 / 4);
+  std::uint32_t acc = 0;
+  int bits = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    const int v = valueOf(c);
+    if (v < 0) {
+      message = "the link has a character that is not base64url, " + printable(c) + " at position " +
+                std::to_string(i + 1) + (c == '=' ? " (padding '=' is not used)" : "");
+      return false;
+    }
+    acc = (acc << 6) | static_cast<std::uint32_t>(v);
+    bits += 6;
+    if (bits >= 8) {
+      bits -= 8;
+      bytes += static_cast<char>((acc >> bits) & 0xff);
+      acc &= (1u << bits) - 1u;
+    }
+  }
+  if (acc != 0) {
+    message = "the link is damaged: its last character carries bits that belong to no byte";
+    return false;
+  }
+  return true;
+}
+
+std::string encodePermalink(const Scenario& s) {
+  std::string json;
+  try {
+    json = nlohmann::ordered_json::parse(serialiseScenario(s)).dump();
+  } catch (const nlohmann::json::exception&) {
+    // Only an unparsable s.lab gets here (serialiseScenario parses it): drop the UI part.
+    Scenario copy = s;
+    copy.lab.clear();
+    json = nlohmann::ordered_json::parse(serialiseScenario(copy)).dump();
+  }
+  return std::string(kPermalinkPrefix) + encodeBase64Url(json);
+}
+
+PermalinkDecode decodePermalink(const std::string& fragment) {
+  PermalinkDecode out;
+  if (fragment.empty() || fragment == "#") {
+    out.empty = true;
+    return out;
+  }
+  if (fragment.size() > kMaxFragmentBytes) {
+    out.message = "the link is too long: " + std::to_string(fragment.size()) + " characters > " +
+                  std::to_string(kMaxFragmentBytes) + " (64 KB)";
+    return out;
+  }
+  const std::string body = fragment[0] == '#' ? fragment.substr(1) : fragment;
+  const std::string prefix = std::string(kPermalinkPrefix).substr(1);  // "v1="
+  if (body.compare(0, prefix.size(), prefix) != 0) {
+    if (body.size() > 1 && body[0] == 'v' && body.find('=') != std::string::npos &&
+        body.find('=') < 8)
+      out.message = "the link is of version '" + body.substr(1, body.find('=') - 1) +
+                    "', this Five-Bar Lab reads version 1 ('#v1=…')";
+    else
+      out.message = "not a Five-Bar Lab link (it must start with '#v1=')";
+    return out;
+  }
+  std::string json, why;
+  if (!decodeBase64Url(body.substr(prefix.size()), json, why)) {
+    out.message = why;
+    return out;
+  }
+  if (json.empty()) {
+    out.message = "the link is empty after '#v1='";
+    return out;
+  }
+  if (!validUtf8(json)) {
+    out.message = "the link's data is not UTF-8 text";
+    return out;
+  }
+  if (jsonDepth(json, kMaxPermalinkDepth) > kMaxPermalinkDepth) {
+    out.message = "the link's data is nested deeper than " + std::to_string(kMaxPermalinkDepth) + " levels";
+    return out;
+  }
+  const ScenarioParse p = parseScenario(json);
+  if (!p.ok) {
+    out.message = "the link's scenario is invalid: " + p.message;
+    return out;
+  }
+  out.ok = true;
+  out.scenario = p.scenario;
+  return out;
+}
+
+}  // namespace fivebar
