@@ -1,7 +1,8 @@
-// simulate --scenario FILE --csv OUT: parse + validate, then run and stream the CSV.
+// simulate --scenario FILE | --lesson ID, --csv OUT: parse + validate, then run and stream the CSV.
 #include "io/simulate_command.hpp"
 
 #include "io/csv.hpp"
+#include "io/lessons.hpp"
 #include "io/scenario.hpp"
 
 #include <cstdio>
@@ -12,11 +13,12 @@ namespace fivebar {
 
 namespace {
 const char* const kUsage =
-    "usage: simulate --scenario FILE.json [--csv OUT.csv]   (OUT '-' = standard output, the default)\n";
+    "usage: simulate --scenario FILE.json | --lesson ID  [--csv OUT.csv]   (OUT '-' = standard output, the default)\n"
+    "       with --lesson, the lesson's check at the end is printed to standard error\n";
 }
 
 int runSimulateCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  std::string scenarioPath, csvPath = "-";
+  std::string scenarioPath, csvPath = "-", lessonId;
   bool haveScenario = false;
   std::size_t i = (!args.empty() && args[0] == "simulate") ? 1 : 0;
   for (; i < args.size(); ++i) {
@@ -24,6 +26,10 @@ int runSimulateCommand(const std::vector<std::string>& args, std::ostream& out, 
     if (a == "--help" || a == "-h") {
       out << kUsage;
       return 0;
+    }
+    if (a == "--lesson" && i + 1 < args.size()) {
+      lessonId = args[++i];
+      continue;
     }
     if ((a == "--scenario" || a == "--csv") && i + 1 < args.size()) {
       (a == "--scenario" ? scenarioPath : csvPath) = args[++i];
@@ -33,11 +39,23 @@ int runSimulateCommand(const std::vector<std::string>& args, std::ostream& out, 
     err << "simulate: unexpected argument '" << a << "'\n" << kUsage;
     return 2;
   }
-  if (!haveScenario || scenarioPath.empty()) {
-    err << "simulate: --scenario FILE.json is required\n" << kUsage;
+  if (haveScenario == !lessonId.empty() || (haveScenario && scenarioPath.empty())) {
+    err << "simulate: give --scenario FILE.json or --lesson ID (one of them)\n" << kUsage;
     return 2;
   }
-  const ScenarioParse parsed = loadScenarioFile(scenarioPath);
+  const Lesson* lesson = nullptr;
+  ScenarioParse parsed;
+  if (!lessonId.empty()) {
+    lesson = findLesson(lessonId);
+    if (!lesson) {
+      err << "simulate: unknown lesson '" << lessonId << "' (lessons: " << lessonIds() << ")\n";
+      return 2;
+    }
+    parsed.ok = true;
+    parsed.scenario = lesson->scenario;
+  } else {
+    parsed = loadScenarioFile(scenarioPath);
+  }
   if (!parsed.ok) {
     err << "simulate: " << parsed.message << "\n";
     return 1;
@@ -54,7 +72,10 @@ int runSimulateCommand(const std::vector<std::string>& args, std::ostream& out, 
   }
   std::string buf = std::string(kCsvHeader) + "\n";
   constexpr std::size_t kFlushBytes = 1u << 16;
+  LessonWatch watch = lesson ? LessonWatch(*lesson) : LessonWatch();
+  LessonCheck check;
   const Check run = runScenario(parsed.scenario, [&](const Model& m, const State& s) {
+    if (lesson) check = watch.update(m, s);
     appendCsvRow(buf, observe(m, s));
     if (buf.size() >= kFlushBytes) {
       sink->write(buf.data(), static_cast<std::streamsize>(buf.size()));
@@ -67,6 +88,8 @@ int runSimulateCommand(const std::vector<std::string>& args, std::ostream& out, 
     err << "simulate: " << run.message << "\n";
     return 1;
   }
+  if (lesson) err << "lesson " << lesson->id << ": " << (check.holds ? "holds" : "does not hold") << ": "
+                  << check.text << "\n";
   if (!*sink) {
     err << "simulate: error writing " << (csvPath == "-" ? std::string("standard output") : csvPath) << "\n";
     return 1;

@@ -1,10 +1,12 @@
 // fivebar-headless: the lab without a display or a GPU.
 //   render   --png OUT.png [--width W] [--height H] [--scale S] [--frames N]
-//            [--scenario FILE.json [--time T]] [--state OUT.json]
+//            [--scenario FILE.json | --lesson ID] [--time T] [--state OUT.json]
 //            renders the whole UI offscreen with OSMesa (llvmpipe) and writes a PNG; with a
-//            scenario, the lab is loaded from it and simulated to time T first
-//   simulate --scenario FILE.json [--csv OUT.csv|-]   runs a scenario, writes the CSV
+//            scenario or lesson, the lab is loaded from it and simulated to time T first
+//   simulate --scenario FILE.json | --lesson ID [--csv OUT.csv|-]   runs it, writes the CSV
+//   lessons  lists the built-in lessons: "ID<TAB>title" per line
 // Exit status: 0 ok, 1 runtime failure or invalid input file, 2 bad command line.
+#include "io/lessons.hpp"
 #include "io/scenario.hpp"
 #include "io/simulate_command.hpp"
 #include "platform/headless_render.hpp"
@@ -21,8 +23,9 @@ namespace {
 void usage(FILE* to) {
   std::fprintf(to,
                "usage: fivebar-headless render --png OUT.png [--width W] [--height H] [--scale S] [--frames N]\n"
-               "                               [--scenario FILE.json [--time T]] [--state OUT.json]\n"
-               "       fivebar-headless simulate --scenario FILE.json [--csv OUT.csv|-]\n");
+               "                               [--scenario FILE.json | --lesson ID] [--time T] [--state OUT.json]\n"
+               "       fivebar-headless simulate --scenario FILE.json | --lesson ID [--csv OUT.csv|-]\n"
+               "       fivebar-headless lessons\n");
 }
 
 bool parseNumber(const std::string& text, double lo, double hi, double& out) {
@@ -53,7 +56,7 @@ bool readFile(const std::string& path, std::string& text, std::string& error) {
 
 int runRender(const std::vector<std::string>& args) {
   fivebar::platform::RenderOptions opt;
-  std::string scenarioPath;
+  std::string scenarioPath, lessonId;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     const bool hasValue = i + 1 < args.size();
@@ -64,6 +67,8 @@ int runRender(const std::vector<std::string>& args) {
       opt.statePath = args[++i];
     } else if (a == "--scenario" && hasValue) {
       scenarioPath = args[++i];
+    } else if (a == "--lesson" && hasValue) {
+      lessonId = args[++i];
     } else if (a == "--time" && hasValue && parseNumber(args[++i], 0, fivebar::kMaxDuration, v)) {
       opt.time = v;
     } else if (a == "--width" && hasValue && parseNumber(args[++i], 64, 8192, v)) {
@@ -85,6 +90,19 @@ int runRender(const std::vector<std::string>& args) {
     return 2;
   }
   std::string error;
+  if (!scenarioPath.empty() && !lessonId.empty()) {
+    std::fprintf(stderr, "render: give --scenario or --lesson, not both\n");
+    return 2;
+  }
+  if (!lessonId.empty()) {
+    const fivebar::Lesson* lesson = fivebar::findLesson(lessonId);
+    if (!lesson) {
+      std::fprintf(stderr, "render: unknown lesson '%s' (lessons: %s)\n", lessonId.c_str(),
+                   fivebar::lessonIds().c_str());
+      return 2;
+    }
+    opt.scenarioText = fivebar::serialiseScenario(lesson->scenario);
+  }
   if (!scenarioPath.empty()) {
     if (!readFile(scenarioPath, opt.scenarioText, error)) {
       std::fprintf(stderr, "render: %s\n", error.c_str());
@@ -114,6 +132,10 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 2, argv + argc);
   if (cmd == "render") return runRender(args);
   if (cmd == "simulate") return fivebar::runSimulateCommand(args, std::cout, std::cerr);
+  if (cmd == "lessons" && args.empty()) {
+    for (const fivebar::Lesson& l : fivebar::lessons()) std::printf("%s\t%s\n", l.id.c_str(), l.title.c_str());
+    return 0;
+  }
   if (cmd == "--help" || cmd == "-h" || cmd == "help") {
     usage(stdout);
     return 0;

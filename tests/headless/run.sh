@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Headless checks: the OSMesa render writes a PNG of the requested size that is not blank,
 # and the desktop binary opens a GLFW window under Xvfb and draws frames.
-# Usage: tests/headless/run.sh OUTDIR   (binaries from build/native)
+# Usage: tests/headless/run.sh OUTDIR   (binaries from build/native, or $FIVEBAR_BIN)
 set -euo pipefail
 here=$(cd "$(dirname "$0")/../.." && pwd)
 out=${1:-$here/build/test-logs/headless}
 mkdir -p "$out"
-bin="$here/build/native"
+bin="${FIVEBAR_BIN:-$here/build/native}"
 check="python3 $here/tests/headless/check_png.py"
 
 "$bin/fivebar-headless" render --png "$out/ui-1280x800.png"
@@ -31,6 +31,21 @@ for fig in fig3_parallel_inverse fig4_serial_forward; do
 done
 grep -q '"classification":"parallel"' "$out/fig3_parallel_inverse.json" && echo "ok fig3 is a parallel singularity"
 grep -q '"classification":"serial"' "$out/fig4_serial_forward.json" && echo "ok fig4 is a serial singularity"
+
+# Every built-in lesson renders (briefly simulated) and simulates to its end with its check holding.
+lessons=$("$bin/fivebar-headless" lessons | cut -f1)
+[ "$(echo "$lessons" | wc -l)" -ge 8 ] || { echo "FAIL: fewer than 8 lessons"; exit 1; }
+for id in $lessons; do
+  "$bin/fivebar-headless" render --lesson "$id" --png "$out/lesson-$id.png" --time 0.5 --width 640 --height 400 >/dev/null
+  $check "$out/lesson-$id.png" 640 400 >/dev/null
+  "$bin/fivebar-headless" simulate --lesson "$id" --csv "$out/lesson-$id.csv" 2>"$out/lesson-$id.check"
+  head -1 "$out/lesson-$id.csv" | grep -q '^t,theta1,theta2,' || { echo "FAIL: $id CSV header"; exit 1; }
+  grep -q "^lesson $id: holds: .* ✓$" "$out/lesson-$id.check" || { echo "FAIL: $id: $(cat "$out/lesson-$id.check")"; exit 1; }
+done
+echo "ok $(echo "$lessons" | wc -l) lessons render and simulate, every check holds at the end"
+if "$bin/fivebar-headless" render --lesson no-such-lesson --png "$out/bad.png" 2>/dev/null; then
+  echo "FAIL: an unknown lesson was accepted"; exit 1
+fi
 
 xvfb-run -a -s "-screen 0 1280x800x24" "$bin/fivebar" --frames 30 | tee "$out/desktop.log"
 grep -q "30 frames" "$out/desktop.log" && echo "ok desktop window under Xvfb"

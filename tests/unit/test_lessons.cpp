@@ -6,12 +6,16 @@
 
 #include "fivebar/kinetostatics.hpp"
 #include "fivebar/statics.hpp"
+#include "io/csv.hpp"
 #include "io/scenario.hpp"
+#include "io/simulate_command.hpp"
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <set>
 #include <string>
 #include <vector>
@@ -272,4 +276,18 @@ TEST_CASE("lesson watch restarts when time goes back (reload) and never prints n
   CHECK(formatLessonNumber(-1.5e7, 2) == "-1.5·10⁷");
   CHECK(formatLessonNumber(1.2133) == "1.213");
   CHECK(formatLessonNumber(0.0) == "0");
+}
+
+TEST_CASE("simulate --lesson: the CSV of a lesson and its check on standard error") {
+  std::ostringstream out, err;
+  CHECK(runSimulateCommand({"simulate", "--lesson", "cross-serial", "--csv", "-"}, out, err) == 0);
+  const std::string csv = out.str();
+  CHECK(csv.rfind(std::string(kCsvHeader) + "\n", 0) == 0);
+  CHECK(std::count(csv.begin(), csv.end(), '\n') == 5002);  // 5 s every 1 ms, + header
+  INFO(err.str());
+  CHECK(err.str().find("lesson cross-serial: holds: working modes changed") != std::string::npos);
+  std::ostringstream out2, err2;
+  CHECK(runSimulateCommand({"simulate", "--lesson", "nope"}, out2, err2) == 2);
+  CHECK(err2.str().find("fig6-serial-force") != std::string::npos);  // lists the ids
+  CHECK(runSimulateCommand({"simulate", "--lesson", "cross-serial", "--scenario", "x.json"}, out2, err2) == 2);
 }
