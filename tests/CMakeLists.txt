@@ -7,9 +7,13 @@ add_library(fivebar_catch_main STATIC catch_main.cpp)
 target_link_libraries(fivebar_catch_main PUBLIC Catch2::Catch2)
 
 file(GLOB FIVEBAR_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp)
+if(NOT TARGET fivebar_ui)  # core-only build (-DFIVEBAR_APPS=OFF): no UI tests
+  list(FILTER FIVEBAR_TEST_SOURCES EXCLUDE REGEX "test_ui_[^/]*\\.cpp$")
+endif()
 add_executable(fivebar_tests ${FIVEBAR_TEST_SOURCES})
 target_link_libraries(fivebar_tests PRIVATE fivebar_catch_main fivebar_core
                       $<TARGET_NAME_IF_EXISTS:fivebar_io> $<TARGET_NAME_IF_EXISTS:fivebar_ui>
                       fivebar_flags)
 target_compile_definitions(fivebar_tests PRIVATE FIVEBAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 catch_discover_tests(fivebar_tests TEST_PREFIX "unit:" PROPERTIES TIMEOUT 600)
+add_subdirectory(soak)  # fivebar_soak and its short form soak:short

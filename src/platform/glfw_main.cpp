@@ -64,6 +64,7 @@ void frameOnce() {
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(static_cast<float>(fbw), static_cast<float>(fbh));
   io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
+  fivebar::platform::applyTouchToImGui();
 #endif
   const double now = glfwGetTime();
   const double dt = h.lastTime > 0.0 ? now - h.lastTime : 1.0 / 60.0;

@@ -6,8 +6,12 @@
 #include <emscripten.h>
 #include <emscripten/html5.h>
 
+#include <imgui.h>
+
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <string>
 
 namespace fivebar::platform {
@@ -35,7 +39,95 @@ EM_JS(void, notifyPageAppReady, (), {
   if (typeof Module.onAppReady === 'function') Module.onAppReady();
 });
 
-void installWebHandlers() { notifyPageAppReady(); }
+// GLFW's touch listeners press the mouse button without moving the pointer.
+EM_JS(void, detachGlfwTouchListeners, (), {
+  try {
+    var c = Module['canvas'];
+    c.removeEventListener('touchmove', GLFW.onMousemove, true);
+    c.removeEventListener('touchstart', GLFW.onMouseButtonDown, true);
+    c.removeEventListener('touchcancel', GLFW.onMouseButtonUp, true);
+    c.removeEventListener('touchend', GLFW.onMouseButtonUp, true);
+  } catch (e) {
+    console.warn('touch: could not detach GLFW listeners: ' + e);
+  }
+});
+
+namespace {
+
+struct TouchState {
+  std::map<long, fivebar::Vec2> active;  // identifier → canvas px
+  fivebar::Vec2 pointer = fivebar::Vec2::Zero();
+  bool down = false;        // one finger on the canvas
+  bool justPressed = false; // pressed since the last frame (keep it down for one frame)
+  bool releaseFrame = false;
+  bool hidePointer = false;
+  fivebar::Vec2 lastCentroid = fivebar::Vec2::Zero();
+  double lastSpread = 0.0;
+};
+TouchState g_touch;
+
+EM_BOOL onTouch(int type, const EmscriptenTouchEvent* e, void*) {
+  const double dpr = devicePixelRatio();
+  for (int i = 0; i < e->numTouches; ++i) {
+    const EmscriptenTouchPoint& t = e->touches[i];
+    if (!t.isChanged) continue;
+    const fivebar::Vec2 p(t.targetX * dpr, t.targetY * dpr);
+    if (type == EMSCRIPTEN_EVENT_TOUCHEND || type == EMSCRIPTEN_EVENT_TOUCHCANCEL) g_touch.active.erase(t.identifier);
+    else g_touch.active[t.identifier] = p;
+  }
+  TouchState& s = g_touch;
+  if (s.active.size() == 1) {
+    const fivebar::Vec2 p = s.active.begin()->second;
+    if (!s.down && type == EMSCRIPTEN_EVENT_TOUCHSTART) { s.justPressed = true; s.down = true; }
+    s.pointer = p;
+    s.hidePointer = false;
+  } else if (s.active.size() == 2) {
+    s.down = false;  // a pinch is not a drag
+    const fivebar::Vec2 a = s.active.begin()->second, b = std::next(s.active.begin())->second;
+    const fivebar::Vec2 centroid = 0.5 * (a + b);
+    const double spread = (a - b).norm();
+    if (type == EMSCRIPTEN_EVENT_TOUCHMOVE && s.lastSpread > 0.0 && spread > 0.0) {
+      fivebar::ui::App* app = currentApp();
+      if (app) app->gesture({centroid, centroid - s.lastCentroid, spread / s.lastSpread});
+    }
+    s.lastCentroid = centroid;
+    s.lastSpread = spread;
+  } else if (s.active.empty()) {
+    if (s.down || s.justPressed) s.releaseFrame = true;
+    s.down = false;
+    s.lastSpread = 0.0;
+  }
+  return EM_TRUE;  // no emulated mouse events, no page scroll or zoom
+}
+
+}  // namespace
+
+void applyTouchToImGui() {
+  TouchState& s = g_touch;
+  ImGuiIO& io = ImGui::GetIO();
+  if (s.down || s.justPressed) {
+    io.MousePos = ImVec2(static_cast<float>(s.pointer.x()), static_cast<float>(s.pointer.y()));
+    io.MouseDown[0] = true;
+    s.justPressed = false;
+  } else if (s.releaseFrame) {
+    io.MousePos = ImVec2(static_cast<float>(s.pointer.x()), static_cast<float>(s.pointer.y()));
+    io.MouseDown[0] = false;
+    s.releaseFrame = false;
+    s.hidePointer = true;
+  } else if (s.hidePointer) {
+    io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);  // the finger left: nothing stays hovered
+    s.hidePointer = false;
+  }
+}
+
+void installWebHandlers() {
+  detachGlfwTouchListeners();
+  emscripten_set_touchstart_callback("#canvas", nullptr, EM_TRUE, onTouch);
+  emscripten_set_touchmove_callback("#canvas", nullptr, EM_TRUE, onTouch);
+  emscripten_set_touchend_callback("#canvas", nullptr, EM_TRUE, onTouch);
+  emscripten_set_touchcancel_callback("#canvas", nullptr, EM_TRUE, onTouch);
+  notifyPageAppReady();
+}
 
 }  // namespace fivebar::platform
 

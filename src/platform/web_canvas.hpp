@@ -9,5 +9,9 @@ float devicePixelRatio();
 // Resizes the canvas backing store to CSS size × DPR when it changed; returns it.
 void syncCanvasSize(int& width, int& height);
 void installWebHandlers();
+// Touch: one finger acts as the left mouse button, two fingers pan and pinch-zoom the
+// panel under them. Emscripten 3.1.6's GLFW mishandles touch (no position), so we
+// detach its touch listeners and feed ImGui ourselves, after the GLFW backend's NewFrame.
+void applyTouchToImGui();
 
 }  // namespace fivebar::platform

@@ -52,8 +52,8 @@ export async function launchBrowser() {
 }
 
 // Opens the app in a new context and page, recording console errors and every request.
-export async function openApp(browser, siteUrl, { width = 1280, height = 800, dpr = 1, query = '' } = {}) {
-  const context = await browser.newContext({ viewport: { width, height }, deviceScaleFactor: dpr });
+export async function openApp(browser, siteUrl, { width = 1280, height = 800, dpr = 1, query = '', touch = false } = {}) {
+  const context = await browser.newContext({ viewport: { width, height }, deviceScaleFactor: dpr, hasTouch: touch });
   const page = await context.newPage();
   const log = { errors: [], requests: [], messages: [] };
   page.on('console', (m) => {
@@ -206,4 +206,34 @@ export function allFinite(v, path = '$') {
   if (Array.isArray(v)) return v.flatMap((x, i) => allFinite(x, `${path}[${i}]`));
   if (typeof v === 'object') return Object.entries(v).flatMap(([k, x]) => allFinite(x, `${path}.${k}`));
   return [];
+}
+
+// Touch input through the DevTools protocol (playwright has no touch-move API).
+export async function touchSession(page) { return page.context().newCDPSession(page); }
+
+export async function touchDrag(page, cdp, from, to, steps = 10) {
+  const a = await toPage(page, from), b = await toPage(page, to);
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: a[0], y: a[1] }] });
+  await waitFrames(page, 2);
+  for (let i = 1; i <= steps; i++) {
+    const p = { x: a[0] + (b[0] - a[0]) * i / steps, y: a[1] + (b[1] - a[1]) * i / steps };
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [p] });
+    await waitFrames(page, 1);
+  }
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  await waitFrames(page, 2);
+}
+
+// Two fingers moving apart symmetrically about `centre` from `spread0` to `spread1` px.
+export async function pinch(page, cdp, centre, spread0, spread1, steps = 8) {
+  const c = await toPage(page, centre);
+  const pts = (d) => [{ x: c[0] - d / 2, y: c[1], id: 1 }, { x: c[0] + d / 2, y: c[1], id: 2 }];
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: pts(spread0) });
+  await waitFrames(page, 2);
+  for (let i = 1; i <= steps; i++) {
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: pts(spread0 + (spread1 - spread0) * i / steps) });
+    await waitFrames(page, 1);
+  }
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  await waitFrames(page, 2);
 }

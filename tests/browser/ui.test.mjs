@@ -3,7 +3,8 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { serveSite, launchBrowser, openApp, state, waitFrames, offOrigin, saveArtifact, decodePng,
-         worldToScreen, drag, click, clickWidget, typeKey, allFinite, centreOf } from './harness.mjs';
+         worldToScreen, drag, click, clickWidget, typeKey, allFinite, centreOf, touchSession, touchDrag,
+         pinch } from './harness.mjs';
 
 const kClosureTol = 1e-9;     // m: |P − B1| = l2 and |P − B2| = l3 after any drag
 const kDragTolWorld = 0.01;   // m: P follows the pointer to within this in inverse mode
@@ -201,6 +202,27 @@ test('a setpoint click near the serial locus snaps to the exact singular point (
   const P = [0.4 * Math.cos(t1), 0.4 * Math.sin(t1)];
   const B2 = [0.48 + 0.2 * Math.cos(t2), 0.2 * Math.sin(t2)];
   assert.ok(Math.abs(Math.hypot(P[0] - B2[0], P[1] - B2[1]) - 0.2) < 1e-9, 'setpoint lies on the serial locus');
+  assert.deepEqual(log.errors, []);
+  await context.close();
+});
+
+test('touch: a tap selects a tab, one finger drags ROBOT, two fingers pinch-zoom the joint plane', async () => {
+  const { context, page, log } = await openApp(browser, server.url, { touch: true });
+  const cdp = await touchSession(page);
+  let s = await state(page);
+  await page.touchscreen.tap(...centreOf(s.widgets['tab.Jacobian']));
+  await waitFrames(page, 3);
+  s = await state(page);
+  assert.equal(s.tab, 'Jacobian');
+  const q0 = s.configuration.theta;
+  await touchDrag(page, cdp, worldToScreen(s, 'joint', q0), worldToScreen(s, 'joint', [q0[0] + 0.12, q0[1] + 0.1]));
+  s = await state(page);
+  assert.ok(Math.abs(s.configuration.theta[0] - (q0[0] + 0.12)) < 0.03, `θ1 ${s.configuration.theta[0]}`);
+  const ppu0 = s.views.joint.ppu;
+  await pinch(page, cdp, centreOf(s.panels.joint), 80, 200);
+  s = await state(page);
+  assert.ok(s.views.joint.ppu > 1.8 * ppu0, `pinch zoomed ${ppu0} → ${s.views.joint.ppu}`);
+  assert.ok(Math.abs(s.configuration.theta[0] - (q0[0] + 0.12)) < 0.03, 'the pinch did not drag the robot');
   assert.deepEqual(log.errors, []);
   await context.close();
 });
