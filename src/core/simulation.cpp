@@ -21,6 +21,10 @@ constexpr int kMaxProjectionIters = 4;
 constexpr double kProjectionUlps = 64.0;
 // Below this residual (relative to the bar lengths) one Newton step is final.
 constexpr double kOneNewtonResidual = 1e-9;
+// A projection that leaves more than this residual (relative to the bar lengths; converged
+// ones leave ~1e-16) has not converged — the step moved too far for Newton to come back — and
+// the step fails instead of returning an open loop. ≤ 5e-11 m for the longest designs.
+constexpr double kMaxProjectedResidual = 1e-12;
 
 struct Deriv {
   Vec4 dq, dqd;
@@ -56,12 +60,15 @@ Mat2 inv2(const Mat2& a, double det) {
   return r / det;
 }
 
-// Projects q onto g = 0 and q̇ onto G q̇ = 0 (mass-weighted). False if S is singular.
+enum class Projection { Ok, Singular, NotConverged };
+
+// Projects q onto g = 0 and q̇ onto G q̇ = 0 (mass-weighted). Singular if S is singular,
+// NotConverged if |g| is still above kMaxProjectedResidual after kMaxProjectionIters.
 // After an RK4 step |g| is ~1e-13 m, so one Newton step leaves ~|g|²/l ≈ 1e-25 m: the
 // terms are then not re-evaluated (G at the uncorrected q is used for the velocity
 // projection, an O(|Δq|) ≈ 1e-13 relative difference). Larger residuals iterate.
 // `base`/`q0`: the step's stage-1 terms and angles (the first evaluation is an offset from them).
-bool project(const Model& m, const detail::Terms& base, const Vec4& q0, Vec4& q, Vec4& qd) {
+Projection project(const Model& m, const detail::Terms& base, const Vec4& q0, Vec4& q, Vec4& qd) {
   const Design& d = m.design;
   const double tol = kProjectionUlps * std::numeric_limits<double>::epsilon() *
                      (d.l1 + d.l2 + d.l3 + d.l4 + d.l5);
@@ -71,10 +78,14 @@ bool project(const Model& m, const detail::Terms& base, const Vec4& q0, Vec4& q,
       detail::evalTermsOffset(d, m.dynamics, base, q, q - q0, t);
     else
       detail::evalTerms(d, m.dynamics, q, t);
-    if (!(std::fabs(t.detS) > detail::kRankTol * t.scaleS)) return false;
+    if (!(std::fabs(t.detS) > detail::kRankTol * t.scaleS)) return Projection::Singular;
     const Vec2 g = closureFromTerms(d, t);
     const double gmax = g.cwiseAbs().maxCoeff();
-    if (gmax <= tol || it == kMaxProjectionIters) break;
+    if (gmax <= tol) break;
+    if (it == kMaxProjectionIters) {
+      if (!(gmax <= kMaxProjectedResidual * (d.l1 + d.l2 + d.l3 + d.l4 + d.l5))) return Projection::NotConverged;
+      break;
+    }
     const Vec2 mu = inv2(t.S, t.detS) * g;
     const Vec2 d1 = t.W1 * mu, d2 = t.W2 * mu;
     q[kTheta1] -= d1.x();
@@ -90,7 +101,7 @@ bool project(const Model& m, const detail::Terms& base, const Vec4& q0, Vec4& q,
   qd[kAlpha1] -= d1.y();
   qd[kTheta2] -= d2.x();
   qd[kAlpha2] -= d2.y();
-  return true;
+  return Projection::Ok;
 }
 
 Vec2 torqueAt(const Model& m, const State& s) {
@@ -254,7 +265,10 @@ StepResult step(const Model& m, State& s) {
   Vec4 q = s.q + w * (k1.dq + 2.0 * k2.dq + 2.0 * k3.dq + k4.dq);
   Vec4 qd = s.qd + w * (k1.dqd + 2.0 * k2.dqd + 2.0 * k3.dqd + k4.dqd);
   const Vec2 z = s.integral + w * (k1.dz + 2.0 * k2.dz + 2.0 * k3.dz + k4.dz);
-  if (!project(m, t1, s.q, q, qd)) return kLocked;
+  const Projection pr = project(m, t1, s.q, q, qd);
+  if (pr == Projection::Singular) return kLocked;
+  if (pr == Projection::NotConverged)
+    return {false, "the step left the loop (motion too fast for dt): lower dt, the gains or the force"};
   if (!finite4(q) || !finite4(qd) || !finite2v(z))
     return {false, "the motion diverged (non-finite state)"};
   State n = s;

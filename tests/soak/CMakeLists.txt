@@ -1,0 +1,7 @@
+# The soak program (tests/soak/soak.cpp): built with the native tests; the short form
+# (1 million steps) runs under ctest, the long form (10 million) as `fivebar_soak`.
+add_executable(fivebar_soak soak.cpp)
+target_link_libraries(fivebar_soak PRIVATE fivebar_core fivebar_flags)
+target_include_directories(fivebar_soak PRIVATE "${CMAKE_SOURCE_DIR}/src")
+add_test(NAME soak:short COMMAND fivebar_soak --steps 1000000)
+set_tests_properties(soak:short PROPERTIES TIMEOUT 300)
