@@ -144,12 +144,13 @@ EMSCRIPTEN_KEEPALIVE const char* fivebar_state_json() {
 
 // Frame statistics measured inside the app (CPU ms of the last frame, FPS).
 EMSCRIPTEN_KEEPALIVE const char* fivebar_frame_stats_json() {
-  static char buffer[160];
+  static char buffer[256];
   const fivebar::ui::App* app = fivebar::platform::currentApp();
   if (!app) return "{}";
   const fivebar::ui::FrameStats& s = app->stats();
-  std::snprintf(buffer, sizeof buffer, "{\"frames\":%ld,\"cpu_ms\":%.4f,\"fps\":%.2f}", s.frames,
-                s.lastFrameCpuMs, s.fps);
+  std::snprintf(buffer, sizeof buffer,
+                "{\"frames\":%ld,\"cpu_ms\":%.4f,\"median_cpu_ms\":%.4f,\"p95_cpu_ms\":%.4f,\"fps\":%.2f}",
+                s.frames, s.lastFrameCpuMs, s.medianCpuMs(), s.p95CpuMs(), s.fps);
   return buffer;
 }
 

@@ -39,6 +39,15 @@ bool readView(const nlohmann::json& j, View2D& v) {
 
 const char* tabName(Tab t) { return kTabNames[static_cast<int>(t)]; }
 
+double FrameStats::percentile(double q) const {
+  if (recentCpuMs.empty()) return 0.0;
+  std::vector<double> v(recentCpuMs.size());
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = recentCpuMs[i];
+  const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
 App::App() = default;
 
 bool App::setScale(float s) {
@@ -85,6 +94,7 @@ void App::frame(double elapsedSeconds) {
   ++stats_.frames;
   stats_.lastFrameCpuMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  stats_.recentCpuMs.push(stats_.lastFrameCpuMs);
 }
 
 void App::mark(const std::string& name) {

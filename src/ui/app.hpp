@@ -45,6 +45,10 @@ struct FrameStats {
   long frames = 0;
   double lastFrameCpuMs = 0.0;  // time spent in App::frame, ms
   double fps = 0.0;             // smoothed
+  Ring<double> recentCpuMs{240};  // the last frames' App::frame times, ms
+  double medianCpuMs() const { return percentile(0.5); }
+  double p95CpuMs() const { return percentile(0.95); }
+  double percentile(double q) const;
 };
 
 // A two-finger gesture from the platform (browser touch), in screen px.
