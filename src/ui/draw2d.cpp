@@ -182,7 +182,7 @@ void drawLabel(const Canvas& c, const Vec2& s, ImU32 col, const char* text) {
   const ImVec2 size = ImGui::CalcTextSize(text);
   const ImVec2 p = toIm(s);
   c.dl->AddRectFilled(ImVec2(p.x - 2, p.y - 1), ImVec2(p.x + size.x + 2, p.y + size.y + 1),
-                      IM_COL32(0, 0, 0, 110), 3.0f);
+                      c.plate, 3.0f);
   c.dl->AddText(p, col, text);
 }
 

@@ -21,6 +21,7 @@ struct Canvas {
   Rect rect;          // screen px
   const View2D* view = nullptr;
   float scale = 1.0f; // UI scale (HiDPI)
+  ImU32 plate = IM_COL32(0, 0, 0, 110);  // behind labels (theme's canvas colour, translucent)
   Vec2 toScreen(const Vec2& w) const { return view->toScreen(w, rect); }
 };
 

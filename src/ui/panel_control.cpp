@@ -36,12 +36,12 @@ std::unordered_map<ImGuiID, double>& pendingEdits() {
 
 // A number field that commits when the edit ends (Enter, Tab or a click elsewhere), so
 // half-typed numbers ("0.") never reach the lab; shows 0 for a non-finite value.
-bool numberField(const char* label, double& v, const char* fmt = "%.6g") {
+bool numberField(const char* label, double& v, const char* fmt = "%.6g", float widthEm = 7.5f) {
   auto& pending = pendingEdits();
   const ImGuiID id = ImGui::GetID(label);
   const auto it = pending.find(id);
   double tmp = it != pending.end() ? it->second : (std::isfinite(v) ? v : 0.0);
-  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.5f);
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * widthEm);
   ImGui::InputDouble(label, &tmp, 0.0, 0.0, fmt);
   if (ImGui::IsItemActive()) {
     pending[id] = tmp;
@@ -294,11 +294,11 @@ void App::drawControlTab() {
     ImGui::PushID(i);
     ImGui::Text("joint %d", i + 1);
     ImGui::SameLine();
-    ce |= numberField("P", c.P[static_cast<size_t>(i)], "%.4g");
+    ce |= numberField("P", c.P[static_cast<size_t>(i)], "%.4g", 3.6f);
     ImGui::SameLine();
-    ce |= numberField("I", c.I[static_cast<size_t>(i)], "%.4g");
+    ce |= numberField("I", c.I[static_cast<size_t>(i)], "%.4g", 3.6f);
     ImGui::SameLine();
-    ce |= numberField("D", c.D[static_cast<size_t>(i)], "%.4g");
+    ce |= numberField("D", c.D[static_cast<size_t>(i)], "%.4g", 3.6f);
     ImGui::PopID();
   }
   ce |= numberField("torque limit 1 [N·m] (0 = none)", c.torqueLimit[0], "%.4g");

@@ -78,7 +78,7 @@ void App::drawJointPanel() {
   if (hovered && settingSetpoint) ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
 
   // ---- drawing
-  Canvas c{ImGui::GetWindowDrawList(), r, &jointView_, scale_};
+  Canvas c{ImGui::GetWindowDrawList(), r, &jointView_, scale_, (pal.canvas & 0x00FFFFFFu) | 0xB4000000u};
   c.dl->PushClipRect(toIm(r.min), toIm(r.max), true);
   c.dl->AddRectFilled(toIm(r.min), toIm(r.max), pal.canvas);
   if (opt_.showWorkspace) {

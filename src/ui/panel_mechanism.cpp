@@ -98,7 +98,7 @@ void App::drawMechanismPanel() {
     ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
 
   // ---- drawing
-  Canvas c{ImGui::GetWindowDrawList(), r, &mechView_, scale_};
+  Canvas c{ImGui::GetWindowDrawList(), r, &mechView_, scale_, (pal.canvas & 0x00FFFFFFu) | 0xB4000000u};
   c.dl->PushClipRect(toIm(r.min), toIm(r.max), true);
   c.dl->AddRectFilled(toIm(r.min), toIm(r.max), pal.canvas);
   const Design& d = lab_.design();
