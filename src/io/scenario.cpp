@@ -1,4 +1,4 @@
-// Strict scenario JSON (tests/scenarios/SCHEMA.md) ↔ Scenario, and the timeline player.
+// Strict scenario JSON (README.md, "Scenario files") ↔ Scenario, and the timeline player.
 // Every key is optional with the paper's defaults; unknown keys, duplicate keys, wrong
 // types and out-of-range values are errors naming the key path.
 #include "io/scenario.hpp"

@@ -1,5 +1,5 @@
 // Scenario files: the whole input of a simulation run as strict JSON (schema in
-// tests/scenarios/SCHEMA.md), shared by the command line, the tests, the app's lessons
+// README.md, "Scenario files"), shared by the command line, the tests, the app's lessons
 // and the benchmarks. Parsing validates everything before anything runs; each message
 // names the key path, e.g. "control.P[1]: must be a finite number in [0, 1e+06]".
 #pragma once
