@@ -43,6 +43,7 @@ if(EMSCRIPTEN)
   add_custom_command(TARGET fivebar_web POST_BUILD
     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${_web_assets} "${FIVEBAR_SITE_DIR}/"
     COMMENT "Copying web assets into the site")
+  include(FivebarWebAssets)   # install icons, service worker stamped with the build version
 else()
   find_package(OpenGL REQUIRED)
   find_package(glfw3 3.3 REQUIRED)

@@ -33,6 +33,15 @@
     return;
   }
 
+  // Offline use and install (web/sw.js): registered once the app runs, so the first visit
+  // loads at full speed; the worker then caches the app shell for the next (offline) visit.
+  function registerServiceWorker() {
+    if (!('serviceWorker' in navigator) || !window.isSecureContext) return;
+    navigator.serviceWorker.register('sw.js').catch(function (e) {
+      console.warn('Five-Bar Lab works online only: the offline cache is unavailable (' + e + ')');
+    });
+  }
+
   var canvas = document.getElementById('canvas');
   canvas.addEventListener('webglcontextlost', function (e) {
     e.preventDefault();
@@ -52,6 +61,7 @@
     onAppReady: function () {
       overlay.classList.add('hidden');
       canvas.focus();
+      registerServiceWorker();
     },
     onAbort: function (what) {
       fail('Five-Bar Lab stopped: ' + what + '. Reload the page to try again.');

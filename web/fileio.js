@@ -1,0 +1,183 @@
+// Five-Bar Lab file and link glue: plain global functions the app calls through EM_JS or
+// Module.ccall (web/index.html loads this file before boot.js; no inline script, CSP 'self').
+// User text (scenario files, links, file names) is only ever handled as data: it goes into
+// Blobs, text properties and the app's own strict parsers, never into HTML or code.
+//
+//   fivebarDownloadText(fileName, text, mimeType)  → bool   save text as a download
+//   fivebarSaveCanvasPng(fileName)                 → bool   the canvas as PNG (call right after
+//                                                           a frame is drawn, same task)
+//   fivebarPickTextFile(accept, callback, maxBytes) → bool  open a file picker; later
+//        callback(fileName, text, error): error '' on success, text '' on failure
+//   fivebarCopyText(text, callback)                → Promise<bool>  clipboard, with a fallback;
+//        callback(ok) optional
+//   fivebarCurrentFragment()                       → string location.hash ('' or '#…')
+//   fivebarSetFragment(fragment)                   replace the URL fragment, no history entry,
+//                                                  no hashchange event
+//   fivebarLinkForFragment(fragment)               → string the page URL with that fragment
+//   fivebarSetFragmentHandler(handler)             who gets hashchange fragments
+// A callback/handler is a JS function or the name of an exported C function
+// (EXPORTED_FUNCTIONS "_name"), called as Module.ccall(name, null, [types], [args]):
+//   picker: (string fileName, string text, string error); copy: (number ok); fragment: (string).
+// Default fragment handler: 'fivebar_open_link' if the app exports it, else the fragment waits
+// in fivebarPendingFragment until a handler is set.
+'use strict';
+(function () {
+  var kMaxFileBytes = 1048576;  // as kMaxScenarioBytes: larger files are not scenarios
+  var kMaxNameLength = 120;
+  var fragmentHandler = 'fivebar_open_link';
+  window.fivebarPendingFragment = null;
+
+  function call(target, types, args) {
+    try {
+      if (typeof target === 'function') return target.apply(null, args);
+      if (typeof target === 'string' && target && window.Module &&
+          typeof Module['_' + target] === 'function' && typeof Module.ccall === 'function') {
+        return Module.ccall(target, null, types, args);
+      }
+    } catch (e) {
+      console.warn('fivebar: callback failed: ' + e);
+    }
+    return undefined;
+  }
+  function canCall(target) {
+    return typeof target === 'function' ||
+           (typeof target === 'string' && !!window.Module && typeof Module['_' + target] === 'function');
+  }
+
+  // A safe download name: no path, no control or reserved characters, bounded length.
+  function safeName(name, fallback) {
+    var s = String(name == null ? '' : name).replace(/[\u0000-\u001f\u007f\/\\:*?"<>|]+/g, '_')
+                                            .replace(/^[.\s]+/, '').slice(0, kMaxNameLength);
+    return s || fallback;
+  }
+
+  function downloadBlob(fileName, blob) {
+    var url = URL.createObjectURL(blob);
+    var a = document.createElement('a');
+    a.href = url;
+    a.download = fileName;
+    a.rel = 'noopener';
+    a.style.display = 'none';
+    document.body.appendChild(a);
+    a.click();
+    a.remove();
+    setTimeout(function () { URL.revokeObjectURL(url); }, 30000);
+  }
+
+  window.fivebarDownloadText = function (fileName, text, mimeType) {
+    try {
+      var type = /^[\w.+-]+\/[\w.+-]+$/.test(String(mimeType || '')) ? String(mimeType) : 'text/plain';
+      downloadBlob(safeName(fileName, 'fivebar.txt'), new Blob([String(text)], { type: type + ';charset=utf-8' }));
+      return true;
+    } catch (e) {
+      console.warn('fivebar: download failed: ' + e);
+      return false;
+    }
+  };
+
+  window.fivebarSaveCanvasPng = function (fileName) {
+    var canvas = document.getElementById('canvas');
+    if (!canvas || typeof canvas.toBlob !== 'function') return false;
+    var name = safeName(fileName, 'fivebar.png');
+    try {
+      canvas.toBlob(function (blob) {
+        if (blob) downloadBlob(name, blob);
+        else console.warn('fivebar: the canvas gave no PNG');
+      }, 'image/png');
+      return true;
+    } catch (e) {
+      console.warn('fivebar: PNG export failed: ' + e);
+      return false;
+    }
+  };
+
+  window.fivebarPickTextFile = function (accept, callback, maxBytes) {
+    var limit = Number(maxBytes) > 0 ? Number(maxBytes) : kMaxFileBytes;
+    var input = document.createElement('input');
+    input.type = 'file';
+    input.accept = String(accept || '.json,application/json');
+    input.style.display = 'none';
+    input.addEventListener('change', function () {
+      var file = input.files && input.files[0];
+      input.remove();
+      if (!file) return;
+      var name = safeName(file.name, 'file');
+      if (file.size > limit) {
+        call(callback, ['string', 'string', 'string'],
+             [name, '', 'the file is too large: ' + file.size + ' bytes > ' + limit]);
+        return;
+      }
+      var reader = new FileReader();
+      reader.onload = function () {
+        call(callback, ['string', 'string', 'string'], [name, String(reader.result), '']);
+      };
+      reader.onerror = function () {
+        call(callback, ['string', 'string', 'string'], [name, '', 'the file could not be read']);
+      };
+      reader.readAsText(file);
+    });
+    document.body.appendChild(input);
+    input.click();
+    return true;
+  };
+
+  function copyFallback(text) {
+    var area = document.createElement('textarea');
+    area.value = text;  // a property: never parsed as HTML
+    area.setAttribute('readonly', '');
+    area.style.position = 'fixed';
+    area.style.left = '-10000px';
+    document.body.appendChild(area);
+    area.select();
+    var ok = false;
+    try { ok = document.execCommand('copy'); } catch (e) { ok = false; }
+    area.remove();
+    var canvas = document.getElementById('canvas');
+    if (canvas) canvas.focus();
+    return ok;
+  }
+
+  window.fivebarCopyText = function (text, callback) {
+    var s = String(text);
+    var done = function (ok) { call(callback, ['number'], [ok ? 1 : 0]); return ok; };
+    if (navigator.clipboard && typeof navigator.clipboard.writeText === 'function' && window.isSecureContext) {
+      return navigator.clipboard.writeText(s).then(function () { return done(true); },
+                                                   function () { return done(copyFallback(s)); });
+    }
+    return Promise.resolve(done(copyFallback(s)));
+  };
+
+  window.fivebarCurrentFragment = function () { return location.hash || ''; };
+
+  window.fivebarSetFragment = function (fragment) {
+    var f = String(fragment || '');
+    if (f && f.charAt(0) !== '#') f = '#' + f;
+    try {
+      history.replaceState(history.state, '', f || location.pathname + location.search);
+    } catch (e) {
+      console.warn('fivebar: cannot set the link: ' + e);
+    }
+  };
+
+  window.fivebarLinkForFragment = function (fragment) {
+    var f = String(fragment || '');
+    if (f && f.charAt(0) !== '#') f = '#' + f;
+    return location.origin + location.pathname + location.search + f;
+  };
+
+  function deliver(fragment) {
+    if (canCall(fragmentHandler)) {
+      window.fivebarPendingFragment = null;
+      call(fragmentHandler, ['string'], [fragment]);
+    } else {
+      window.fivebarPendingFragment = fragment;
+    }
+  }
+
+  window.fivebarSetFragmentHandler = function (handler) {
+    fragmentHandler = handler;
+    if (window.fivebarPendingFragment !== null) deliver(window.fivebarPendingFragment);
+  };
+
+  window.addEventListener('hashchange', function () { deliver(location.hash || ''); });
+})();
