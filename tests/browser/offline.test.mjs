@@ -45,7 +45,9 @@ before(async () => {
   browser = await launchBrowser();
 });
 after(async () => {
+  const tc = Date.now();
   await browser?.close();
+  console.log(`# browser closed in ${Date.now() - tc} ms`);
   server?.closeAllConnections();
   await new Promise((ok) => (server ? server.close(ok) : ok()));
   if (dir) await rm(dir, { recursive: true, force: true });
@@ -98,11 +100,17 @@ test('first visit installs the worker; offline reload loads and renders; a new b
   down = true;
   const before = served;
   log.errors.length = 0;
+  let tr = Date.now();
   await page.reload();
+  console.log(`# offline reload ${Date.now() - tr} ms`);
+  tr = Date.now();
   await waitFrames(page, 3);
+  console.log(`# offline frames ${Date.now() - tr} ms`);
   assert.equal(served, before, 'nothing reached the server while offline');
   assert.ok(await page.evaluate(() => !!navigator.serviceWorker.controller));
+  tr = Date.now();
   await expectRendered(page, log, 'offline-reload.png');
+  console.log(`# offline screenshot ${Date.now() - tr} ms`);
 
   // a second build: a different version in sw.js; the update activates it and only its cache stays
   down = false;
@@ -124,8 +132,12 @@ test('first visit installs the worker; offline reload loads and renders; a new b
   await context.setOffline(true);
   down = true;
   log.errors.length = 0;
+  tr = Date.now();
   await page.reload();
   await waitFrames(page, 3);
+  console.log(`# second offline reload ${Date.now() - tr} ms`);
   await expectRendered(page, log, 'offline-reload-second-build.png');
+  tr = Date.now();
   await context.close();
+  console.log(`# context closed in ${Date.now() - tr} ms`);
 });
