@@ -19,8 +19,10 @@ namespace {
 constexpr int kMaxProjectionIters = 4;
 // Newton stops when |g|∞ is at round-off of the bar lengths (64 ulp of their sum).
 constexpr double kProjectionUlps = 64.0;
-// Below this residual (relative to the bar lengths) one Newton step is final.
-constexpr double kOneNewtonResidual = 1e-9;
+// Below this residual (relative to the bar lengths) one Newton step is final. The velocity
+// projection then uses G before that step, off by ~|g| per unit q̇: 1e-11 of ≤ 50 m keeps
+// |G q̇| ≤ 5e-10 |q̇|, inside checkState's 1e-9 (1 + |q̇|). (1e-9 broke it; found by fuzzing.)
+constexpr double kOneNewtonResidual = 1e-11;
 // A projection that leaves more than this residual (relative to the bar lengths; converged
 // ones leave ~1e-16) has not converged — the step moved too far for Newton to come back — and
 // the step fails instead of returning an open loop. ≤ 5e-11 m for the longest designs.

@@ -2,7 +2,8 @@
 // gains, torque limits, setpoints and forces, from a fixed seed. Setpoints are often the
 // exact singular ones of findSingularTheta2 (and passive runs start with random velocities),
 // so the runs cross serial and parallel singularities. Checked at every step: the state is
-// finite and the loop residual |g(q4)| ≤ kSoakClosureTol. The plot/trace ring buffers of the
+// finite and the loop residual |g(q4)| ≤ kSoakClosureTol; every kSignEvery steps also
+// checkState (velocities on the constraints) and the det A / det B signs. The plot/trace ring buffers of the
 // UI (src/ui/history.hpp) are fed at the plot period. Memory (VmRSS from /proc/self/status)
 // must not grow by more than kMaxRssGrowthKb between the end of the first episode and the end.
 //   fivebar_soak [--steps N] [--seed S] [--verbose]   N default 10000000 (the long form);
@@ -180,6 +181,8 @@ class Soak {
         }
       }
       if (i % kSignEvery == 0) {
+        const Check cs = checkState(m, s);  // also G q̇ = 0 within kStateClosureTol
+        if (!cs.ok && st.violations++ == 0) st.firstViolation = cs.message + describeCase(m, before);
         const Outputs o = observe(m, s);
         if (i > 0 && (o.detA > 0.0) != (prevDetA > 0.0)) ++st.parallelCrossings;
         if (i > 0 && (o.detB > 0.0) != (prevDetB > 0.0)) ++st.serialCrossings;

@@ -47,3 +47,39 @@ TEST_CASE("a step whose projection does not converge fails and keeps the state")
     CHECK(s == before);
   }
 }
+
+// Regression (found by tests/fuzz/fuzz_simulation.cpp): after a step with a large position
+// correction the velocities must still satisfy G q̇ = 0 within checkState's tolerance. With
+// one Newton step accepted up to a residual of 1e-9 of the bar lengths, G before that step
+// left |G q̇| = 4.39e-8 > 1e-9 (1 + |q̇|) here (the paper's robot under PI-D, |q̇| ≈ 43 rad/s).
+TEST_CASE("after a step with a large correction the velocities satisfy the constraints") {
+  Model m;
+  m.design = {0x1.999999999999ap-3, 0x1.999999999999ap-3, 0x1.999999999999ap-3, 0x1.999999999999ap-3,
+              0x1.eb851eb851eb8p-2};
+  m.dt = 0x1.062577c3f67ffp-10;
+  m.dynamics.mass = {0x1.fffffffap-2, 0x1.fffffffap-2, 0x1.fff80801fff81p-2, 0x1.fffffffap-2};
+  m.dynamics.friction = {0x1.0624dd1fbe76dp-11, 0x1.0624dd1fbe76dp-11, 0x1.0624dd1fbe76dp-11,
+                         0x1.0624dd1fbe76dp-11, 0x1.0624dd1fbe76dp-11};
+  m.control.type = ControlType::Pid;
+  m.control.P = {0x1.3fffffed4p+3, 0x1.3fffffed4p+3};
+  m.control.I = {0x1.ffffffa6p-1, 0x1.ffffffa6p-1};
+  m.control.D = {0x1.fffffff6p+0, 0x1.fffffff6p+0};
+  REQUIRE(checkModel(m).ok);
+  State s;
+  s.q << -0x1.2796ba5e2c201p+2, 0x1.2784a1a2dace4p-2, -0x1.e6afc8030083dp+1, 0x1.34bbe8070bb8cp+1;
+  s.qd << 0x1.95b18bde60101p+4, -0x1.64b4f5f15c2c2p+4, 0x1.9451b9e9633b4p+4, 0x1.45c617e20d69fp+2;
+  s.integral = Vec2(0x1.2e142ab6a8272p-1, 0x1.fdea4a20f7e73p-4);
+  s.setpoint = Vec2(0x1.59ce075459cep+0, 0x1.d810624b58108p+1);
+  s.force = Vec2(-0x1.c00000154p+2, 0x1.bffffffc40008p+2);
+  s.tau = Vec2(0x1.324e3fdeaa6acp+3, 0x1.5a23b92ac06d8p+1);
+  s.step = 81;
+  s.t = 0x1.4bc76b9403f9fp-4;
+  const Check before = checkState(m, s);
+  INFO(before.message);
+  REQUIRE(before.ok);
+  REQUIRE(step(m, s).ok);
+  const Check after = checkState(m, s);
+  INFO(after.message);
+  CHECK(after.ok);
+  CHECK(loopClosure(m.design, s.q).norm() <= kClosureBound);
+}
