@@ -5,10 +5,12 @@
 //            scenario or lesson, the lab is loaded from it and simulated to time T first
 //   simulate --scenario FILE.json | --lesson ID [--csv OUT.csv|-]   runs it, writes the CSV
 //   lessons  lists the built-in lessons: "ID<TAB>title" per line
+//   fuzz     [--frames N] [--seed S]   drives the whole UI with random input (no GL)
 // Exit status: 0 ok, 1 runtime failure or invalid input file, 2 bad command line.
 #include "io/lessons.hpp"
 #include "io/scenario.hpp"
 #include "io/simulate_command.hpp"
+#include "platform/headless_fuzz.hpp"
 #include "platform/headless_render.hpp"
 
 #include <cstdio>
@@ -25,7 +27,8 @@ void usage(FILE* to) {
                "usage: fivebar-headless render --png OUT.png [--width W] [--height H] [--scale S] [--frames N]\n"
                "                               [--scenario FILE.json | --lesson ID] [--time T] [--state OUT.json]\n"
                "       fivebar-headless simulate --scenario FILE.json | --lesson ID [--csv OUT.csv|-]\n"
-               "       fivebar-headless lessons\n");
+               "       fivebar-headless lessons\n"
+               "       fivebar-headless fuzz [--frames N] [--seed S] [--check-every K]\n");
 }
 
 bool parseNumber(const std::string& text, double lo, double hi, double& out) {
@@ -131,6 +134,17 @@ int main(int argc, char** argv) {
   const std::string cmd = argv[1];
   const std::vector<std::string> args(argv + 2, argv + argc);
   if (cmd == "render") return runRender(args);
+  if (cmd == "fuzz") {
+    fivebar::platform::FuzzOptions fo;
+    for (size_t i = 0; i < args.size(); ++i) {
+      double v = 0.0;
+      if (args[i] == "--frames" && i + 1 < args.size() && parseNumber(args[++i], 1, 1e9, v)) fo.frames = static_cast<long>(v);
+      else if (args[i] == "--seed" && i + 1 < args.size() && parseNumber(args[++i], 0, 4294967295.0, v)) fo.seed = static_cast<std::uint32_t>(v);
+      else if (args[i] == "--check-every" && i + 1 < args.size() && parseNumber(args[++i], 0, 1e9, v)) fo.checkEvery = static_cast<long>(v);
+      else { std::fprintf(stderr, "fuzz: bad or incomplete argument '%s'\n", args[i].c_str()); return 2; }
+    }
+    return fivebar::platform::runUiFuzz(fo);
+  }
   if (cmd == "simulate") return fivebar::runSimulateCommand(args, std::cout, std::cerr);
   if (cmd == "lessons" && args.empty()) {
     for (const fivebar::Lesson& l : fivebar::lessons()) std::printf("%s\t%s\n", l.id.c_str(), l.title.c_str());

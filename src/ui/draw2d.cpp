@@ -18,7 +18,31 @@ void pattern(LineStyle s, float scale, float& on, float& off) {
   }
 }
 
-// Screen-space polyline with a dash pattern that continues across vertices.
+// Clips the segment [a, b] to the rectangle (Liang–Barsky); false when it misses it.
+bool clipSegment(ImVec2& a, ImVec2& b, const ImVec4& r) {
+  double t0 = 0.0, t1 = 1.0;
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {a.x - r.x, r.z - a.x, a.y - r.y, r.w - a.y};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0.0) {
+      if (q[i] < 0.0) return false;
+    } else {
+      const double t = q[i] / p[i];
+      if (p[i] < 0.0) t0 = std::max(t0, t);
+      else t1 = std::min(t1, t);
+    }
+  }
+  if (t0 > t1) return false;
+  const ImVec2 a0 = a;
+  a = ImVec2(static_cast<float>(a0.x + t0 * dx), static_cast<float>(a0.y + t0 * dy));
+  b = ImVec2(static_cast<float>(a0.x + t1 * dx), static_cast<float>(a0.y + t1 * dy));
+  return true;
+}
+
+// Screen-space polyline with a dash pattern that continues across vertices. Dashes are
+// cut only inside the draw list's clip rectangle: zoomed far in, a locus segment can be
+// a million pixels long, and dashing all of it would cost millions of primitives.
 void strokeScreen(ImDrawList* dl, const std::vector<ImVec2>& p, ImU32 col, float width, LineStyle style,
                   float scale) {
   if (p.size() < 2) return;
@@ -30,11 +54,14 @@ void strokeScreen(ImDrawList* dl, const std::vector<ImVec2>& p, ImU32 col, float
   pattern(style, scale, on, off);
   bool drawing = true;
   float left = on;
+  const ImVec2 cmin = dl->GetClipRectMin(), cmax = dl->GetClipRectMax();
+  const ImVec4 clip(cmin.x - 2.0f, cmin.y - 2.0f, cmax.x + 2.0f, cmax.y + 2.0f);
   for (size_t i = 1; i < p.size(); ++i) {
     ImVec2 a = p[i - 1];
-    const ImVec2 b = p[i];
+    ImVec2 b = p[i];
+    if (!clipSegment(a, b, clip)) continue;
     float segLen = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
-    if (!(segLen > 0.0f) || segLen > 1e6f) continue;  // zero-length or off-screen nonsense
+    if (!(segLen > 0.0f)) continue;
     const ImVec2 dir((b.x - a.x) / segLen, (b.y - a.y) / segLen);
     while (segLen > 0.0f) {
       const float run = std::min(left, segLen);

@@ -69,21 +69,22 @@ void Lab::refreshDerived() {
   ik_ = solveInverse(design_, pose_.p);
 }
 
-void Lab::syncSimulationToPose(bool holdPose) {
+bool Lab::syncSimulationToPose(bool holdPose) {
   // Moving the robot by hand makes it hold the new position; Start keeps the chosen setpoint.
   const Vec2 keepSetpoint = holdPose ? pose_.q : sim_.setpoint;
   const Vec2 keepForce = sim_.force;
   State s;
-  Sign asm_ = labels_.assembly == Sign::Zero ? branch_.assembly : labels_.assembly;
+  const Sign asm_ = labels_.assembly == Sign::Zero ? branch_.assembly : labels_.assembly;
   const Check c = initStateFromAngles(model_, pose_.q, asm_, Vec2::Zero(), s);
   if (!c.ok) {
     post("cannot start the simulation here: " + c.message, Severity::Error);
-    return;
+    return false;
   }
   sim_ = s;
   fivebar::setSetpoint(model_, sim_, keepSetpoint);  // may fail if unreachable now: keeps θ
   fivebar::setForce(model_, sim_, keepForce);
   out_ = observe(model_, sim_);
+  return true;
 }
 
 // ---- design and kinematics ------------------------------------------------------------
@@ -95,6 +96,13 @@ bool Lab::setDesign(const Design& d) {
     return false;
   }
   if (d == design_) return true;
+  Model trial = model_;
+  trial.design = d;
+  const Check mc = checkModel(trial);  // e.g. a bar so short that the dynamics get too stiff
+  if (!mc.ok) {
+    post("design not applied: " + mc.message, Severity::Error);
+    return false;
+  }
   // Re-solve the configuration on the same branch: same q (FK), else same P (IK), else anywhere.
   Pose next;
   bool found = false;
@@ -252,7 +260,7 @@ bool Lab::setSpeed(double s) {
 
 void Lab::start() {
   if (!simActive_) {
-    syncSimulationToPose(false);
+    if (!syncSimulationToPose(false)) return;  // the message says why; nothing runs
     simStart_ = sim_;
     plots_.clear();
     trace_.clear();

@@ -106,7 +106,7 @@ class Lab {
  private:
   void refreshDerived();   // kinetostatics, ellipses, statics, other solutions
   void recomputeLoci();
-  void syncSimulationToPose(bool holdPose);  // kinematic pose → a resting simulation state
+  bool syncSimulationToPose(bool holdPose);  // kinematic pose → a resting simulation state
   void recordSample();
   bool stepOnce();
 

@@ -216,3 +216,24 @@ TEST_CASE("lab: bad control inputs are refused and change nothing") {
   CHECK(lab.simState() == before);
   CHECK(lab.model().control == ControlParams{});
 }
+
+TEST_CASE("lab: a design the dynamics cannot step is refused — the simulation never runs a stale state") {
+  // Found by the UI fuzzer: a very short bar made the model too stiff for dt; the design
+  // was applied, the simulation could not be re-initialised, Start ran the old state and
+  // the drawn robot broke.
+  Lab lab;
+  DynamicsParams p;
+  p.mass = {4.0, 0.5, 0.5, 9.0};
+  REQUIRE(lab.setDynamics(p));
+  Design d = lab.design();
+  d.l3 = 0.02;
+  const bool applied = lab.setDesign(d);
+  lab.start();
+  for (int i = 0; i < 20; ++i) lab.advance(0.05);
+  CHECK(closureError(lab.design(), lab.pose()) < kClosureTol);
+  if (lab.simulationActive()) CHECK(lab.simOutputs().constraintError < kClosureTol);
+  if (!applied) {
+    REQUIRE(lab.lastMessage());
+    CHECK(lab.lastMessage()->text.find("design not applied") != std::string::npos);
+  }
+}
