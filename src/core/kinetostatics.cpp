@@ -42,6 +42,13 @@ void computeKinetostatics(const Design& d, const Pose& pose, Kinetostatics& out,
                  : (ser ? SingularityKind::Serial : SingularityKind::Regular);
   out.J.reset();
   out.Jinv.reset();
+  const bool finitePose = pose.q.allFinite() && pose.p.allFinite() && pose.b1.allFinite() && pose.b2.allFinite();
+  if (!finitePose) {  // e.g. only θ NaN: A is finite, B is not; nothing may be derived from it
+    out.parallelProximity = out.serialProximity[0] = out.serialProximity[1] = out.serialProximityMin = 0.0;
+    out.serialLeg = 3;
+    out.kind = SingularityKind::Both;
+    return;
+  }
   if (!par) {
     // −A⁻¹B by the adjugate: A⁻¹ = adj(A)/det A.
     Mat2 adjA;

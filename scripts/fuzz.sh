@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# libFuzzer run of every tests/fuzz/fuzz_<name>.cpp target (clang++-14, ASan + UBSan).
+#   scripts/fuzz.sh [SECONDS_PER_TARGET]     default 60
+# Builds build/fuzz (FIVEBAR_FUZZ=ON, FIVEBAR_APPS=OFF, cmake/FivebarFuzz.cmake), runs each
+# target on a copy of its seed corpus tests/fuzz/corpus/<name>/ (the repo corpus is never
+# written), and prints one line per target: executions, coverage (cov: / ft: of libFuzzer's
+# final status line), corpus size and crashes. Crash inputs and logs stay in
+# build/fuzz/run/<name>/. Exits non-zero if a target crashed or the build failed.
+# Replay a crash: build/fuzz/fuzz_<name> build/fuzz/run/<name>/crash-...
+set -uo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+cd "$here"
+secs=${1:-60}
+bdir=build/fuzz
+rss_mb=2048
+timeout_s=10   # one input taking longer than this counts as a crash (a hang)
+
+if [ ! -f "$bdir/build.ninja" ]; then
+  cmake -S . -B "$bdir" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS=-O1 \
+    -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
+    -DFIVEBAR_FUZZ=ON -DFIVEBAR_APPS=OFF -DFIVEBAR_TESTS=OFF -DFIVEBAR_BENCH=OFF \
+    -DFIVEBAR_WERROR=ON -DFIVEBAR_SANITIZE=address,undefined >"$bdir.configure.log" 2>&1 ||
+    { echo "fuzz: configure failed (see $bdir.configure.log)"; tail -20 "$bdir.configure.log"; exit 1; }
+fi
+if ! cmake --build "$bdir" --target fivebar_fuzz >"$bdir/build.log" 2>&1; then
+  echo "fuzz: build failed (see $bdir/build.log)"; grep -E "error" "$bdir/build.log" | head -20; exit 1
+fi
+
+export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0
+export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+failed=0
+for bin in "$bdir"/fuzz_*; do
+  [ -x "$bin" ] && [ -f "$bin" ] || continue
+  target=$(basename "$bin")
+  name=${target#fuzz_}
+  run="$bdir/run/$name"
+  rm -rf "$run" && mkdir -p "$run/corpus"
+  [ -d "tests/fuzz/corpus/$name" ] && cp tests/fuzz/corpus/"$name"/* "$run/corpus/" 2>/dev/null
+  opts=(-max_total_time="$secs" -rss_limit_mb="$rss_mb" -timeout="$timeout_s" -print_final_stats=1
+        -artifact_prefix="$run/")
+  [ -f "tests/fuzz/$name.dict" ] && opts+=(-dict="tests/fuzz/$name.dict")
+  case $name in scenario|permalink) opts+=(-max_len=8192) ;; esac
+  "$bin" "${opts[@]}" "$run/corpus" >"$run/log" 2>&1
+  rc=$?
+  execs=$(grep -E "^stat::number_of_executed_units" "$run/log" | awk '{print $2}')
+  status=$(grep -E "^#[0-9]+" "$run/log" | tail -1)
+  cov=$(sed -nE 's/.* cov: ([0-9]+).*/\1/p' <<<"$status")
+  ft=$(sed -nE 's/.* ft: ([0-9]+).*/\1/p' <<<"$status")
+  crashes=$(find "$run" -maxdepth 1 \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' \) | wc -l)
+  units=$(find "$run/corpus" -type f | wc -l)
+  echo "$target: ${execs:-?} execs, cov: ${cov:-?} ft: ${ft:-?}, corpus $units, crashes $crashes (${secs} s)"
+  if [ $rc != 0 ] || [ "$crashes" != 0 ]; then
+    failed=1
+    grep -E "ERROR|SUMMARY|invariant|runtime error" "$run/log" | head -5
+  fi
+done
+[ $failed = 0 ]
