@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Command 2 of the README: install what is missing, build everything and run every test.
 # Suites: native build (warnings as errors), Catch2 via ctest, the headless OSMesa render
-# and the desktop window under Xvfb, the WebAssembly build, and the browser tests.
+# and the desktop window under Xvfb, the WebAssembly build, the browser tests, then the soak,
+# the native tests under ASan + UBSan and a short libFuzzer run (see tests/BAD_INPUT.md).
 # Prints one summary line per suite and exits non-zero if any suite failed.
 set -uo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -77,6 +78,29 @@ if [ $web_ok = 0 ]; then
   record browser $rc "${p:-0} passed, ${f:-?} failed ($(elapsed "$t"))"
   [ $rc = 0 ] || grep -E "^not ok|Error|assert" "$logdir/browser.log" | head -30
 fi
+
+# ---- soak: 10 million randomised steps through singularities (the short form is in ctest) ----
+if [ $native_ok = 0 ]; then
+  t=$(date +%s)
+  build/native/tests/soak/fivebar_soak --steps 10000000 >"$logdir/soak.log" 2>&1
+  rc=$?
+  record soak $rc "$(grep -m1 -oE '^soak: [0-9]+ steps' "$logdir/soak.log" | cut -d' ' -f2) steps, $(grep -oE 'max residual [^ ]+ m' "$logdir/soak.log"), $(grep -oE 'growth [0-9]+ kB' "$logdir/soak.log") RSS ($(elapsed "$t"))"
+  [ $rc = 0 ] || tail -8 "$logdir/soak.log"
+fi
+
+# ---- sanitizers: the native tests under ASan + UBSan (build/asan) ----
+t=$(date +%s)
+scripts/sanitize.sh >"$logdir/sanitizers.log" 2>&1
+rc=$?
+record sanitizers $rc "$(grep -m1 '^sanitizers:' "$logdir/sanitizers.log" | sed 's/^sanitizers: //') ($(elapsed "$t"))"
+[ $rc = 0 ] || tail -20 "$logdir/sanitizers.log"
+
+# ---- fuzz: each libFuzzer target for 45 s (build/fuzz) ----
+t=$(date +%s)
+scripts/fuzz.sh 45 >"$logdir/fuzz.log" 2>&1
+rc=$?
+record fuzz $rc "$(grep -c '^fuzz_.*crashes 0' "$logdir/fuzz.log") targets clean, $(grep -oE '^fuzz_[a-z]+: [0-9]+ execs' "$logdir/fuzz.log" | sed 's/ execs//' | paste -sd' ') execs ($(elapsed "$t"))"
+[ $rc = 0 ] || tail -20 "$logdir/fuzz.log"
 
 echo
 echo "== Five-Bar Lab test summary =="

@@ -53,7 +53,7 @@ bad huge_force '{"events": [{"t": 0, "force": [1e9, 0]}]}' "events[0].force[0]: 
 bad unreachable_setpoint '{"events": [{"t": 0, "setpoint": [3.141592653589793, 0]}]}' "events[0].setpoint: unreachable: |B1B2| = 0.8800 m > l2 + l3 = 0.4000 m"
 bad duplicate_key '{"duration": 1, "duration": 2}' 'duplicate key "duration"'
 row missing_file 1 "simulate: $work/none.json: cannot open the file" -- simulate --scenario "$work/none.json" --csv "$work/out.csv"
-row no_scenario 2 "simulate: --scenario FILE.json is required" -- simulate --csv "$work/out.csv"
+row no_scenario 2 "simulate: give --scenario FILE.json or --lesson ID" -- simulate --csv "$work/out.csv"
 row unknown_argument 2 "simulate: unexpected argument '--bogus'" -- simulate --bogus --csv "$work/out.csv"
 
 # Control: a good scenario does write the CSV (so the checks above can fail).
