@@ -4,6 +4,7 @@
 //   fivebar [--frames N]     N > 0: quit after N frames (used by the Xvfb smoke test)
 #include "platform/app_host.hpp"
 #include "ui/app.hpp"
+#include "ui/ui_fuzzer.hpp"
 
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
@@ -22,6 +23,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 
 namespace {
 
@@ -30,6 +32,7 @@ struct Host {
   fivebar::ui::App app;
   double lastTime = 0.0;
   long maxFrames = 0;
+  std::unique_ptr<fivebar::ui::UiFuzzer> fuzzer;  // ?fuzz (web) or --fuzz SEED (desktop)
 };
 Host* g_host = nullptr;
 
@@ -66,6 +69,7 @@ void frameOnce() {
   io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
   fivebar::platform::applyTouchToImGui();
 #endif
+  if (h.fuzzer) h.fuzzer->inject(ImGui::GetIO(), h.app);
   const double now = glfwGetTime();
   const double dt = h.lastTime > 0.0 ? now - h.lastTime : 1.0 / 60.0;
   h.lastTime = now;
@@ -151,6 +155,10 @@ int main(int argc, char** argv) {
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init(glsl);
 #ifdef __EMSCRIPTEN__
+  if (const unsigned seed = fivebar::platform::fuzzSeedFromUrl()) {
+    host.fuzzer = std::make_unique<fivebar::ui::UiFuzzer>(seed);
+    std::printf("fivebar: UI fuzz mode, seed %u\n", seed);
+  }
   glfwSetScrollCallback(window, onWebScroll);  // replaces the backend's, see onWebScroll
   fivebar::platform::installWebHandlers();
   emscripten_set_main_loop(frameOnce, 0, false);

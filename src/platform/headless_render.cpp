@@ -7,6 +7,7 @@
 #include <imgui_impl_opengl3.h>
 #include <stb/stb_image_write.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdint>
@@ -47,6 +48,7 @@ bool renderToPng(const RenderOptions& opt, std::string& error) {
   bool ok = ImGui_ImplOpenGL3_Init("#version 330 core");
   if (!ok) error = "the ImGui OpenGL 3 renderer did not initialise";
   double cpuMs = 0.0;
+  std::vector<double> frameMs;  // every frame's UI + GL time, for the timing summary
   if (ok) {
     ui::App app;
     app.setScale(opt.scale);
@@ -72,6 +74,7 @@ bool renderToPng(const RenderOptions& opt, std::string& error) {
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       glFinish();
       cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      frameMs.push_back(cpuMs);
     }
     if (ok && !opt.statePath.empty()) {
       FILE* out = std::fopen(opt.statePath.c_str(), "w");
@@ -95,6 +98,15 @@ bool renderToPng(const RenderOptions& opt, std::string& error) {
     } else {
       std::printf("render: %s %dx%d, %ld frames, last frame %.2f ms (UI + GL)\n", opt.pngPath.c_str(),
                   opt.width, opt.height, opt.frames, cpuMs);
+      // Timing summary (scripts/bench.sh): the first frame also creates the GL objects and the
+      // loci, so it is reported apart; median and mean over the others.
+      std::vector<double> rest(frameMs.begin() + (frameMs.size() > 1 ? 1 : 0), frameMs.end());
+      std::sort(rest.begin(), rest.end());
+      double mean = 0.0;
+      for (double v : rest) mean += v;
+      mean /= static_cast<double>(rest.size());
+      std::printf("render-timing: frames %zu first_ms %.3f median_ms %.3f mean_ms %.3f min_ms %.3f\n",
+                  frameMs.size(), frameMs.front(), rest[(rest.size() - 1) / 2], mean, rest.front());
     }
     ImGui_ImplOpenGL3_Shutdown();
   }

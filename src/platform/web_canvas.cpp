@@ -120,6 +120,19 @@ void applyTouchToImGui() {
   }
 }
 
+EM_JS(unsigned, readFuzzSeed, (), {
+  try {
+    var q = new URLSearchParams(window.location.search);
+    if (!q.has('fuzz')) return 0;
+    var v = parseInt(q.get('fuzz'), 10);
+    return (isFinite(v) && v > 0) ? (v >>> 0) : 1;
+  } catch (e) {
+    return 0;
+  }
+});
+
+unsigned fuzzSeedFromUrl() { return readFuzzSeed(); }
+
 void installWebHandlers() {
   detachGlfwTouchListeners();
   emscripten_set_touchstart_callback("#canvas", nullptr, EM_TRUE, onTouch);

@@ -13,5 +13,7 @@ void installWebHandlers();
 // panel under them. Emscripten 3.1.6's GLFW mishandles touch (no position), so we
 // detach its touch listeners and feed ImGui ourselves, after the GLFW backend's NewFrame.
 void applyTouchToImGui();
+// ?fuzz in the page's URL: the seed of the UI fuzzer (?fuzz=SEED, 1 when no value), or 0 = off.
+unsigned fuzzSeedFromUrl();
 
 }  // namespace fivebar::platform
