@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# The benchmark (issue 8): builds what it needs, runs every benchmark once and prints ONE
+# table, each figure beside its target (pass/fail) and a baseline measured in the same run;
+# writes build/bench/bench.json. Not a test: it exits 0 when a target is missed.
+#   native  build/native (Release, reused): fivebar_bench, fivebar-headless render timing
+#   wasm    build/web (emsdk.env + the CMake toolchain, as scripts/build-web.sh): the site and
+#           fivebar_bench.js under node
+#   browser headless Chromium on a copy of the site (tests/bench/browser_bench.mjs)
+# Usage: scripts/bench.sh            (a second run only rebuilds what changed)
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+cd "$here"
+out="$here/build/bench"
+mkdir -p "$out"
+jobs=$(nproc)
+t_start=$(date +%s)
+step() { echo "bench: $*" >&2; }
+
+step "setup (installs only what is missing)"
+scripts/setup.sh all >"$out/setup.log" 2>&1 || { tail -20 "$out/setup.log"; exit 1; }
+
+step "native build (build/native, Release)"
+if [ ! -f build/native/build.ninja ]; then
+  cmake -S . -B build/native -G Ninja -DCMAKE_BUILD_TYPE=Release >"$out/native-build.log" 2>&1
+fi
+cmake --build build/native --target fivebar_bench fivebar-headless -j"$jobs" >>"$out/native-build.log" 2>&1 ||
+  { tail -30 "$out/native-build.log"; exit 1; }
+
+step "web build (scripts/build-web.sh, then fivebar_bench.js)"
+scripts/build-web.sh >"$out/web-build.log" 2>&1 || { tail -30 "$out/web-build.log"; exit 1; }
+# shellcheck disable=SC1091
+. "$here/emsdk.env"
+cmake --build build/web --target fivebar_bench -j"$jobs" >>"$out/web-build.log" 2>&1 ||
+  { tail -30 "$out/web-build.log"; exit 1; }
+# A stable copy of the site: another build may rewrite build/web/site meanwhile (a copy taken
+# mid-link pairs a new .wasm with an old .js), so copy again until two copies agree.
+for try in 1 2 3 4 5; do
+  rm -rf "$out/site" && cp -r build/web/site "$out/site"
+  sleep 2
+  if diff -rq build/web/site "$out/site" >/dev/null 2>&1; then break; fi
+  step "the site changed while copying (another build?), again ($try)"
+  sleep 5
+  scripts/build-web.sh >>"$out/web-build.log" 2>&1 || true
+done
+t_built=$(date +%s)
+
+echo "before $(uptime | sed 's/.*load average: //')" >"$out/load.txt"
+step "native benchmarks"
+build/native/fivebar_bench --json "$out/native.json" >"$out/native.txt"
+step "wasm benchmarks (node)"
+# fivebar_bench.js writes --json into emscripten's in-memory file system: read its table.
+$FIVEBAR_NODE build/web/fivebar_bench.js >"$out/wasm.txt"
+step "headless OSMesa render, 1280x800"
+build/native/fivebar-headless render --png "$out/render.png" --width 1280 --height 800 --frames 120 \
+  >"$out/render.txt"
+step "headless Chromium"
+node tests/bench/browser_bench.mjs "$out/browser.json" --site "$out/site" --runs 5 >"$out/browser.txt"
+echo "after $(uptime | sed 's/.*load average: //')" >>"$out/load.txt"
+t_end=$(date +%s)
+
+echo
+python3 tests/bench/report.py "$out"
+echo "bench: build $((t_built - t_start)) s, measurements $((t_end - t_built)) s"
