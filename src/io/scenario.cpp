@@ -353,6 +353,14 @@ ScenarioParse parseScenario(const std::string& text) {
     out.message = r.error;
     return out;
   }
+  // What is accepted must load back once saved: serialiseScenario writes every key and
+  // numbers as doubles ("0" becomes "0.0"), so a file just under the limit can save over it.
+  const std::size_t saved = serialiseScenario(s).size();
+  if (saved > kMaxScenarioBytes) {
+    out.message = "scenario too large: saved it would take " + std::to_string(saved) + " bytes > " +
+                  std::to_string(kMaxScenarioBytes) + " bytes (1 MiB)";
+    return out;
+  }
   out.ok = true;
   out.scenario = std::move(s);
   return out;
@@ -413,7 +421,11 @@ std::string serialiseScenario(const Scenario& s) {
   j["duration"] = s.duration;
   j["output_dt"] = s.outputDt;
   if (!s.lab.empty()) j["lab"] = Json::parse(s.lab);
-  return j.dump(2) + "\n";
+  // Indented for people; compact when indenting would push an accepted scenario (e.g. one
+  // with tens of thousands of events) past kMaxScenarioBytes, so that it still loads back.
+  std::string text = j.dump(2) + "\n";
+  if (text.size() > kMaxScenarioBytes) text = j.dump() + "\n";
+  return text;
 }
 
 std::int64_t eventStep(const Scenario& s, const Event& e) {

@@ -60,7 +60,8 @@ ScenarioParse parseScenario(const std::string& text);
 // Reads a file (≤ kMaxScenarioBytes) and parses it; the message starts with the path.
 ScenarioParse loadScenarioFile(const std::string& path);
 
-// JSON text that parses back to an identical Scenario (numbers in shortest round-trip form).
+// JSON text that parses back to an identical Scenario (numbers in shortest round-trip form);
+// indented, or compact if the indented text would exceed kMaxScenarioBytes.
 std::string serialiseScenario(const Scenario& s);
 
 // A scenario being played: model, state and the timeline position.

@@ -2,10 +2,12 @@
 #include "fivebar/ellipses.hpp"
 #include "fivebar/kinetostatics.hpp"
 #include "fivebar/statics.hpp"
+#include "io/scenario.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <limits>
+#include <string>
 
 using namespace fivebar;
 
@@ -32,4 +34,33 @@ TEST_CASE("a pose with only its angles NaN is classified both with no Jacobians"
   solveStatics(k, Vec2(1.0, 0.0), s);
   CHECK(s.result == StaticsCase::NotResistible);
   CHECK(s.tau.allFinite());
+}
+
+// Round trip of a large accepted scenario (the fuzz_scenario invariant, at a size the fuzzer's
+// 8 KB inputs cannot reach): 40000 compact events (880 KB) were accepted, but the indented
+// save was 3.2 MB (compact: 1.12 MB, "0" is written "0.0") and its own parser refused it.
+// Now a scenario is accepted only if its save fits, and the save is compact when needed.
+TEST_CASE("an accepted scenario always saves to text that loads back") {
+  const auto eventsText = [](int n) {
+    std::string text = "{\"events\":[";
+    for (int i = 0; i < n; ++i) text += std::string(i ? "," : "") + "{\"t\":0,\"force\":[1,2]}";
+    return text + "]}";
+  };
+  constexpr int kTooMany = 40000;  // 880 KB as given, 1.12 MB once saved
+  constexpr int kMany = 30000;     // 660 KB as given, 2.4 MB indented, 0.84 MB compact
+  const std::string big = eventsText(kTooMany);
+  REQUIRE(big.size() <= kMaxScenarioBytes);
+  const ScenarioParse refused = parseScenario(big);
+  CHECK_FALSE(refused.ok);
+  CHECK(refused.message.find("scenario too large: saved it would take ") == 0);
+
+  const ScenarioParse p = parseScenario(eventsText(kMany));
+  INFO(p.message);
+  REQUIRE(p.ok);
+  const std::string saved = serialiseScenario(p.scenario);
+  CHECK(saved.size() <= kMaxScenarioBytes);
+  const ScenarioParse back = parseScenario(saved);
+  INFO(back.message);
+  CHECK(back.ok);
+  CHECK(back.scenario == p.scenario);
 }
