@@ -33,8 +33,8 @@ if(EMSCRIPTEN)
   target_link_libraries(fivebar_web PRIVATE fivebar_ui imgui_backend_web fivebar_flags)
   target_link_options(fivebar_web PRIVATE
     -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sALLOW_MEMORY_GROWTH=1
-    -sEXPORTED_RUNTIME_METHODS=ccall,cwrap,UTF8ToString
-    -sEXPORTED_FUNCTIONS=_main,_fivebar_state_json,_fivebar_frame_stats_json
+    -sEXPORTED_RUNTIME_METHODS=ccall,cwrap,UTF8ToString,stringToUTF8,lengthBytesUTF8
+    -sEXPORTED_FUNCTIONS=_main,_malloc,_free,_fivebar_state_json,_fivebar_frame_stats_json,_fivebar_open_link,_fivebar_open_file,_fivebar_scenario_json
     -sENVIRONMENT=web)
   # web/index.html is a plain page (no emscripten shell): web/boot.js loads fivebar.js.
   set_target_properties(fivebar_web PROPERTIES OUTPUT_NAME fivebar SUFFIX ".js"
@@ -54,7 +54,7 @@ else()
   add_library(imgui_backend_desktop STATIC ${_im}/backends/imgui_impl_glfw.cpp
               ${_im}/backends/imgui_impl_opengl3.cpp)
   target_link_libraries(imgui_backend_desktop PUBLIC imgui_core glfw OpenGL::GL ${CMAKE_DL_LIBS})
-  add_executable(fivebar src/platform/glfw_main.cpp)
+  add_executable(fivebar src/platform/glfw_main.cpp src/platform/desktop_services.cpp src/platform/headless_png.cpp)
   target_link_libraries(fivebar PRIVATE fivebar_ui imgui_backend_desktop fivebar_flags)
 
   # ---- headless: OSMesa offscreen render to PNG, and the simulate command ----

@@ -17,6 +17,7 @@
 #include <emscripten.h>
 #include "platform/web_canvas.hpp"
 #else
+#include "platform/desktop_services.hpp"
 #include <GL/gl.h>
 #endif
 
@@ -32,6 +33,9 @@ struct Host {
   fivebar::ui::App app;
   double lastTime = 0.0;
   long maxFrames = 0;
+#ifndef __EMSCRIPTEN__
+  fivebar::platform::DesktopServices services;
+#endif
   std::unique_ptr<fivebar::ui::UiFuzzer> fuzzer;  // ?fuzz (web) or --fuzz SEED (desktop)
 };
 Host* g_host = nullptr;
@@ -81,7 +85,10 @@ void frameOnce() {
   glClearColor(bg[0], bg[1], bg[2], 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-#ifndef __EMSCRIPTEN__
+#ifdef __EMSCRIPTEN__
+  fivebar::platform::afterFrameDrawn();
+#else
+  h.services.afterFrameDrawn(fbw, fbh);
   glfwSwapBuffers(h.window);
   if (h.maxFrames > 0 && h.app.stats().frames >= h.maxFrames) glfwSetWindowShouldClose(h.window, 1);
 #endif
@@ -152,6 +159,10 @@ int main(int argc, char** argv) {
   host.window = window;
   host.maxFrames = maxFrames;
   g_host = &host;
+#ifndef __EMSCRIPTEN__
+  host.services.app = &host.app;
+  host.app.setPlatformServices(&host.services);
+#endif
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init(glsl);
 #ifdef __EMSCRIPTEN__
@@ -160,6 +171,8 @@ int main(int argc, char** argv) {
     std::printf("fivebar: UI fuzz mode, seed %u\n", seed);
   }
   glfwSetScrollCallback(window, onWebScroll);  // replaces the backend's, see onWebScroll
+  host.app.setPlatformServices(&fivebar::platform::webServices());
+  fivebar::platform::openInitialFragment();
   fivebar::platform::installWebHandlers();
   emscripten_set_main_loop(frameOnce, 0, false);
   return 0;

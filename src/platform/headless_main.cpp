@@ -105,6 +105,7 @@ int runRender(const std::vector<std::string>& args) {
       return 2;
     }
     opt.scenarioText = fivebar::serialiseScenario(lesson->scenario);
+    opt.lessonId = lesson->id;
   }
   if (!scenarioPath.empty()) {
     if (!readFile(scenarioPath, opt.scenarioText, error)) {

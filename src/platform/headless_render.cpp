@@ -52,15 +52,16 @@ bool renderToPng(const RenderOptions& opt, std::string& error) {
   if (ok) {
     ui::App app;
     app.setScale(opt.scale);
-    if (!opt.scenarioText.empty()) {
-      if (!app.loadScenarioText(opt.scenarioText)) {
-        error = app.lab().lastMessage() ? app.lab().lastMessage()->text : "scenario not loaded";
-        ok = false;
-      } else if (opt.time > 0.0 && !app.lab().runUntil(opt.time)) {
-        error = "the simulation stopped before t = " + std::to_string(opt.time) + " s";
-        ok = false;
-      }
+    const bool loaded = !opt.lessonId.empty() ? app.loadLesson(opt.lessonId)
+                        : opt.scenarioText.empty() || app.loadScenarioText(opt.scenarioText);
+    if (!loaded) {
+      error = app.lab().lastMessage() ? app.lab().lastMessage()->text : "scenario not loaded";
+      ok = false;
+    } else if (opt.time > 0.0 && !app.lab().runUntil(opt.time)) {
+      error = "the simulation stopped before t = " + std::to_string(opt.time) + " s";
+      ok = false;
     }
+    app.lab().pause();  // the picture shows time T: the drawn frames do not advance it
     for (long f = 0; ok && f < opt.frames; ++f) {
       const auto t0 = std::chrono::steady_clock::now();
       ImGui_ImplOpenGL3_NewFrame();

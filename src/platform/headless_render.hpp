@@ -12,6 +12,7 @@ struct RenderOptions {
   float scale = 1.0f; // UI scale (as devicePixelRatio in the browser)
   long frames = 3;    // frames drawn before the capture (ImGui settles layout in 2)
   std::string scenarioText;  // a scenario file's JSON ("" = the default lab)
+  std::string lessonId;      // or a built-in lesson (its banner and live check shown too)
   double time = 0.0;         // s of simulated time to run the scenario before the capture
   std::string statePath;     // if set, the app state JSON is written there too
 };

@@ -9,6 +9,7 @@
 #include <imgui.h>
 
 #include <cfloat>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -133,6 +134,78 @@ EM_JS(unsigned, readFuzzSeed, (), {
 
 unsigned fuzzSeedFromUrl() { return readFuzzSeed(); }
 
+// ---- files, links, pictures (web/fileio.js) ------------------------------------------
+EM_JS(int, jsDownloadText, (const char* name, const char* mime, const char* text), {
+  if (typeof window.fivebarDownloadText !== 'function') return 0;
+  return window.fivebarDownloadText(UTF8ToString(name), UTF8ToString(text), UTF8ToString(mime)) ? 1 : 0;
+});
+EM_JS(int, jsPickTextFile, (), {
+  if (typeof window.fivebarPickTextFile !== 'function') return 0;
+  return window.fivebarPickTextFile('.json,application/json', 'fivebar_open_file', 1048576) ? 1 : 0;
+});
+EM_JS(int, jsCopyText, (const char* text), {
+  if (typeof window.fivebarCopyText !== 'function') return 0;
+  window.fivebarCopyText(UTF8ToString(text));
+  return 1;
+});
+EM_JS(void, jsSetFragment, (const char* fragment), {
+  if (typeof window.fivebarSetFragment === 'function') window.fivebarSetFragment(UTF8ToString(fragment));
+});
+EM_JS(char*, jsLinkFor, (const char* fragment), {
+  var s = typeof window.fivebarLinkForFragment === 'function' ? window.fivebarLinkForFragment(UTF8ToString(fragment))
+                                                              : UTF8ToString(fragment);
+  var n = lengthBytesUTF8(s) + 1;
+  var p = _malloc(n);
+  stringToUTF8(s, p, n);
+  return p;
+});
+EM_JS(char*, jsCurrentFragment, (), {
+  var s = typeof window.fivebarCurrentFragment === 'function' ? window.fivebarCurrentFragment() : "";
+  var n = lengthBytesUTF8(s) + 1;
+  var p = _malloc(n);
+  stringToUTF8(s, p, n);
+  return p;
+});
+EM_JS(void, jsSaveCanvasPng, (const char* name), {
+  if (typeof window.fivebarSaveCanvasPng === 'function') window.fivebarSaveCanvasPng(UTF8ToString(name));
+});
+
+namespace {
+std::string takeString(char* p) {
+  std::string s = p ? p : "";
+  std::free(p);
+  return s;
+}
+
+class WebServices final : public ui::PlatformServices {
+ public:
+  std::string saveText(const std::string& name, const std::string& mime, const std::string& text) override {
+    return jsDownloadText(name.c_str(), mime.c_str(), text.c_str()) ? "downloaded as " + name : "";
+  }
+  bool requestOpenFile(const std::string&) override { return jsPickTextFile() != 0; }
+  bool copyText(const std::string& text) override { return jsCopyText(text.c_str()) != 0; }
+  void showLink(const std::string& fragment) override { jsSetFragment(fragment.c_str()); }
+  std::string linkFor(const std::string& fragment) override { return takeString(jsLinkFor(fragment.c_str())); }
+  void requestPng(const std::string& name) override { pendingPng = name; }
+  std::string pendingPng;
+};
+WebServices g_services;
+}  // namespace
+
+ui::PlatformServices& webServices() { return g_services; }
+
+void openInitialFragment() {
+  ui::App* app = currentApp();
+  const std::string fragment = takeString(jsCurrentFragment());
+  if (app && !fragment.empty()) app->openLink(fragment);
+}
+
+void afterFrameDrawn() {
+  if (g_services.pendingPng.empty()) return;
+  jsSaveCanvasPng(g_services.pendingPng.c_str());  // same task as the drawing: the buffer is intact
+  g_services.pendingPng.clear();
+}
+
 void installWebHandlers() {
   detachGlfwTouchListeners();
   emscripten_set_touchstart_callback("#canvas", nullptr, EM_TRUE, onTouch);
@@ -152,6 +225,26 @@ EMSCRIPTEN_KEEPALIVE const char* fivebar_state_json() {
   static std::string buffer;
   const fivebar::ui::App* app = fivebar::platform::currentApp();
   buffer = app ? app->stateJson() : std::string("{}");
+  return buffer.c_str();
+}
+
+// A URL fragment to open (web/fileio.js calls this on hashchange).
+EMSCRIPTEN_KEEPALIVE int fivebar_open_link(const char* fragment) {
+  fivebar::ui::App* app = fivebar::platform::currentApp();
+  return app && fragment ? (app->openLink(fragment) ? 1 : 0) : 0;
+}
+
+// The file the user picked (web/fileio.js's picker callback).
+EMSCRIPTEN_KEEPALIVE void fivebar_open_file(const char* name, const char* text, const char* error) {
+  fivebar::ui::App* app = fivebar::platform::currentApp();
+  if (app) app->openFileText(name ? name : "file", text ? text : "", error ? error : "");
+}
+
+// The whole lab as a scenario file (what Save writes).
+EMSCRIPTEN_KEEPALIVE const char* fivebar_scenario_json() {
+  static std::string buffer;
+  const fivebar::ui::App* app = fivebar::platform::currentApp();
+  buffer = app ? app->currentScenarioJson() : std::string("{}");
   return buffer.c_str();
 }
 

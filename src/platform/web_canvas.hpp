@@ -3,6 +3,8 @@
 // functions the page and the browser tests call.
 #pragma once
 
+#include "ui/platform_services.hpp"
+
 namespace fivebar::platform {
 
 float devicePixelRatio();
@@ -15,5 +17,11 @@ void installWebHandlers();
 void applyTouchToImGui();
 // ?fuzz in the page's URL: the seed of the UI fuzzer (?fuzz=SEED, 1 when no value), or 0 = off.
 unsigned fuzzSeedFromUrl();
+
+// Files, links and pictures through web/fileio.js; opens the page's fragment at start.
+ui::PlatformServices& webServices();
+void openInitialFragment();
+// After a frame is drawn: saves it as PNG if the UI asked for that.
+void afterFrameDrawn();
 
 }  // namespace fivebar::platform

@@ -15,7 +15,7 @@
 namespace fivebar::ui {
 
 namespace {
-const char* kTabNames[kTabCount] = {"Kinematics", "Design", "Dynamics", "Control", "Jacobian"};
+const char* kTabNames[kTabCount] = {"Kinematics", "Design", "Dynamics", "Control", "Jacobian", "Lessons"};
 
 std::string signText(Sign g) { return std::string(1, signChar(g)); }
 
@@ -83,11 +83,12 @@ void App::frame(double elapsedSeconds) {
   }
   // Update, then draw: the simulation advances here, on its fixed step, before any panel.
   lab_.advance(elapsedSeconds);
+  if (lessonWatch_.lesson()) lessonCheck_ = lessonWatch_.update(lab_.model(), lab_.simState(), &lab_.pose());
   handleKeyboard();
   widgets_.clear();
   layoutAndDraw();
   if (!pendingLab_.empty() && mechFitted_ && jointFitted_) {
-    applyLabJson(pendingLab_);  // views in a scenario need the panels' rectangles first
+    applyLabJson(pendingLab_, true);  // views in a scenario need the panels' rectangles first
     pendingLab_.clear();
   }
   gestures_.clear();
@@ -191,17 +192,18 @@ bool App::loadScenarioText(const std::string& text) {
   }
   if (!lab_.loadScenario(parsed.scenario)) return false;
   mechFitted_ = jointFitted_ = false;
+  lessonWatch_ = LessonWatch();
+  lessonCheck_ = LessonCheck{};
+  // Mode, tab, running and display options apply at once; views once the panels are laid
+  // out (the first frame), since they are relative to the panels' rectangles.
   pendingLab_ = parsed.scenario.lab;
-  if (!pendingLab_.empty() && mechRect_.size().x() > 0) {
-    // Mode, tab and display options apply at once; views once the panels are laid out.
-    applyLabJson(pendingLab_);
-  }
+  if (!pendingLab_.empty()) applyLabJson(pendingLab_, false);
   return true;
 }
 
 // The "lab" object of a scenario: how the lab is shown. Unknown or bad entries are
 // reported and skipped; they never change the simulation.
-void App::applyLabJson(const std::string& text) {
+void App::applyLabJson(const std::string& text, bool viewsOnly) {
   const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (!j.is_object()) {
     lab_.post("scenario: \"lab\" must be an object", Severity::Warning);
@@ -210,6 +212,7 @@ void App::applyLabJson(const std::string& text) {
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string& k = it.key();
     const nlohmann::json& v = it.value();
+    if (viewsOnly != (k == "views")) continue;
     bool ok = true;
     if (k == "mode" && v.is_string()) {
       if (v == "forward") lab_.setMode(KinematicsMode::Forward);
@@ -231,8 +234,12 @@ void App::applyLabJson(const std::string& text) {
     } else if (k == "running" && v.is_boolean()) {
       if (v.get<bool>()) lab_.start(); else lab_.pause();
     } else if (k == "views" && v.is_object()) {
-      if (v.contains("mechanism")) { ok = readView(v["mechanism"], mechView_) && ok; mechFitted_ = true; }
-      if (v.contains("joint")) { ok = readView(v["joint"], jointView_) && ok; jointFitted_ = true; }
+      if (v.contains("mechanism")) ok = readView(v["mechanism"], mechView_) && ok;
+      if (v.contains("joint")) ok = readView(v["joint"], jointView_) && ok;
+    } else if (k == "lesson" && v.is_string()) {
+      const Lesson* l = findLesson(v.get<std::string>());
+      ok = l != nullptr;
+      if (l) { lessonWatch_ = LessonWatch(*l); selectedLesson_ = l->id; }
     } else if ((k == "show_plots" || k == "show_ellipses" || k == "show_loci" || k == "show_workspace") &&
                v.is_boolean()) {
       bool& flag = k == "show_plots" ? opt_.showPlots : k == "show_ellipses" ? opt_.showEllipses
@@ -287,6 +294,8 @@ std::string App::stateJson() const {
                            : st.result == StaticsCase::Line ? "line" : "not_resistible"},
                   {"tau", vec(st.tau)}, {"residual", st.residual}};
   j["plots"] = {{"samples", lab_.plots().size()}, {"paused", opt_.plotsPaused}};
+  if (lessonWatch_.lesson())
+    j["lesson"] = {{"id", lessonWatch_.lesson()->id}, {"holds", lessonCheck_.holds}, {"check", lessonCheck_.text}};
   const Message* m = lab_.lastMessage();
   j["message"] = m ? m->text : "";
   j["message_severity"] = !m ? "" : m->severity == Severity::Error ? "error"

@@ -5,7 +5,9 @@
 // drawing code) and then draws the panels, which turn pointer input into Lab actions.
 #pragma once
 
+#include "io/lessons.hpp"
 #include "ui/lab.hpp"
+#include "ui/platform_services.hpp"
 #include "ui/theme.hpp"
 #include "ui/view.hpp"
 #include "ui/workspace_fill.hpp"
@@ -17,8 +19,8 @@
 
 namespace fivebar::ui {
 
-enum class Tab { Kinematics = 0, Design, Dynamics, Control, Jacobian };
-constexpr int kTabCount = 5;
+enum class Tab { Kinematics = 0, Design, Dynamics, Control, Jacobian, Lessons };
+constexpr int kTabCount = 6;
 const char* tabName(Tab t);
 
 enum class Drag { None, P, Link1, Link4, Robot, PanMechanism, PanJoint };
@@ -76,6 +78,19 @@ class App {
   Tab tab() const { return tab_; }
   void selectTab(Tab t) { requestTab_ = static_cast<int>(t); }
   bool loadScenarioText(const std::string& json);  // a scenario file incl. its "lab" part
+  // The whole lab as a scenario file (design, dynamics, control, the configuration and
+  // branch, setpoint and force as events at t = 0, and the "lab" view object).
+  Scenario currentScenario() const;
+  std::string currentScenarioJson() const;
+  std::string labJson() const;
+  // Answers of the platform: a file the user picked, a URL fragment to open.
+  bool openFileText(const std::string& name, const std::string& text, const std::string& error);
+  bool openLink(const std::string& fragment);
+  bool loadLesson(const std::string& id);
+  const LessonCheck& lessonCheck() const { return lessonCheck_; }
+  const Lesson* activeLesson() const { return lessonWatch_.lesson(); }
+  void setPlatformServices(PlatformServices* s) { services_ = s; }
+  std::string csvText() const;  // the recorded time series, CSV columns of the command line
   std::string stateJson() const;
   const FrameStats& stats() const { return stats_; }
   std::array<float, 3> clearColor() const;
@@ -91,13 +106,16 @@ class App {
   void drawDynamicsTab();
   void drawControlTab();
   void drawJacobianTab();
+  void drawLessonsTab();
+  void drawLessonBanner();
+  void drawFileSection();
   void drawPlotsWindow();
   void drawStatusLine();
   void drawLegend(bool mechanism, const Rect& r);
   void panAndZoom(View2D& v, const Rect& r, bool hovered, Drag panKind);
   void fitMechanism(const Rect& r);
   void fitJoint(const Rect& r);
-  void applyLabJson(const std::string& labJson);
+  void applyLabJson(const std::string& labJson, bool viewsOnly);
   // Records the screen rectangle of the last widget under a stable name, published in the
   // state JSON ("widgets") so browser tests can click real widgets like a student.
   void mark(const std::string& name);
@@ -118,6 +136,11 @@ class App {
   bool jointRunsDegrees_ = false;
   std::string pendingLab_;
   std::map<std::string, Rect> widgets_;
+  PlatformServices* services_ = nullptr;
+  LessonWatch lessonWatch_;
+  LessonCheck lessonCheck_;
+  std::string selectedLesson_;
+  char filePath_[256] = "five-bar-lab.json";
   Rect plotsRect_;
 };
 

@@ -40,5 +40,6 @@ struct PlotSample {
 constexpr std::size_t kPlotCapacity = 12000;  // samples: 120 s at the 10 ms plot period
 constexpr std::size_t kTraceCapacity = 4000;  // joint-plane trace points
 constexpr double kPlotPeriod = 0.01;          // s of simulated time between samples
+constexpr std::size_t kCsvCapacity = 60000;   // exported samples: the last 600 s at 10 ms
 
 }  // namespace fivebar::ui

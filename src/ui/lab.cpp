@@ -264,6 +264,7 @@ void Lab::start() {
     simStart_ = sim_;
     plots_.clear();
     trace_.clear();
+    samples_.clear();
     lastSampleStep_ = -1;
     simActive_ = true;
     recordSample();
@@ -281,6 +282,7 @@ void Lab::reset() {
   nextEvent_ = 0;
   plots_.clear();
   trace_.clear();
+  samples_.clear();
   lastSampleStep_ = -1;
   out_ = observe(model_, sim_);
   pose_ = out_.pose;
@@ -320,6 +322,7 @@ void Lab::recordSample() {
   p.tau[1] = sim_.tau.y();
   plots_.push(p);
   trace_.push(Vec2(sim_.q[kTheta1], sim_.q[kTheta2]));
+  samples_.push(observe(model_, sim_));
 }
 
 void Lab::advance(double wallSeconds) {
@@ -371,6 +374,7 @@ bool Lab::loadScenario(const Scenario& s) {
   nextEvent_ = 0;
   plots_.clear();
   trace_.clear();
+  samples_.clear();
   lastSampleStep_ = -1;
   running_ = false;
   simActive_ = true;
@@ -383,9 +387,24 @@ bool Lab::loadScenario(const Scenario& s) {
   simStart_ = sim_;
   simStart_.setpoint = sim_.setpoint;
   out_ = observe(model_, sim_);
+  // Show the configuration exactly as the file gives it (θ via FK, or P via IK), not as
+  // the simulation's bar angles reproduce it to rounding; the two agree to ~1e-16 m.
   pose_ = out_.pose;
-  branch_ = out_.branch;
-  if (branch_.assembly == Sign::Zero) branch_.assembly = in.assembly;
+  if (in.kind == InitialState::Kind::Angles) {
+    const ForwardSolutions fk = solveForward(design_, in.theta);
+    for (int k = 0; k < fk.count; ++k)
+      if (fk.count == 1 || fk.assembly[k] == in.assembly) { pose_ = fk.pose[k]; break; }
+  } else {
+    const InverseSolutions ik = solveInverse(design_, in.p);
+    for (int k = 0; k < ik.count; ++k)
+      if (ik.working1[k] == in.working1 && ik.working2[k] == in.working2) { pose_ = ik.pose[k]; break; }
+  }
+  branch_ = branchOf(design_, pose_);
+  if (branch_.assembly == Sign::Zero) branch_.assembly = in.kind == InitialState::Kind::Angles ? in.assembly : Sign::Plus;
+  if (in.kind == InitialState::Kind::Point) {
+    if (branch_.working1 == Sign::Zero) branch_.working1 = in.working1;
+    if (branch_.working2 == Sign::Zero) branch_.working2 = in.working2;
+  }
   if (newDesign) recomputeLoci();
   recordSample();
   refreshDerived();

@@ -96,6 +96,7 @@ class Lab {
   double simTime() const { return sim_.t; }
   const Ring<PlotSample>& plots() const { return plots_; }
   const Ring<Vec2>& trace() const { return trace_; }
+  const Ring<Outputs>& samples() const { return samples_; }  // for the CSV export
 
   const std::vector<Message>& messages() const { return messages_; }
   const Message* lastMessage() const { return messages_.empty() ? nullptr : &messages_.back(); }
@@ -132,6 +133,7 @@ class Lab {
   std::size_t nextEvent_ = 0;
   Ring<PlotSample> plots_{kPlotCapacity};
   Ring<Vec2> trace_{kTraceCapacity};
+  Ring<Outputs> samples_{kCsvCapacity};
   std::int64_t lastSampleStep_ = -1;
 
   std::vector<Message> messages_;

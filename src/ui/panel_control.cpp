@@ -99,6 +99,8 @@ void App::drawControlPanel() {
   ImGui::Checkbox("Plots", &opt_.showPlots);
   ImGui::SameLine();
   ImGui::Checkbox("Legend", &opt_.showLegend);
+  drawFileSection();
+  drawLessonBanner();
   if (!ImGui::BeginTabBar("tabs")) return;
   for (int i = 0; i < kTabCount; ++i) {
     ImGuiTabItemFlags flags = requestTab_ == i ? ImGuiTabItemFlags_SetSelected : 0;
@@ -115,6 +117,7 @@ void App::drawControlPanel() {
         case Tab::Dynamics: drawDynamicsTab(); break;
         case Tab::Control: drawControlTab(); break;
         case Tab::Jacobian: drawJacobianTab(); break;
+        case Tab::Lessons: drawLessonsTab(); break;
       }
       ImGui::EndChild();
       ImGui::EndTabItem();

@@ -1,0 +1,29 @@
+// What the UI asks of the platform for files, links and pictures. The UI never calls the
+// browser or the file system itself: each target implements this (web: downloads, file
+// picker, clipboard, URL fragment; desktop: files next to the program) and answers
+// asynchronous requests through App::openFileText / App::openLink.
+#pragma once
+
+#include <string>
+
+namespace fivebar::ui {
+
+class PlatformServices {
+ public:
+  virtual ~PlatformServices() = default;
+  // Offers `text` to the user as a file (a download in the browser, a file natively).
+  // Returns a short description of where it went ("" on failure).
+  virtual std::string saveText(const std::string& fileName, const std::string& mime, const std::string& text) = 0;
+  // Asks the user for a text file; the answer arrives later through App::openFileText.
+  // `pathHint` is the path typed in the UI (natively the file is read from it at once).
+  virtual bool requestOpenFile(const std::string& pathHint) = 0;
+  virtual bool copyText(const std::string& text) = 0;
+  // Puts the permalink fragment ("#v1=…") in the page's address (web only).
+  virtual void showLink(const std::string& fragment) = 0;
+  // The full link for a fragment (web: origin + path + fragment).
+  virtual std::string linkFor(const std::string& fragment) = 0;
+  // Saves the next drawn frame as PNG.
+  virtual void requestPng(const std::string& fileName) = 0;
+};
+
+}  // namespace fivebar::ui
