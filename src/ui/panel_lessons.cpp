@@ -48,7 +48,7 @@ Scenario App::currentScenario() const {
   // The variables the student sets are stored exactly: θ in forward mode, P in inverse
   // mode (the others are recomputed by the same kinematics, hence identical on load).
   const Branch& b = lab_.branch();
-  auto nonZero = [](Sign s) { return s == Sign::Zero ? Sign::Plus : s; };
+  auto nonZero = [](Sign g) { return g == Sign::Zero ? Sign::Plus : g; };
   const double twoPiTurns = std::floor(lab_.pose().q.x() / kTwoPi) + std::floor(lab_.pose().q.y() / kTwoPi);
   if (lab_.mode() == KinematicsMode::Inverse && !lab_.simulationActive() && twoPiTurns == 0.0 &&
       lab_.poseLabels().working1 != Sign::Zero && lab_.poseLabels().working2 != Sign::Zero) {
