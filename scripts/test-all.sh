@@ -95,6 +95,18 @@ rc=$?
 record sanitizers $rc "$(grep -m1 '^sanitizers:' "$logdir/sanitizers.log" | sed 's/^sanitizers: //') ($(elapsed "$t"))"
 [ $rc = 0 ] || tail -20 "$logdir/sanitizers.log"
 
+# ---- ui-fuzz: the whole UI under random input for 100,000 frames, ASan + UBSan ----
+t=$(date +%s)
+if [ -x build/asan/fivebar-headless ]; then
+  ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+    build/asan/fivebar-headless fuzz --frames 100000 --seed 1 >"$logdir/ui-fuzz.log" 2>&1
+  rc=$?
+  record ui-fuzz $rc "$(grep -m1 -oE '^fuzz: [0-9]+ frames.*failures' "$logdir/ui-fuzz.log" | sed 's/^fuzz: //') under ASan+UBSan ($(elapsed "$t"))"
+  [ $rc = 0 ] || tail -10 "$logdir/ui-fuzz.log"
+else
+  record ui-fuzz 1 "build/asan/fivebar-headless missing (the sanitizer build failed?)"
+fi
+
 # ---- fuzz: each libFuzzer target for 45 s (build/fuzz) ----
 t=$(date +%s)
 scripts/fuzz.sh 45 >"$logdir/fuzz.log" 2>&1
