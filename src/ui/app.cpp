@@ -76,7 +76,7 @@ void App::gesture(const Gesture& g) {
 
 void App::frame(double elapsedSeconds) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (scale_ == 0.0f) setScale(1.0f);
+  IM_ASSERT(scale_ > 0.0f && "call App::setScale before the first ImGui::NewFrame");
   if (elapsedSeconds > 0.0 && std::isfinite(elapsedSeconds)) {
     const double fps = 1.0 / elapsedSeconds;
     stats_.fps = stats_.frames == 0 ? fps : 0.95 * stats_.fps + 0.05 * fps;

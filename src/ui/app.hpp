@@ -64,8 +64,9 @@ class App {
  public:
   App();
 
-  // HiDPI × user scale. Returns true when the font atlas was rebuilt and the renderer
-  // must upload it again.
+  // HiDPI × user scale. Call it before the first ImGui::NewFrame (it rebuilds the font
+  // atlas, which must not change during a frame). Returns true when the atlas was rebuilt
+  // and the renderer must upload it again.
   bool setScale(float scale);
   float scale() const { return scale_; }
 
