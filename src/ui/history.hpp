@@ -2,23 +2,34 @@
 // ScrollingBuffer idea): memory stays flat however long the simulation runs.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
 namespace fivebar::ui {
 
+// The storage grows with the pushes up to the capacity (not allocated and zeroed up front:
+// the lab's rings hold ~9 MB, which cost the web app's start-up a memset and memory growth).
 template <class T>
 class Ring {
  public:
-  explicit Ring(std::size_t capacity) : data_(capacity) {}
+  explicit Ring(std::size_t capacity) : capacity_(capacity) {}
   void push(const T& v) {
-    data_[(start_ + size_) % data_.size()] = v;
-    if (size_ < data_.size()) ++size_;
-    else start_ = (start_ + 1) % data_.size();
+    if (size_ < data_.size()) {             // room in the storage (after a clear)
+      data_[(start_ + size_) % data_.size()] = v;
+      ++size_;
+    } else if (data_.size() < capacity_) {  // growing: start_ is 0 until the first wrap
+      if (data_.size() == data_.capacity()) data_.reserve(std::min(capacity_, 2 * data_.size() + 64));
+      data_.push_back(v);
+      ++size_;
+    } else {                                // full: overwrite the oldest
+      data_[start_] = v;
+      start_ = (start_ + 1) % data_.size();
+    }
   }
   void clear() { start_ = size_ = 0; }
   std::size_t size() const { return size_; }
-  std::size_t capacity() const { return data_.size(); }
+  std::size_t capacity() const { return capacity_; }
   bool empty() const { return size_ == 0; }
   // i-th oldest element, 0 ≤ i < size().
   const T& operator[](std::size_t i) const { return data_[(start_ + i) % data_.size()]; }
@@ -26,6 +37,7 @@ class Ring {
 
  private:
   std::vector<T> data_;
+  std::size_t capacity_ = 0;
   std::size_t start_ = 0, size_ = 0;
 };
 
