@@ -6,6 +6,7 @@
 // and cross(c1−c0, X±−c0) = ±h·D, so X+ lies left of c0→c1.
 #include "fivebar/kinematics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -57,8 +58,11 @@ Intersection intersectCircles(const Vec2& c0, double r0, const Vec2& c1, double 
   const double h2 = r0 * r0 - a * a;
   const Vec2 m = c0 + a * u;
   if (h2 <= (tol * r0)) {  // tangent within rounding: one merged solution
+    // On circle 0 exactly: inside a tiny inner circle (|r0 − r1| ≪ r0) a is very sensitive to
+    // D (da/dD ≈ (r1² − r0²)/2D²), so |a| may exceed r0 by far more than tol (found by fuzzing:
+    // 2.9e-7 m for D within 1.6e-12 m of the boundary). Clamped, both residuals stay ≤ tol.
     out.count = 1;
-    out.left = out.right = m;
+    out.left = out.right = c0 + std::max(-r0, std::min(r0, a)) * u;
     return out;
   }
   const double h = std::sqrt(h2);

@@ -88,6 +88,22 @@ void analysePose(const Design& d, const Pose& pose, Input& in) {
   checkStatics(s);
 }
 
+// For a failed drag check: the case in hex floats (exact, for a regression test).
+std::string describeDrag(const Design& d, const Pose& start, const Branch& br, DragMode mode,
+                         const DragResult& dr, double residual) {
+  char buf[700];
+  std::snprintf(buf, sizeof buf,
+                "\n  residual %.3g m, mode %s, fraction %.17g, reached %d\n  design %a %a %a %a %a\n"
+                "  start q %a %a p %a %a branch %d %d %d\n  reached %a %a pose q %a %a p %a %a",
+                residual, mode == DragMode::Forward ? "forward" : "inverse", dr.fraction,
+                static_cast<int>(dr.reachedTarget), d.l1, d.l2, d.l3, d.l4, d.l5, start.q.x(),
+                start.q.y(), start.p.x(), start.p.y(), static_cast<int>(br.assembly),
+                static_cast<int>(br.working1), static_cast<int>(br.working2), dr.reached.x(),
+                dr.reached.y(), dr.step.pose.q.x(), dr.step.pose.q.y(), dr.step.pose.p.x(),
+                dr.step.pose.p.y());
+  return buf;
+}
+
 void checkStep(const Design& d, const Pose& prev, const KinematicStep& st) {
   FUZZ_CHECK(finite(st.pose));
   FUZZ_CHECK(isLabel(st.poseLabels.assembly) && isLabel(st.poseLabels.working1) &&
@@ -171,7 +187,8 @@ void fuzzOne(Input& in) {
     FUZZ_CHECK(finite(dr.step.pose) && finite(dr.reached));
     FUZZ_CHECK(dr.fraction >= 0.0 && dr.fraction <= 1.0);
     FUZZ_CHECK(dr.step.status != StepStatus::Unreachable);
-    FUZZ_CHECK(closureError(d, dr.step.pose) <= tol);
+    FUZZ_CHECK_MSG(closureError(d, dr.step.pose) <= tol,
+                   describeDrag(d, *start, br, mode, dr, closureError(d, dr.step.pose)));
     FUZZ_CHECK(dr.reachedTarget == dr.why().empty());
     analysePose(d, dr.step.pose, in);
   }

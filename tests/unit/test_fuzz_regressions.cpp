@@ -1,11 +1,13 @@
 // Regressions found by the libFuzzer targets (tests/fuzz/); one test per finding.
 #include "fivebar/ellipses.hpp"
+#include "fivebar/kinematics.hpp"
 #include "fivebar/kinetostatics.hpp"
 #include "fivebar/statics.hpp"
 #include "io/scenario.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <cstddef>
 #include <limits>
 #include <string>
 
@@ -63,4 +65,21 @@ TEST_CASE("an accepted scenario always saves to text that loads back") {
   INFO(back.message);
   CHECK(back.ok);
   CHECK(back.scenario == p.scenario);
+}
+
+// fuzz_kinematics: IK at the folded boundary of a leg whose inner circle is tiny
+// (|l1 − l2| = 4.4 µm), P 1.6e-12 m inside it (within the boundary slack): the merged
+// solution B1 was 2.9e-7 m off its circle. Now both residuals stay at the slack.
+TEST_CASE("IK on a tiny inner boundary circle keeps the loop closed") {
+  const Design d{0x1.999804999998p-1, 0x1.999898059998ap-1, 0x1.999998059999ap-1, 0x1.999999999999ap-1,
+                 0x1.980499999804ap-1};
+  REQUIRE(checkDesign(d).ok);
+  constexpr double kClosureRel = 1e-9;  // of the design's size, as in tests/fuzz/fuzz_kinematics.cpp
+  const double tol = kClosureRel * (d.l1 + d.l2 + d.l3 + d.l4 + d.l5);
+  const InverseSolutions ik = solveInverse(d, Vec2(0x1.14be3365cp-18, 0x1.96dcf724cp-20));
+  REQUIRE(ik.count == 2);
+  for (int k = 0; k < ik.count; ++k) {
+    CHECK(ik.working1[static_cast<std::size_t>(k)] == Sign::Zero);
+    CHECK(closureError(d, ik.pose[static_cast<std::size_t>(k)]) <= tol);
+  }
 }
