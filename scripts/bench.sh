@@ -32,15 +32,15 @@ scripts/build-web.sh >"$out/web-build.log" 2>&1 || { tail -30 "$out/web-build.lo
 . "$here/emsdk.env"
 cmake --build build/web --target fivebar_bench -j"$jobs" >>"$out/web-build.log" 2>&1 ||
   { tail -30 "$out/web-build.log"; exit 1; }
-# A stable copy of the site: another build may rewrite build/web/site meanwhile (a copy taken
-# mid-link pairs a new .wasm with an old .js), so copy again until two copies agree.
-for try in 1 2 3 4 5; do
+# A stable copy of the site: other builds may rewrite build/web/site meanwhile (a copy taken
+# mid-link pairs a new .wasm with an old .js), so copy only once no file of it changed for 15 s
+# and none changed while copying.
+newest() { find build/web/site -type f -printf '%T@\n' | sort -n | tail -1 | cut -d. -f1; }
+for _ in $(seq 60); do
+  before=$(newest)
+  if [ $(( $(date +%s) - before )) -lt 15 ]; then sleep 5; continue; fi
   rm -rf "$out/site" && cp -r build/web/site "$out/site"
-  sleep 2
-  if diff -rq build/web/site "$out/site" >/dev/null 2>&1; then break; fi
-  step "the site changed while copying (another build?), again ($try)"
-  sleep 5
-  scripts/build-web.sh >>"$out/web-build.log" 2>&1 || true
+  [ "$(newest)" = "$before" ] && break
 done
 t_built=$(date +%s)
 

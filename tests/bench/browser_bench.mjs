@@ -78,9 +78,13 @@ try {
     const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
     await context.addInitScript(initScript);
     const page = await context.newPage();
+    const errors = [];
+    page.on('pageerror', (e) => errors.push(e.message));
     await page.goto(server.url);
     await page.waitForFunction(() => window.__fivebarBench && window.__fivebarBench.firstFrameMs !== null, null,
-                               { timeout: 60000 });
+                               { timeout: 60000 }).catch((e) => {
+      throw new Error(`the app drew no frame: ${errors.join('; ') || e.message}`);
+    });
     const r = await page.evaluate(() => {
       const res = performance.getEntriesByType('resource').find((e) => e.name.endsWith('fivebar.wasm'));
       return { ...window.__fivebarBench, wasmFetchedMs: res ? res.responseEnd : null };
