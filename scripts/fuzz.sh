@@ -10,6 +10,8 @@
 set -uo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 cd "$here"
+# One run per build folder at a time (two test-all runs would clobber each other's build/logs).
+mkdir -p build && exec 9>"build/.fuzz.lock" && flock 9
 secs=${1:-60}
 bdir=build/fuzz
 rss_mb=2048
