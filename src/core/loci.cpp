@@ -283,7 +283,9 @@ void computeLoci(const Design& d, LociSet& out, const LociSettings& settings) {
   out.points.clear();
   out.curves.clear();
   if (!checkDesign(d).ok) return;
-  const int N = std::max(settings.samplesPerTurn, 16);
+  // Bounded both ways: too few samples miss turning points, too many exhaust memory.
+  constexpr int kMaxSamplesPerTurn = 1 << 16;
+  const int N = std::clamp(settings.samplesPerTurn, 16, kMaxSamplesPerTurn);
   const double lo = settings.domain == JointDomain::ZeroToTwoPi ? 0.0 : -kPi;
   constexpr int kMinArcSamples = 8;
   for (int fi = 0; fi < kFamilies; ++fi) {
