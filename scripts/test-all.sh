@@ -2,7 +2,7 @@
 # Command 2 of the README: install what is missing, build everything and run every test.
 # Suites: native build (warnings as errors), Catch2 via ctest, the headless OSMesa render
 # and the desktop window under Xvfb, the WebAssembly build, the browser tests, then the soak,
-# the native tests under ASan + UBSan and a short libFuzzer run (see tests/BAD_INPUT.md).
+# the native tests under ASan + UBSan and a short libFuzzer run (see docs/bad-input.md).
 # Prints one summary line per suite and exits non-zero if any suite failed.
 set -uo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Command-line rows of tests/BAD_INPUT.md: `fivebar-headless simulate` with bad scenario
+# Command-line rows of docs/bad-input.md: `fivebar-headless simulate` with bad scenario
 # files exits 1 (2 for usage errors), prints the reason on stderr and writes no CSV.
 # Usage: tests/headless/bad_input.sh [PATH/TO/fivebar-headless]   (default build/native)
 set -uo pipefail

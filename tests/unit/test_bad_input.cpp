@@ -1,4 +1,4 @@
-// The bad-input table of tests/BAD_INPUT.md, one test per row: each bad input that the core,
+// The bad-input table of docs/bad-input.md, one test per row: each bad input that the core,
 // io and command-line layers see is refused with the message the user gets (a substring is
 // checked), and the state stays the last valid one (compared bit for bit), so nothing is lost.
 // The command-line rows are in tests/headless/bad_input.sh.
