@@ -16,16 +16,20 @@ export const artifactsDir = join(here, 'artifacts');
 const mime = {
   '.html': 'text/html; charset=utf-8', '.js': 'text/javascript', '.mjs': 'text/javascript',
   '.wasm': 'application/wasm', '.css': 'text/css', '.svg': 'image/svg+xml', '.png': 'image/png',
-  '.json': 'application/json', '.webmanifest': 'application/manifest+json',
+  '.json': 'application/json', '.webmanifest': 'application/manifest+json', '.txt': 'text/plain',
 };
 
-// Serves siteDir on an ephemeral 127.0.0.1 port. Returns { url, close }.
-export async function serveSite() {
+// Serves `root` (the built site by default) on an ephemeral 127.0.0.1 port.
+// `isDown()` true: connections are dropped, as if the network were gone; `onServe()` counts
+// requests that reached the server. Returns { url, close }.
+export async function serveSite({ root = siteDir, isDown = () => false, onServe = () => {} } = {}) {
   const server = createServer(async (req, res) => {
+    if (isDown()) { req.socket.destroy(); return; }
+    onServe();
     try {
       const path = decodeURIComponent(new URL(req.url, 'http://x').pathname);
-      const file = normalize(join(siteDir, path.endsWith('/') ? path + 'index.html' : path));
-      if (!file.startsWith(siteDir)) throw new Error('outside');
+      const file = normalize(join(root, path.endsWith('/') ? path + 'index.html' : path));
+      if (!file.startsWith(root)) throw new Error('outside');
       const body = await readFile(file);
       res.writeHead(200, { 'Content-Type': mime[extname(file)] || 'application/octet-stream',
                            'Cache-Control': 'no-cache' });
@@ -37,7 +41,10 @@ export async function serveSite() {
   });
   await new Promise((ok) => server.listen(0, '127.0.0.1', ok));
   const { port } = server.address();
-  return { url: `http://127.0.0.1:${port}/`, close: () => new Promise((ok) => server.close(ok)) };
+  return {
+    url: `http://127.0.0.1:${port}/`,
+    close: () => { server.closeAllConnections(); return new Promise((ok) => server.close(ok)); },
+  };
 }
 
 export const chromiumArgs = [

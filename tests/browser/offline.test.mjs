@@ -5,51 +5,29 @@
 // so the test can change sw.js and take the server down without touching build/web/site.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { createServer } from 'node:http';
 import { cp, mkdtemp, readFile, writeFile, rm } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
-import { extname, join, normalize } from 'node:path';
-import { siteDir, launchBrowser, openApp, state, waitFrames, decodePng, nonBackgroundFraction,
+import { join } from 'node:path';
+import { siteDir, serveSite, launchBrowser, openApp, state, waitFrames, decodePng, nonBackgroundFraction,
          saveArtifact } from './harness.mjs';
 
 const kMinDrawnFraction = 0.05;   // of canvas pixels that differ from the background
 const kWorkerTimeoutMs = 60000;   // install = download of the whole shell (wasm included)
 const kPrefix = 'fivebar-shell-';
-const mime = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript', '.wasm': 'application/wasm',
-               '.css': 'text/css', '.svg': 'image/svg+xml', '.png': 'image/png', '.txt': 'text/plain',
-               '.webmanifest': 'application/manifest+json' };
-
 let dir, server, url, browser, down = false, served = 0;
 
 before(async () => {
   dir = await mkdtemp(join(tmpdir(), 'fivebar-offline-'));
   await cp(siteDir, dir, { recursive: true });
-  server = createServer(async (req, res) => {
-    if (down) { req.socket.destroy(); return; }  // the network is gone
-    served++;
-    try {
-      const path = decodeURIComponent(new URL(req.url, 'http://x').pathname);
-      const file = normalize(join(dir, path.endsWith('/') ? path + 'index.html' : path));
-      if (!file.startsWith(dir)) throw new Error('outside');
-      const body = await readFile(file);
-      res.writeHead(200, { 'Content-Type': mime[extname(file)] || 'application/octet-stream',
-                           'Cache-Control': 'no-cache' });
-      res.end(body);
-    } catch {
-      res.writeHead(404, { 'Content-Type': 'text/plain' });
-      res.end('not found');
-    }
-  });
-  await new Promise((ok) => server.listen(0, '127.0.0.1', ok));
-  url = `http://127.0.0.1:${server.address().port}/`;
+  server = await serveSite({ root: dir, isDown: () => down, onServe: () => { served++; } });
+  url = server.url;
   browser = await launchBrowser();
 });
 after(async () => {
   const tc = Date.now();
   await browser?.close();
   console.log(`# browser closed in ${Date.now() - tc} ms`);
-  server?.closeAllConnections();
-  await new Promise((ok) => (server ? server.close(ok) : ok()));
+  await server?.close();
   if (dir) await rm(dir, { recursive: true, force: true });
 });
 
