@@ -75,6 +75,7 @@ Projection project(const Model& m, const detail::Terms& base, const Vec4& q0, Ve
   const double tol = kProjectionUlps * std::numeric_limits<double>::epsilon() *
                      (d.l1 + d.l2 + d.l3 + d.l4 + d.l5);
   detail::Terms t;
+  bool stepped = false;  // q moved after t was evaluated
   for (int it = 0;; ++it) {
     if (it == 0)
       detail::evalTermsOffset(d, m.dynamics, base, q, q - q0, t);
@@ -94,7 +95,16 @@ Projection project(const Model& m, const detail::Terms& base, const Vec4& q0, Ve
     q[kAlpha1] -= d1.y();
     q[kTheta2] -= d2.x();
     q[kAlpha2] -= d2.y();
+    stepped = true;
     if (gmax <= kOneNewtonResidual * (d.l1 + d.l2 + d.l3 + d.l4 + d.l5)) break;
+    stepped = false;  // the next iteration re-evaluates t at the new q
+  }
+  // The velocity projection needs G at the final q: with G from before the last Newton step
+  // a near-degenerate loop (G M⁻¹ Gᵀ badly conditioned) left |G q̇| above checkState's bound
+  // (found by fuzzing: 1.4e-8 at |q̇| = 6, dt = 0.01 s, computed torque).
+  if (stepped) {
+    detail::evalTerms(d, m.dynamics, q, t);
+    if (!(std::fabs(t.detS) > detail::kRankTol * t.scaleS)) return Projection::Singular;
   }
   const Vec2 v = t.G1 * Vec2(qd[kTheta1], qd[kAlpha1]) + t.G2 * Vec2(qd[kTheta2], qd[kAlpha2]);
   const Vec2 mu = inv2(t.S, t.detS) * v;
