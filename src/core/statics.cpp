@@ -14,7 +14,7 @@ bool finite2(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()
 constexpr double kVerticalTol = 1e-12;
 }  // namespace
 
-void solveStatics(const Kinetostatics& k, const Vec2& f, StaticsResult& out, double resistTol) {
+static void solveStaticsUnchecked(const Kinetostatics& k, const Vec2& f, StaticsResult& out, double resistTol) {
   out = StaticsResult{};
   out.kind = k.kind;
   const Mat2& A = k.m.A;
@@ -72,6 +72,27 @@ void solveStatics(const Kinetostatics& k, const Vec2& f, StaticsResult& out, dou
     out.hasSlope = true;
     out.slope = out.lineDir.y() / out.lineDir.x();
     out.intercept = out.tau.y() - out.slope * out.tau.x();
+  }
+}
+
+namespace {
+bool finiteResult(const StaticsResult& r) {
+  return r.tau.allFinite() && r.lineDir.allFinite() && std::isfinite(r.slope) && std::isfinite(r.intercept) &&
+         r.lambda.allFinite() && std::isfinite(r.residual) && r.rangeDir.allFinite() &&
+         r.zeroTorqueForceDir.allFinite();
+}
+}  // namespace
+
+// A force so large that its torques overflow a double (finite f near 1e308 over a tiny det A)
+// cannot be balanced by any representable torque: NotResistible with zeros, never inf/NaN
+// (found by fuzz_kinematics).
+void solveStatics(const Kinetostatics& k, const Vec2& f, StaticsResult& out, double resistTol) {
+  solveStaticsUnchecked(k, f, out, resistTol);
+  if (!finiteResult(out)) {
+    const SingularityKind kind = out.kind;
+    out = StaticsResult{};
+    out.kind = kind;
+    out.result = StaticsCase::NotResistible;
   }
 }
 
