@@ -2,7 +2,8 @@
 # libFuzzer run of every tests/fuzz/fuzz_<name>.cpp target (clang++-14, ASan + UBSan).
 #   scripts/fuzz.sh [SECONDS_PER_TARGET]     default 60
 # Builds build/fuzz (FIVEBAR_FUZZ=ON, FIVEBAR_APPS=OFF, cmake/FivebarFuzz.cmake), runs each
-# target on a copy of its seed corpus tests/fuzz/corpus/<name>/ (the repo corpus is never
+# target (libFuzzer seed FUZZ_SEED, default 1: the test command is reproducible; pass another
+# seed, or run longer, to explore) on a copy of its seed corpus tests/fuzz/corpus/<name>/ (the repo corpus is never
 # written), and prints one line per target: executions, coverage (cov: / ft: of libFuzzer's
 # final status line), corpus size and crashes. Crash inputs and logs stay in
 # build/fuzz/run/<name>/. Exits non-zero if a target crashed or the build failed.
@@ -38,7 +39,7 @@ for bin in "$bdir"/fuzz_*; do
   run="$bdir/run/$name"
   rm -rf "$run" && mkdir -p "$run/corpus"
   [ -d "tests/fuzz/corpus/$name" ] && cp tests/fuzz/corpus/"$name"/* "$run/corpus/" 2>/dev/null
-  opts=(-max_total_time="$secs" -rss_limit_mb="$rss_mb" -timeout="$timeout_s" -print_final_stats=1
+  opts=(-seed="${FUZZ_SEED:-1}" -max_total_time="$secs" -rss_limit_mb="$rss_mb" -timeout="$timeout_s" -print_final_stats=1
         -artifact_prefix="$run/")
   [ -f "tests/fuzz/$name.dict" ] && opts+=(-dict="tests/fuzz/$name.dict")
   case $name in scenario|permalink) opts+=(-max_len=8192) ;; esac
