@@ -2,7 +2,8 @@
 #   native  (g++):  fivebar (GLFW desktop), fivebar-headless (OSMesa render + simulate),
 #                   fivebar_tests (Catch2, via ctest), fivebar_bench
 #   web     (em++): build/web/site/ (index.html, .js, .wasm and assets), fivebar_bench.js
-# Layers: include/fivebar + src/core (Eigen + std only) <- src/io (JSON) <- src/ui (ImGui)
+# Layers: include/fivebar + src/core (Eigen + std only) <- src/io (JSON) <- src/session
+#         (document, run, undo) <- src/ui (ImGui)
 #         <- src/platform (GLFW / emscripten / OSMesa / GL; one entry point per target).
 cmake_minimum_required(VERSION 3.20)
 project(fivebar VERSION 0.1.0 LANGUAGES C CXX)
@@ -54,6 +55,12 @@ if(FIVEBAR_IO_SOURCES)
   target_include_directories(fivebar_io PUBLIC src)
   target_link_libraries(fivebar_io PUBLIC fivebar_core fivebar::json PRIVATE fivebar_flags)
 endif()
+
+# ---- session: one lab session (document, run, undo) over io; no UI ----
+file(GLOB FIVEBAR_SESSION_SOURCES CONFIGURE_DEPENDS src/session/*.cpp)
+add_library(fivebar_session STATIC ${FIVEBAR_SESSION_SOURCES})
+target_include_directories(fivebar_session PUBLIC src)
+target_link_libraries(fivebar_session PUBLIC fivebar_io PRIVATE fivebar_flags)
 
 if(FIVEBAR_APPS)
   include(FivebarApps)         # imgui, fivebar_ui, platform entry points, web site

@@ -19,7 +19,7 @@ include(FivebarFont)
 file(GLOB FIVEBAR_UI_SOURCES CONFIGURE_DEPENDS src/ui/*.cpp)
 add_library(fivebar_ui STATIC ${FIVEBAR_UI_SOURCES} ${FIVEBAR_FONT_CPP})
 target_include_directories(fivebar_ui PUBLIC src)
-target_link_libraries(fivebar_ui PUBLIC fivebar_core $<TARGET_NAME_IF_EXISTS:fivebar_io> fivebar::json imgui_core
+target_link_libraries(fivebar_ui PUBLIC fivebar_core fivebar_session fivebar::json imgui_core
                       PRIVATE fivebar_flags)
 
 if(EMSCRIPTEN)

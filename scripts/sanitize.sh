@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The native test suite under AddressSanitizer + UndefinedBehaviorSanitizer (g++):
 #   scripts/sanitize.sh
-# Builds build/asan (FIVEBAR_SANITIZE=address,undefined, warnings as errors; the apps too
+# Builds build/asan (FIVEBAR_SANITIZE=address,undefined at -O1 -g0: half the build time of
+# RelWithDebInfo, function names still in reports; warnings as errors; the apps too
 # when Dear ImGui is present, so fivebar_ui and fivebar-headless are covered) and runs ctest
 # there (Catch2 tests + the short soak), then the command-line bad-input checks with the
 # sanitized fivebar-headless. Any sanitizer report aborts its process (halt_on_error,
@@ -21,7 +22,7 @@ export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 mkdir -p "$bdir"
 t=$(date +%s)
 if [ ! -f "$bdir/build.ninja" ]; then
-  cmake -S . -B "$bdir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=g++ \
+  cmake -S . -B "$bdir" -G Ninja -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_FLAGS_SANITIZE="-O1 -g0" -DCMAKE_C_FLAGS_SANITIZE="-O1 -g0" -DCMAKE_CXX_COMPILER=g++ \
     -DFIVEBAR_SANITIZE=address,undefined -DFIVEBAR_WERROR=ON -DFIVEBAR_APPS=$apps \
     -DFIVEBAR_BENCH=OFF >"$bdir/configure.log" 2>&1 ||
     { echo "sanitizers: configure failed (see $bdir/configure.log)"; tail -20 "$bdir/configure.log"; exit 1; }

@@ -12,7 +12,7 @@ if(NOT TARGET fivebar_ui)  # core-only build (-DFIVEBAR_APPS=OFF): no UI tests
 endif()
 add_executable(fivebar_tests ${FIVEBAR_TEST_SOURCES})
 target_link_libraries(fivebar_tests PRIVATE fivebar_catch_main fivebar_core
-                      $<TARGET_NAME_IF_EXISTS:fivebar_io> $<TARGET_NAME_IF_EXISTS:fivebar_ui>
+                      $<TARGET_NAME_IF_EXISTS:fivebar_io> fivebar_session $<TARGET_NAME_IF_EXISTS:fivebar_ui>
                       fivebar_flags)
 target_compile_definitions(fivebar_tests PRIVATE FIVEBAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 catch_discover_tests(fivebar_tests TEST_PREFIX "unit:" PROPERTIES TIMEOUT 600)

@@ -7,6 +7,8 @@
 //   Crossings: sign changes of det A (assembly mode) / det B (working modes) between updates.
 #include "io/lessons.hpp"
 
+#include "io/lab_settings.hpp"
+
 #include "fivebar/kinetostatics.hpp"
 #include "fivebar/loci.hpp"
 #include "fivebar/statics.hpp"
@@ -41,14 +43,14 @@ std::string signText(Sign s) { return s == Sign::Plus ? "+" : s == Sign::Minus ?
 int sgn(double v) { return (v > 0.0) - (v < 0.0); }
 
 std::string labJson(const char* mode, const char* tab, bool running, double speed, bool plots) {
-  Json j;
-  j["mode"] = mode;
-  j["tab"] = tab;
-  j["running"] = running;
-  if (speed > 0.0) j["speed"] = speed;
-  j["show_ellipses"] = true;
-  j["show_plots"] = plots;
-  return j.dump();  // compact: exactly what parseScenario keeps, so round trips are exact
+  LabSettings l;
+  l.mode = mode;
+  l.tab = tab;
+  l.running = running;
+  if (speed > 0.0) l.speed = speed;
+  l.showEllipses = true;
+  l.showPlots = plots;
+  return writeLabSettings(l);  // compact: exactly what parseScenario keeps, so round trips are exact
 }
 
 Scenario kinematicScenario(const Vec2& theta, const char* mode, const char* tab) {
@@ -230,7 +232,11 @@ std::string formatLessonNumber(double v, int digits) {
 }
 
 const std::vector<Lesson>& lessons() {
-  static const std::vector<Lesson> all = buildLessons();
+  static const std::vector<Lesson> all = [] {
+    std::vector<Lesson> ls = buildLessons();
+    for (Lesson& l : ls) completeInitialLabels(l.scenario);  // as a file of it reads back
+    return ls;
+  }();
   return all;
 }
 

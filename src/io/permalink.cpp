@@ -1,6 +1,8 @@
 // Permalink codec (permalink.hpp): scenario ↔ "#v1=" + base64url(compact JSON).
 #include "io/permalink.hpp"
 
+#include <cstring>
+
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
@@ -166,14 +168,18 @@ PermalinkDecode decodePermalink(const std::string& fragment) {
     return out;
   }
   const std::string body = fragment[0] == '#' ? fragment.substr(1) : fragment;
-  const std::string prefix = std::string(kPermalinkPrefix).substr(1);  // "v1="
-  if (body.compare(0, prefix.size(), prefix) != 0) {
+  // "#v2=" (written since the run snapshot) and "#v1=" (older links) carry the same encoding;
+  // the scenario's own "version" says what it holds.
+  std::string prefix;
+  for (const char* p : {kPermalinkPrefix, kPermalinkPrefixV1})
+    if (body.compare(0, std::strlen(p) - 1, p + 1) == 0) prefix = p + 1;
+  if (prefix.empty()) {
     if (body.size() > 1 && body[0] == 'v' && body.find('=') != std::string::npos &&
         body.find('=') < 8)
       out.message = "the link is of version '" + body.substr(1, body.find('=') - 1) +
-                    "', this Five-Bar Lab reads version 1 ('#v1=…')";
+                    "', this Five-Bar Lab reads versions 1 and 2 ('#v1=…', '#v2=…')";
     else
-      out.message = "not a Five-Bar Lab link (it must start with '#v1=')";
+      out.message = "not a Five-Bar Lab link (it must start with '#v2=' or '#v1=')";
     return out;
   }
   std::string json, why;
@@ -182,7 +188,7 @@ PermalinkDecode decodePermalink(const std::string& fragment) {
     return out;
   }
   if (json.empty()) {
-    out.message = "the link is empty after '#v1='";
+    out.message = "the link is empty after '#" + prefix + "'";
     return out;
   }
   if (!validUtf8(json)) {

@@ -1,8 +1,8 @@
 // Permalinks: the whole lab state (a Scenario, including its "lab" UI object) in the URL
 // fragment, so that opening the link restores it exactly.
 //
-// Format, version 1:
-//   fragment = "#v1=" base64url( compact-JSON )
+// Format, version 2 (version 1, "#v1=", is read too: same encoding, a version-1 scenario):
+//   fragment = "#v2=" base64url( compact-JSON )
 //   compact-JSON = the scenario file of tests/scenarios/SCHEMA.md (every key written, numbers
 //                  in shortest round-trip form), without whitespace: serialiseScenario, then
 //                  re-dumped compactly. UTF-8.
@@ -27,7 +27,8 @@
 namespace fivebar {
 
 constexpr std::size_t kMaxFragmentBytes = 64u * 1024u;  // longer fragments are refused
-constexpr const char* kPermalinkPrefix = "#v1=";
+constexpr const char* kPermalinkPrefix = "#v2=";    // written
+constexpr const char* kPermalinkPrefixV1 = "#v1=";  // still read
 constexpr int kMaxPermalinkDepth = 32;  // JSON nesting (a scenario needs 4; "lab" views a few more)
 
 // The fragment for a scenario, including the leading '#'. The "lab" text is re-dumped

@@ -3,6 +3,8 @@
 // types and out-of-range values are errors naming the key path.
 #include "io/scenario.hpp"
 
+#include "io/timeline.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -168,15 +170,17 @@ void readInitial(Reader& r, const Json& j, InitialState& s) {
   }
   if (byTheta) {
     s.kind = InitialState::Kind::Angles;
-    if (j.contains("working")) { r.fail("initial.working", "goes with \"P\", not with \"theta\""); return; }
     if (!r.vec2(j["theta"], "initial.theta", -kMaxSetpoint, kMaxSetpoint, "rad", s.theta)) return;
     if (!j.contains("assembly")) { r.fail("initial.assembly", "missing (\"+\" or \"-\")"); return; }
-    if (!r.sign(j["assembly"], "initial.assembly", s.assembly)) return;
   } else {
     s.kind = InitialState::Kind::Point;
-    if (j.contains("assembly")) { r.fail("initial.assembly", "goes with \"theta\", not with \"P\""); return; }
     if (!r.vec2(j["P"], "initial.P", -4.0 * kMaxLength, 4.0 * kMaxLength, "m", s.p)) return;
     if (!j.contains("working")) { r.fail("initial.working", "missing ([\"+\"|\"-\", \"+\"|\"-\"])"); return; }
+  }
+  if (j.contains("assembly")) {
+    if (!r.sign(j["assembly"], "initial.assembly", s.assembly)) return;
+  }
+  if (j.contains("working")) {
     const Json& w = j["working"];
     if (!w.is_array() || w.size() != 2) { r.fail("initial.working", "must be an array of 2 signs"); return; }
     if (!r.sign(w[0], "initial.working[0]", s.working1)) return;
@@ -184,6 +188,24 @@ void readInitial(Reader& r, const Json& j, InitialState& s) {
   }
   if (j.contains("omega")) r.vec2(j["omega"], "initial.omega", -kMaxOmega, kMaxOmega, "rad/s", s.omega);
 }
+
+}  // namespace
+
+void completeInitialLabels(Scenario& s) {
+  InitialState& in = s.initial;
+  Pose pose;
+  if (!initialPose(s, pose)) return;  // validation reports it with the core's reason
+  const Branch b = branchOf(s.model.design, pose);
+  auto settle = [](Sign& label, Sign of) { if (of != Sign::Zero) label = of; };
+  if (in.kind == InitialState::Kind::Angles) {
+    settle(in.working1, b.working1);
+    settle(in.working2, b.working2);
+  } else {
+    settle(in.assembly, b.assembly);
+  }
+}
+
+namespace {
 
 void readEvents(Reader& r, const Json& j, std::vector<Event>& out) {
   if (!j.is_array()) { r.fail("events", "must be an array"); return; }
@@ -212,6 +234,70 @@ void readEvents(Reader& r, const Json& j, std::vector<Event>& out) {
   }
 }
 
+// Bounds of a run snapshot beyond those of the core's checkState (finite, loop closed).
+constexpr double kMaxRunAngle = 1e9;     // rad: passive bars may spin for a long time
+constexpr double kMaxRunRate = 1e6;      // rad/s
+constexpr double kMaxRunIntegral = 1e12; // rad·s
+
+template <int N>
+bool readFixed(Reader& r, const Json& j, const std::string& path, double bound, const char* unit,
+               Eigen::Matrix<double, N, 1>& out) {
+  std::array<double, N> a{};
+  if (!r.numbers(j, path, -bound, bound, unit, a)) return false;
+  for (int i = 0; i < N; ++i) out[i] = a[static_cast<std::size_t>(i)];
+  return true;
+}
+
+void readRun(Reader& r, const Json& j, std::optional<ScenarioRun>& out) {
+  if (!r.object(j, "run", {"step", "t", "q", "qd", "integral", "setpoint", "force", "tau", "next_event"})) return;
+  for (const char* k : {"step", "t", "q", "qd", "integral", "setpoint", "force", "tau", "next_event"})
+    if (!j.contains(k)) { r.fail(std::string("run.") + k, "missing (a run snapshot is written whole)"); return; }
+  ScenarioRun run;
+  State& st = run.state;
+  const Json& n = j["step"];
+  if (!n.is_number_integer() || n.get<long long>() < 0) { r.fail("run.step", "must be an integer ≥ 0"); return; }
+  st.step = n.get<std::int64_t>();
+  if (!r.number(j["t"], "run.t", 0.0, kMaxDuration, "s", st.t)) return;
+  if (!readFixed<4>(r, j["q"], "run.q", kMaxRunAngle, "rad", st.q)) return;
+  if (!readFixed<4>(r, j["qd"], "run.qd", kMaxRunRate, "rad/s", st.qd)) return;
+  if (!readFixed<2>(r, j["integral"], "run.integral", kMaxRunIntegral, "rad·s", st.integral)) return;
+  if (!r.vec2(j["setpoint"], "run.setpoint", -kMaxSetpoint, kMaxSetpoint, "rad", st.setpoint)) return;
+  if (!r.vec2(j["force"], "run.force", -kMaxForce, kMaxForce, "N", st.force)) return;
+  if (!r.vec2(j["tau"], "run.tau", -kMaxRunIntegral, kMaxRunIntegral, "N·m", st.tau)) return;
+  const Json& e = j["next_event"];
+  if (!e.is_number_integer() || e.get<long long>() < 0) { r.fail("run.next_event", "must be an integer ≥ 0"); return; }
+  run.nextEvent = e.get<std::size_t>();
+  out = run;
+}
+
+// The snapshot against the rest of the scenario: on the step grid, within the duration,
+// the timeline cursor where the timeline puts it, a closed loop, a reachable setpoint.
+void validateRun(Reader& r, const Scenario& s) {
+  const ScenarioRun& run = *s.run;
+  const State& st = run.state;
+  const std::int64_t last = totalSteps(s);
+  if (st.step > last) { r.fail("run.step", "after the end (duration / dt = " + std::to_string(last) + ")"); return; }
+  const double t = static_cast<double>(st.step) * s.model.dt;
+  if (std::fabs(st.t - t) > 1e-9 * std::max(1.0, t)) { r.fail("run.t", "must be step · dt = " + num(t) + " s"); return; }
+  if (run.nextEvent > s.events.size()) {
+    r.fail("run.next_event", "must be ≤ the number of events (" + std::to_string(s.events.size()) + ")");
+    return;
+  }
+  for (std::size_t i = 0; i < s.events.size(); ++i) {
+    const bool applied = i < run.nextEvent, due = eventStep(s, s.events[i]) <= st.step;
+    if (applied != due) {
+      r.fail("run.next_event", "events[" + std::to_string(i) + "] at t = " + num(s.events[i].t) + " s " +
+                                   (applied ? "is after" : "is due at or before") + " the run's t = " + num(t) + " s");
+      return;
+    }
+  }
+  const Check c = checkState(s.model, st);
+  if (!c.ok) { r.fail("run", c.message); return; }
+  State probe = st;
+  const Check sp = setSetpoint(s.model, probe, st.setpoint);
+  if (!sp.ok) { r.fail("run.setpoint", sp.message); return; }
+}
+
 // Cross-field checks: grid alignment, initial state, every event against the model.
 void validate(Reader& r, const Scenario& s) {
   const Model& m = s.model;
@@ -222,8 +308,11 @@ void validate(Reader& r, const Scenario& s) {
   if (s.outputDt > s.duration) { r.fail("output_dt", "must not exceed duration"); return; }
   const Check mc = checkModel(m);
   if (!mc.ok) { r.error = mc.message; return; }  // starts with its key path
+  Scenario initialOnly = s;  // the initial state alone (events are checked one by one below)
+  initialOnly.events.clear();
+  initialOnly.run.reset();
   ScenarioRun run;
-  const Check sc = startScenario(s, run);
+  const Check sc = startFromInitial(initialOnly, run);
   if (!sc.ok) { r.error = "initial." + sc.message; return; }
   for (std::size_t i = 0; i < s.events.size(); ++i) {
     const Event& e = s.events[i];
@@ -231,14 +320,15 @@ void validate(Reader& r, const Scenario& s) {
     if (e.t > s.duration) { r.fail(path + ".t", "after the end (duration = " + num(s.duration) + " s)"); return; }
     if (!onGrid(e.t, dt, n)) { r.fail(path + ".t", "must be a multiple of dt = " + num(dt) + " s"); return; }
     if (e.hasSetpoint) {
-      const Check c = setSetpoint(run.model, run.state, e.setpoint);
+      const Check c = setSetpoint(m, run.state, e.setpoint);
       if (!c.ok) { r.error = path + "." + c.message; return; }
     }
     if (e.hasForce) {
-      const Check c = setForce(run.model, run.state, e.force);
+      const Check c = setForce(m, run.state, e.force);
       if (!c.ok) { r.error = path + "." + c.message; return; }
     }
   }
+  if (s.run) validateRun(r, s);
 }
 
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
@@ -255,6 +345,29 @@ std::string signText(Sign s) { return std::string(1, signChar(s)); }
 
 }  // namespace
 
+bool initialPose(const Scenario& s, Pose& out) {
+  const Design& d = s.model.design;
+  const InitialState& in = s.initial;
+  if (in.kind == InitialState::Kind::Angles) {
+    const ForwardSolutions fk = solveForward(d, in.theta);
+    for (int k = 0; k < fk.count; ++k)
+      if (fk.count == 1 || fk.assembly[k] == in.assembly) { out = fk.pose[k]; return true; }
+  } else {
+    const InverseSolutions ik = solveInverse(d, in.p);
+    for (int k = 0; k < ik.count; ++k)
+      if (ik.working1[k] == in.working1 && ik.working2[k] == in.working2) { out = ik.pose[k]; return true; }
+  }
+  return false;
+}
+
+bool operator==(const ScenarioRun& a, const ScenarioRun& b) { return a.state == b.state && a.nextEvent == b.nextEvent; }
+
+Check validateScenario(const Scenario& s) {
+  Reader r;
+  validate(r, s);
+  return r.error.empty() ? Check{} : Check{false, r.error};
+}
+
 bool operator==(const Scenario& a, const Scenario& b) {
   const Model &ma = a.model, &mb = b.model;
   const bool model = ma.design == mb.design && ma.dynamics.mass == mb.dynamics.mass &&
@@ -265,11 +378,12 @@ bool operator==(const Scenario& a, const Scenario& b) {
                      ma.dynamics.friction.P == mb.dynamics.friction.P &&
                      ma.control == mb.control && sameBits(ma.dt, mb.dt);
   const InitialState &ia = a.initial, &ib = b.initial;
-  bool initial = ia.kind == ib.kind && sameV(ia.omega, ib.omega);
+  bool initial = ia.kind == ib.kind && sameV(ia.omega, ib.omega) && ia.assembly == ib.assembly &&
+                 ia.working1 == ib.working1 && ia.working2 == ib.working2;
   if (ia.kind == InitialState::Kind::Angles)
-    initial = initial && sameV(ia.theta, ib.theta) && ia.assembly == ib.assembly;
+    initial = initial && sameV(ia.theta, ib.theta);
   else
-    initial = initial && sameV(ia.p, ib.p) && ia.working1 == ib.working1 && ia.working2 == ib.working2;
+    initial = initial && sameV(ia.p, ib.p);
   if (a.events.size() != b.events.size()) return false;
   for (std::size_t i = 0; i < a.events.size(); ++i) {
     const Event &x = a.events[i], &y = b.events[i];
@@ -278,7 +392,7 @@ bool operator==(const Scenario& a, const Scenario& b) {
       return false;
   }
   return model && initial && sameBits(a.duration, b.duration) && sameBits(a.outputDt, b.outputDt) &&
-         a.lab == b.lab;
+         a.lab == b.lab && a.run == b.run;
 }
 
 ScenarioParse parseScenario(const std::string& text) {
@@ -327,14 +441,20 @@ ScenarioParse parseScenario(const std::string& text) {
   Reader r;
   Scenario s;
   if (!r.object(j, "", {"version", "design", "dynamics", "control", "initial", "events",
-                                    "duration", "output_dt", "dt", "lab"})) {
+                                    "duration", "output_dt", "dt", "lab", "run"})) {
     out.message = r.error;
     return out;
   }
+  long long version = 1;
   if (j.contains("version")) {
     const Json& v = j["version"];
-    if (!v.is_number_integer() || v.get<long long>() != kScenarioVersion)
-      r.fail("version", "must be " + std::to_string(kScenarioVersion));
+    if (!v.is_number_integer() || v.get<long long>() < 1 || v.get<long long>() > kScenarioVersion)
+      r.fail("version", "must be 1 or " + std::to_string(kScenarioVersion));
+    else version = v.get<long long>();
+  }
+  if (j.contains("run")) {
+    if (version < 2) r.fail("run", "needs \"version\": 2 (version 1 files have no run snapshot)");
+    else readRun(r, j["run"], s.run);
   }
   if (j.contains("design")) readDesign(r, j["design"], s.model.design);
   if (j.contains("dynamics")) readDynamics(r, j["dynamics"], s.model.dynamics);
@@ -348,7 +468,10 @@ ScenarioParse parseScenario(const std::string& text) {
     if (!j["lab"].is_object()) r.fail("lab", "must be an object");
     else s.lab = j["lab"].dump();
   }
+  if (r.error.empty()) completeInitialLabels(s);
   if (r.error.empty()) validate(r, s);
+  // The core keeps t = step · dt exactly; a hand-written t within round-off takes that value.
+  if (r.error.empty() && s.run) s.run->state.t = static_cast<double>(s.run->state.step) * s.model.dt;
   if (!r.error.empty()) {
     out.message = r.error;
     return out;
@@ -401,13 +524,13 @@ std::string serialiseScenario(const Scenario& s) {
                   {"I", arr(m.control.I)}, {"D", arr(m.control.D)},
                   {"torque_limit", arr(m.control.torqueLimit)}};
   j["dt"] = m.dt;
+  const Json working = Json::array({signText(s.initial.working1), signText(s.initial.working2)});
   if (s.initial.kind == InitialState::Kind::Angles) {
     j["initial"] = {{"theta", arr(s.initial.theta)}, {"assembly", signText(s.initial.assembly)},
-                    {"omega", arr(s.initial.omega)}};
+                    {"working", working}, {"omega", arr(s.initial.omega)}};
   } else {
-    j["initial"] = {{"P", arr(s.initial.p)},
-                    {"working", Json::array({signText(s.initial.working1), signText(s.initial.working2)})},
-                    {"omega", arr(s.initial.omega)}};
+    j["initial"] = {{"P", arr(s.initial.p)}, {"working", working},
+                    {"assembly", signText(s.initial.assembly)}, {"omega", arr(s.initial.omega)}};
   }
   Json ev = Json::array();
   for (const Event& e : s.events) {
@@ -421,64 +544,19 @@ std::string serialiseScenario(const Scenario& s) {
   j["duration"] = s.duration;
   j["output_dt"] = s.outputDt;
   if (!s.lab.empty()) j["lab"] = Json::parse(s.lab);
+  if (s.run) {
+    const State& st = s.run->state;
+    Json q = Json::array(), qd = Json::array();
+    for (int i = 0; i < 4; ++i) { q.push_back(st.q[i]); qd.push_back(st.qd[i]); }
+    j["run"] = {{"step", st.step}, {"t", st.t}, {"q", q}, {"qd", qd}, {"integral", arr(st.integral)},
+                {"setpoint", arr(st.setpoint)}, {"force", arr(st.force)}, {"tau", arr(st.tau)},
+                {"next_event", s.run->nextEvent}};
+  }
   // Indented for people; compact when indenting would push an accepted scenario (e.g. one
   // with tens of thousands of events) past kMaxScenarioBytes, so that it still loads back.
   std::string text = j.dump(2) + "\n";
   if (text.size() > kMaxScenarioBytes) text = j.dump() + "\n";
   return text;
-}
-
-std::int64_t eventStep(const Scenario& s, const Event& e) {
-  return static_cast<std::int64_t>(std::llround(e.t / s.model.dt));
-}
-
-Check startScenario(const Scenario& s, ScenarioRun& run) {
-  ScenarioRun r;
-  r.model = s.model;
-  const InitialState& i = s.initial;
-  const Check c = i.kind == InitialState::Kind::Angles
-                      ? initStateFromAngles(r.model, i.theta, i.assembly, i.omega, r.state)
-                      : initStateFromPoint(r.model, i.p, i.working1, i.working2, i.omega, r.state);
-  if (!c.ok) return c;
-  r.totalSteps = std::llround(s.duration / s.model.dt);
-  r.outputEvery = std::max<std::int64_t>(1, std::llround(s.outputDt / s.model.dt));
-  run = r;
-  return {};
-}
-
-Check applyDueEvents(const Scenario& s, ScenarioRun& run) {
-  while (run.nextEvent < s.events.size() &&
-         eventStep(s, s.events[run.nextEvent]) <= run.state.step) {
-    const Event& e = s.events[run.nextEvent++];
-    if (e.hasSetpoint) {
-      const Check c = setSetpoint(run.model, run.state, e.setpoint);
-      if (!c.ok) return c;
-    }
-    if (e.hasForce) {
-      const Check c = setForce(run.model, run.state, e.force);
-      if (!c.ok) return c;
-    }
-  }
-  return {};
-}
-
-Check runScenario(const Scenario& s, const SampleFn& onSample) {
-  ScenarioRun run;
-  Check c = startScenario(s, run);
-  if (!c.ok) return c;
-  for (std::int64_t n = 0; n <= run.totalSteps; ++n) {
-    c = applyDueEvents(s, run);
-    if (!c.ok) return c;
-    if (n % run.outputEvery == 0) onSample(run.model, run.state);
-    if (n == run.totalSteps) break;
-    const StepResult sr = step(run.model, run.state);
-    if (!sr.ok) {
-      char buf[64];
-      std::snprintf(buf, sizeof buf, "at t = %.6g s: ", run.state.t);
-      return {false, std::string(buf) + sr.reason};
-    }
-  }
-  return {};
 }
 
 }  // namespace fivebar

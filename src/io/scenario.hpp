@@ -2,6 +2,10 @@
 // README.md, "Scenario files"), shared by the command line, the tests, the app's lessons
 // and the benchmarks. Parsing validates everything before anything runs; each message
 // names the key path, e.g. "control.P[1]: must be a finite number in [0, 1e+06]".
+//
+// Version 2 adds the optional "run" snapshot (everything that evolves: the core State and
+// the timeline cursor), so a saved lab or a link continues exactly where it was. Version-1
+// files (no "run") load as before. The timeline that plays a scenario is in timeline.hpp.
 #pragma once
 
 #include "fivebar/simulation.hpp"
@@ -9,6 +13,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,17 +21,20 @@ namespace fivebar {
 
 constexpr std::size_t kMaxScenarioBytes = 1u << 20;  // 1 MiB: larger files are rejected
 constexpr double kMaxDuration = 1e5;                 // s
-constexpr int kScenarioVersion = 1;
+constexpr int kScenarioVersion = 2;      // written; 1 and 2 are read
 
 // How the robot starts: from the inputs θ in an assembly mode, or from P in working modes.
+// The other labels (working modes with θ, assembly with P) are those of the pose, except
+// exactly on a singularity, where the pose's own label is 0 and they say which branch the
+// lab follows from there (version 2 writes them; a version-1 file takes the pose's, or "+").
 struct InitialState {
   enum class Kind : std::uint8_t { Angles, Point };
   Kind kind = Kind::Angles;
   Vec2 theta = Vec2(1.2, 2.0);  // rad (Kind::Angles)
-  Sign assembly = Sign::Plus;   //     (Kind::Angles)
   Vec2 p = Vec2::Zero();        // m   (Kind::Point)
-  Sign working1 = Sign::Plus;   //     (Kind::Point)
-  Sign working2 = Sign::Plus;   //     (Kind::Point)
+  Sign assembly = Sign::Plus;   // solves θ (Kind::Angles), follows (Kind::Point)
+  Sign working1 = Sign::Plus;   // solve P (Kind::Point), follow (Kind::Angles)
+  Sign working2 = Sign::Plus;
   Vec2 omega = Vec2::Zero();    // (θ̇1, θ̇2), rad/s
 };
 
@@ -39,6 +47,16 @@ struct Event {
   Vec2 force = Vec2::Zero();  // f at P, N
 };
 
+// A scenario being played (MuJoCo's mjData): the core State and the timeline cursor.
+// Invariant: the events due at state.step are applied (nextEvent is past them), so a ScenarioRun
+// saved at any step continues exactly like the uninterrupted one.
+struct ScenarioRun {
+  State state;
+  std::size_t nextEvent = 0;  // index of the first event not applied yet
+};
+bool operator==(const ScenarioRun& a, const ScenarioRun& b);  // bitwise on the State
+inline bool operator!=(const ScenarioRun& a, const ScenarioRun& b) { return !(a == b); }
+
 struct Scenario {
   Model model;                // design, dynamics, control, dt
   InitialState initial;
@@ -46,6 +64,7 @@ struct Scenario {
   double duration = 20.0;     // s, a multiple of dt
   double outputDt = 0.01;     // s, a multiple of dt: one CSV row every outputDt (and t = 0)
   std::string lab;            // raw JSON text of the optional "lab" object (UI state), "" = absent
+  std::optional<ScenarioRun> run;     // version 2: where the run is (absent: at the initial state, t = 0)
 };
 bool operator==(const Scenario& a, const Scenario& b);  // exact, every field
 inline bool operator!=(const Scenario& a, const Scenario& b) { return !(a == b); }
@@ -64,25 +83,16 @@ ScenarioParse loadScenarioFile(const std::string& path);
 // indented, or compact if the indented text would exceed kMaxScenarioBytes.
 std::string serialiseScenario(const Scenario& s);
 
-// A scenario being played: model, state and the timeline position.
-struct ScenarioRun {
-  Model model;
-  State state;
-  std::size_t nextEvent = 0;     // index of the first event not applied yet
-  std::int64_t totalSteps = 0;   // duration / dt
-  std::int64_t outputEvery = 1;  // output_dt / dt
-};
-// Initial state; applies nothing yet. Fails only for a scenario that was not validated.
-Check startScenario(const Scenario& s, ScenarioRun& run);
-// Applies the events due at run.state.step (t = step·dt), in file order.
-Check applyDueEvents(const Scenario& s, ScenarioRun& run);
-// The step index of an event time.
-std::int64_t eventStep(const Scenario& s, const Event& e);
+// The configuration exactly as the initial state gives it: θ through FK in its assembly
+// mode, or P through IK in its working modes. False if no solution has those labels.
+bool initialPose(const Scenario& s, Pose& out);
+// Sets the labels that do not solve the pose to the pose's own (where they are not 0), as
+// parsing does; a scenario built in code and then compared with its parsed copy needs it.
+void completeInitialLabels(Scenario& s);
 
-// Plays the whole scenario: for n = 0..N apply the events due at n, report a sample when
-// n is a multiple of outputEvery (n = 0 included), then step if n < N. Stops with a
-// message if a step fails.
-using SampleFn = std::function<void(const Model&, const State&)>;
-Check runScenario(const Scenario& s, const SampleFn& onSample);
+// Cross-field validation of a scenario built in code (the parser runs it too): grid
+// alignment, the model, the initial state, every event, and the run snapshot if any.
+// The message starts with the key path.
+Check validateScenario(const Scenario& s);
 
 }  // namespace fivebar

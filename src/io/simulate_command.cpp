@@ -1,9 +1,15 @@
-// simulate --scenario FILE | --lesson ID, --csv OUT: parse + validate, then run and stream the CSV.
+// simulate --scenario FILE | --lesson ID, --csv OUT, --until T, --save OUT.json: parse +
+// validate, then run on the timeline (timeline.hpp), stream the CSV, save the session at T.
 #include "io/simulate_command.hpp"
 
 #include "io/csv.hpp"
+#include "io/lab_settings.hpp"
 #include "io/lessons.hpp"
 #include "io/scenario.hpp"
+#include "io/timeline.hpp"
+
+#include <cmath>
+#include <cstdlib>
 
 #include <cstdio>
 #include <fstream>
@@ -14,11 +20,21 @@ namespace fivebar {
 namespace {
 const char* const kUsage =
     "usage: simulate --scenario FILE.json | --lesson ID  [--csv OUT.csv]   (OUT '-' = standard output, the default)\n"
+    "                [--until T] [--save SESSION.json]\n"
+    "       --until T: stop at simulated time T (a multiple of dt, at most the duration)\n"
+    "       --save: write the scenario with its run at the stop; simulating that file continues\n"
+    "               with rows identical to the uninterrupted run's rows from T on\n"
     "       with --lesson, the lesson's check at the end is printed to standard error\n";
+
+bool parseTime(const std::string& text, double& out) {
+  char* end = nullptr;
+  out = std::strtod(text.c_str(), &end);
+  return !text.empty() && end && *end == '\0' && std::isfinite(out) && out >= 0.0;
+}
 }
 
 int runSimulateCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  std::string scenarioPath, csvPath = "-", lessonId;
+  std::string scenarioPath, csvPath = "-", lessonId, savePath, untilText;
   bool haveScenario = false;
   std::size_t i = (!args.empty() && args[0] == "simulate") ? 1 : 0;
   for (; i < args.size(); ++i) {
@@ -29,6 +45,10 @@ int runSimulateCommand(const std::vector<std::string>& args, std::ostream& out, 
     }
     if (a == "--lesson" && i + 1 < args.size()) {
       lessonId = args[++i];
+      continue;
+    }
+    if ((a == "--until" || a == "--save") && i + 1 < args.size()) {
+      (a == "--until" ? untilText : savePath) = args[++i];
       continue;
     }
     if ((a == "--scenario" || a == "--csv") && i + 1 < args.size()) {
@@ -60,6 +80,29 @@ int runSimulateCommand(const std::vector<std::string>& args, std::ostream& out, 
     err << "simulate: " << parsed.message << "\n";
     return 1;
   }
+  const Scenario& sc = parsed.scenario;
+  std::int64_t untilStep = totalSteps(sc);
+  if (!untilText.empty()) {
+    double t = 0.0;
+    if (!parseTime(untilText, t)) {
+      err << "simulate: --until must be a time in s (a number ≥ 0), got '" << untilText << "'\n";
+      return 2;
+    }
+    const double n = std::round(t / sc.model.dt);
+    if (std::fabs(n * sc.model.dt - t) > 1e-9 * std::max(1.0, t)) {
+      err << "simulate: --until " << untilText << " s is not a multiple of dt = " << sc.model.dt << " s\n";
+      return 1;
+    }
+    untilStep = static_cast<std::int64_t>(n);
+    if (untilStep > totalSteps(sc)) {
+      err << "simulate: --until " << untilText << " s is after the end (duration = " << sc.duration << " s)\n";
+      return 1;
+    }
+    if (sc.run && untilStep < sc.run->state.step) {
+      err << "simulate: --until " << untilText << " s is before the run's t = " << sc.run->state.t << " s\n";
+      return 1;
+    }
+  }
   std::ofstream file;
   std::ostream* sink = &out;
   if (csvPath != "-") {
@@ -74,19 +117,38 @@ int runSimulateCommand(const std::vector<std::string>& args, std::ostream& out, 
   constexpr std::size_t kFlushBytes = 1u << 16;
   LessonWatch watch = lesson ? LessonWatch(*lesson) : LessonWatch();
   LessonCheck check;
-  const Check run = runScenario(parsed.scenario, [&](const Model& m, const State& s) {
+  ScenarioRun finalRun;
+  const Check run = runScenario(sc, [&](const Model& m, const State& s) {
     if (lesson) check = watch.update(m, s);
     appendCsvRow(buf, observe(m, s));
     if (buf.size() >= kFlushBytes) {
       sink->write(buf.data(), static_cast<std::streamsize>(buf.size()));
       buf.clear();
     }
-  });
+  }, untilStep, &finalRun);
   sink->write(buf.data(), static_cast<std::streamsize>(buf.size()));
   sink->flush();
   if (!run.ok) {
     err << "simulate: " << run.message << "\n";
     return 1;
+  }
+  if (!savePath.empty()) {
+    Scenario saved = sc;
+    saved.run = finalRun;
+    if (lesson) {  // the saved session keeps the lesson, and its check, attached
+      std::vector<std::string> ignored;
+      LabSettings lab = readLabSettings(saved.lab, ignored);
+      lab.lesson = lesson->id;
+      lab.lessonAttached = true;
+      saved.lab = writeLabSettings(lab);
+    }
+    std::ofstream f(savePath, std::ios::binary | std::ios::trunc);
+    f << serialiseScenario(saved);
+    f.flush();
+    if (!f) {
+      err << "simulate: cannot write " << savePath << "\n";
+      return 1;
+    }
   }
   if (lesson) err << "lesson " << lesson->id << ": " << (check.holds ? "holds" : "does not hold") << ": "
                   << check.text << "\n";

@@ -55,7 +55,7 @@ void DesktopServices::afterFrameDrawn(int w, int h) {
   for (size_t i = 3; i < flipped.size(); i += 4) flipped[i] = 255;
   const bool ok = stbi_write_png(pendingPng_.c_str(), w, h, 4, flipped.data(), static_cast<int>(stride)) != 0;
   if (app) app->lab().post(ok ? "picture saved: " + pendingPng_ : "could not write " + pendingPng_,
-                           ok ? ui::Severity::Info : ui::Severity::Error);
+                           ok ? Severity::Info : Severity::Error);
   pendingPng_.clear();
 }
 

@@ -71,9 +71,9 @@ int runUiFuzz(const FuzzOptions& opt) {
       ImGui::NewFrame();
       app.frame(dt);
       ImGui::Render();
-      const ui::Lab& lab = app.lab();
+      const Session& lab = app.lab();
       if (!finitePose(lab.pose()) || closureError(lab.design(), lab.pose()) > kClosureTol) {
-        const ui::Message* m = lab.lastMessage();
+        const Message* m = lab.lastMessage();
         std::fprintf(stderr, "fuzz: frame %ld: the robot broke (closure %.3g m); tab %s, running %d, active %d, "
                      "last message: %s\n", f, closureError(lab.design(), lab.pose()), ui::tabName(app.tab()),
                      lab.running(), lab.simulationActive(), m ? m->text.c_str() : "-");

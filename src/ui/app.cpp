@@ -1,6 +1,7 @@
 // App: the frame loop of the UI, layout, keyboard, and the JSON views of the state.
 #include "ui/app.hpp"
 
+#include "io/permalink.hpp"
 #include "io/scenario.hpp"
 #include "ui/fonts.hpp"
 #include "ui/interaction.hpp"
@@ -23,18 +24,6 @@ nlohmann::json vec(const Vec2& v) { return {v.x(), v.y()}; }
 
 nlohmann::json viewJson(const View2D& v) { return {{"center", vec(v.center)}, {"ppu", v.pixelsPerUnit}}; }
 
-bool readView(const nlohmann::json& j, View2D& v) {
-  if (!j.is_object() || !j.contains("center") || !j.contains("ppu")) return false;
-  const auto& c = j["center"];
-  if (!c.is_array() || c.size() != 2 || !c[0].is_number() || !c[1].is_number() || !j["ppu"].is_number())
-    return false;
-  const double x = c[0], y = c[1], ppu = j["ppu"];
-  if (!std::isfinite(x) || !std::isfinite(y) || !(ppu >= kMinPixelsPerUnit && ppu <= kMaxPixelsPerUnit))
-    return false;
-  v.center = Vec2(x, y);
-  v.pixelsPerUnit = ppu;
-  return true;
-}
 }  // namespace
 
 const char* tabName(Tab t) { return kTabNames[static_cast<int>(t)]; }
@@ -83,13 +72,13 @@ void App::frame(double elapsedSeconds) {
   }
   // Update, then draw: the simulation advances here, on its fixed step, before any panel.
   lab_.advance(elapsedSeconds);
-  if (lessonWatch_.lesson()) lessonCheck_ = lessonWatch_.update(lab_.model(), lab_.simState(), &lab_.pose());
+  trackGesture();
   handleKeyboard();
   widgets_.clear();
   layoutAndDraw();
-  if (!pendingLab_.empty() && mechFitted_ && jointFitted_) {
-    applyLabJson(pendingLab_, true);  // views in a scenario need the panels' rectangles first
-    pendingLab_.clear();
+  if (pendingViews_ && mechFitted_ && jointFitted_) {
+    applyDisplay(*pendingViews_, true);  // views in a scenario need the panels' rectangles first
+    pendingViews_.reset();
   }
   gestures_.clear();
   ++stats_.frames;
@@ -103,8 +92,22 @@ void App::mark(const std::string& name) {
   widgets_[name] = Rect{Vec2(a.x, a.y), Vec2(b.x, b.y)};
 }
 
+// Every edit made while the pointer is held (a drag, a slider) or a field is active joins
+// the undo step of the first one.
+void App::trackGesture() {
+  const bool held = ImGui::IsMouseDown(ImGuiMouseButton_Left) || ImGui::IsAnyItemActive();
+  if (held && !gestureOpen_) lab_.beginGesture();
+  if (!held && gestureOpen_) lab_.endGesture();
+  gestureOpen_ = held;
+}
+
 void App::handleKeyboard() {
   const ImGuiIO& io = ImGui::GetIO();
+  // Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y (Cmd on macOS); a text field keeps them for its own text.
+  if (!io.WantTextInput && (io.KeyCtrl || io.KeySuper) && !io.KeyAlt) {
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z), false)) io.KeyShift ? lab_.redo() : lab_.undo();
+    else if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Y), false)) lab_.redo();
+  }
   if (io.WantTextInput || io.KeyCtrl || io.KeyAlt || io.KeySuper) return;
   // Typed characters, not key codes: ImGui 1.86 has no portable names for letters and
   // digits, and characters behave the same under GLFW, the browser and the headless fuzzer.
@@ -184,72 +187,69 @@ void App::panAndZoom(View2D& v, const Rect& r, bool hovered, Drag panKind) {
   }
 }
 
-bool App::loadScenarioText(const std::string& text) {
+bool App::loadScenarioText(const std::string& text, const std::string& label) {
   const ScenarioParse parsed = parseScenario(text);
   if (!parsed.ok) {
     lab_.post("scenario not loaded: " + parsed.message, Severity::Error);
     return false;
   }
-  if (!lab_.loadScenario(parsed.scenario)) return false;
+  LabSettings display;
+  if (!lab_.load(parsed.scenario, label, &display)) return false;
   mechFitted_ = jointFitted_ = false;
-  lessonWatch_ = LessonWatch();
-  lessonCheck_ = LessonCheck{};
-  // Mode, tab, running and display options apply at once; views once the panels are laid
-  // out (the first frame), since they are relative to the panels' rectangles.
-  pendingLab_ = parsed.scenario.lab;
-  if (!pendingLab_.empty()) applyLabJson(pendingLab_, false);
+  if (lab_.lesson()) selectedLesson_ = lab_.lesson()->id;
+  // Tab and display options apply at once; views once the panels are laid out (the first
+  // frame), since they are relative to the panels' rectangles.
+  applyDisplay(display, false);
+  if (display.mechanismView || display.jointView) pendingViews_ = display;
   return true;
 }
 
-// The "lab" object of a scenario: how the lab is shown. Unknown or bad entries are
-// reported and skipped; they never change the simulation.
-void App::applyLabJson(const std::string& text, bool viewsOnly) {
-  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
-  if (!j.is_object()) {
-    lab_.post("scenario: \"lab\" must be an object", Severity::Warning);
+LabSettings App::displaySettings() const {
+  LabSettings l;
+  l.tab = tabName(tab_);
+  l.degrees = opt_.degrees;
+  l.theme = opt_.theme == ThemeKind::Dark ? "dark" : "light";
+  l.showPlots = opt_.showPlots;
+  l.showEllipses = opt_.showEllipses;
+  l.showLoci = opt_.showLoci;
+  l.showWorkspace = opt_.showWorkspace;
+  l.mechanismView = ViewSetting{mechView_.center, mechView_.pixelsPerUnit};
+  l.jointView = ViewSetting{jointView_.center, jointView_.pixelsPerUnit};
+  return l;
+}
+
+// The display part of a "lab" object (the session took its own fields). A value the UI
+// cannot show is reported and skipped; it never changes the simulation.
+void App::applyDisplay(const LabSettings& l, bool viewsOnly) {
+  auto view = [&](const std::optional<ViewSetting>& v, View2D& out, const char* name) {
+    if (!v) return;
+    if (v->ppu >= kMinPixelsPerUnit && v->ppu <= kMaxPixelsPerUnit) {
+      out.center = v->center;
+      out.pixelsPerUnit = v->ppu;
+    } else {
+      lab_.post(std::string("scenario: lab.views.") + name + " ignored (zoom out of range)", Severity::Warning);
+    }
+  };
+  if (viewsOnly) {
+    view(l.mechanismView, mechView_, "mechanism");
+    view(l.jointView, jointView_, "joint");
     return;
   }
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    const std::string& k = it.key();
-    const nlohmann::json& v = it.value();
-    if (viewsOnly != (k == "views")) continue;
-    bool ok = true;
-    if (k == "mode" && v.is_string()) {
-      if (v == "forward") lab_.setMode(KinematicsMode::Forward);
-      else if (v == "inverse") lab_.setMode(KinematicsMode::Inverse);
-      else ok = false;
-    } else if (k == "tab" && v.is_string()) {
-      ok = false;
-      for (int i = 0; i < kTabCount; ++i)
-        if (v == kTabNames[i]) { requestTab_ = i; ok = true; }
-    } else if (k == "degrees" && v.is_boolean()) {
-      opt_.degrees = v;
-    } else if (k == "theme" && v.is_string()) {
-      if (v == "dark" || v == "light") {
-        opt_.theme = v == "dark" ? ThemeKind::Dark : ThemeKind::Light;
-        applyImGuiStyle(opt_.theme, scale_ > 0 ? scale_ : 1.0f);
-      } else ok = false;
-    } else if (k == "speed" && v.is_number()) {
-      ok = lab_.setSpeed(v.get<double>());
-    } else if (k == "running" && v.is_boolean()) {
-      if (v.get<bool>()) lab_.start(); else lab_.pause();
-    } else if (k == "views" && v.is_object()) {
-      if (v.contains("mechanism")) ok = readView(v["mechanism"], mechView_) && ok;
-      if (v.contains("joint")) ok = readView(v["joint"], jointView_) && ok;
-    } else if (k == "lesson" && v.is_string()) {
-      const Lesson* l = findLesson(v.get<std::string>());
-      ok = l != nullptr;
-      if (l) { lessonWatch_ = LessonWatch(*l); selectedLesson_ = l->id; }
-    } else if ((k == "show_plots" || k == "show_ellipses" || k == "show_loci" || k == "show_workspace") &&
-               v.is_boolean()) {
-      bool& flag = k == "show_plots" ? opt_.showPlots : k == "show_ellipses" ? opt_.showEllipses
-                 : k == "show_loci" ? opt_.showLoci : opt_.showWorkspace;
-      flag = v;
-    } else {
-      ok = false;
-    }
-    if (!ok) lab_.post("scenario: lab." + k + " ignored (unknown or invalid)", Severity::Warning);
+  if (l.tab) {
+    bool ok = false;
+    for (int i = 0; i < kTabCount; ++i)
+      if (*l.tab == kTabNames[i]) { requestTab_ = i; ok = true; }
+    if (!ok) lab_.post("scenario: lab.tab ignored (no tab '" + *l.tab + "')", Severity::Warning);
   }
+  if (l.degrees) opt_.degrees = *l.degrees;
+  if (l.theme) {
+    opt_.theme = *l.theme == "dark" ? ThemeKind::Dark : ThemeKind::Light;
+    applyImGuiStyle(opt_.theme, scale_ > 0 ? scale_ : 1.0f);
+  }
+  if (l.showPlots) opt_.showPlots = *l.showPlots;
+  if (l.showEllipses) opt_.showEllipses = *l.showEllipses;
+  if (l.showLoci) opt_.showLoci = *l.showLoci;
+  if (l.showWorkspace) opt_.showWorkspace = *l.showWorkspace;
 }
 
 std::string App::stateJson() const {
@@ -294,8 +294,15 @@ std::string App::stateJson() const {
                            : st.result == StaticsCase::Line ? "line" : "not_resistible"},
                   {"tau", vec(st.tau)}, {"residual", st.residual}};
   j["plots"] = {{"samples", lab_.plots().size()}, {"paused", opt_.plotsPaused}};
-  if (lessonWatch_.lesson())
-    j["lesson"] = {{"id", lessonWatch_.lesson()->id}, {"holds", lessonCheck_.holds}, {"check", lessonCheck_.text}};
+  if (const Lesson* l = lab_.lesson())
+    j["lesson"] = {{"id", l->id}, {"attached", lab_.lessonAttached()},
+                   {"holds", lab_.lessonAttached() && lab_.lessonCheck().holds},
+                   {"check", lab_.lessonAttached() ? lab_.lessonCheck().text : std::string(kLessonDetachedNote)}};
+  else
+    j["lesson"] = nullptr;
+  j["undo"] = {{"undo", lab_.undoCount()}, {"redo", lab_.redoCount()}};
+  const std::string link = encodePermalink(currentScenario());
+  j["link"] = permalinkFits(link) ? link : "";
   const Message* m = lab_.lastMessage();
   j["message"] = m ? m->text : "";
   j["message_severity"] = !m ? "" : m->severity == Severity::Error ? "error"

@@ -5,8 +5,10 @@
 // drawing code) and then draws the panels, which turn pointer input into Lab actions.
 #pragma once
 
+#include "io/lab_settings.hpp"
 #include "io/lessons.hpp"
-#include "ui/lab.hpp"
+#include "session/session.hpp"
+#include "ui/history.hpp"
 #include "ui/platform_services.hpp"
 #include "ui/theme.hpp"
 #include "ui/view.hpp"
@@ -14,6 +16,7 @@
 
 #include <array>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -73,23 +76,24 @@ class App {
   void frame(double elapsedSeconds);
   void gesture(const Gesture& g);  // queued, applied in the next frame
 
-  Lab& lab() { return lab_; }
-  const Lab& lab() const { return lab_; }
+  Session& lab() { return lab_; }
+  const Session& lab() const { return lab_; }
   UiOptions& options() { return opt_; }
   Tab tab() const { return tab_; }
   void selectTab(Tab t) { requestTab_ = static_cast<int>(t); }
-  bool loadScenarioText(const std::string& json);  // a scenario file incl. its "lab" part
-  // The whole lab as a scenario file (design, dynamics, control, the configuration and
-  // branch, setpoint and force as events at t = 0, and the "lab" view object).
+  bool loadScenarioText(const std::string& json, const std::string& label = "load scenario");
+  // The whole lab as a scenario file: the session's document and run snapshot, and the
+  // "lab" object with the session's and the display's settings (README, "Lifecycle").
   Scenario currentScenario() const;
   std::string currentScenarioJson() const;
-  std::string labJson() const;
+  // The display settings the UI owns (tab, theme, degrees, what to show, views).
+  LabSettings displaySettings() const;
   // Answers of the platform: a file the user picked, a URL fragment to open.
   bool openFileText(const std::string& name, const std::string& text, const std::string& error);
   bool openLink(const std::string& fragment);
   bool loadLesson(const std::string& id);
-  const LessonCheck& lessonCheck() const { return lessonCheck_; }
-  const Lesson* activeLesson() const { return lessonWatch_.lesson(); }
+  const LessonCheck& lessonCheck() const { return lab_.lessonCheck(); }
+  const Lesson* activeLesson() const { return lab_.lesson(); }
   void setPlatformServices(PlatformServices* s) { services_ = s; }
   std::string csvText() const;  // the recorded time series, CSV columns of the command line
   std::string stateJson() const;
@@ -116,12 +120,13 @@ class App {
   void panAndZoom(View2D& v, const Rect& r, bool hovered, Drag panKind);
   void fitMechanism(const Rect& r);
   void fitJoint(const Rect& r);
-  void applyLabJson(const std::string& labJson, bool viewsOnly);
+  void applyDisplay(const LabSettings& s, bool viewsOnly);
+  void trackGesture();   // one undo step per pointer gesture or active field
   // Records the screen rectangle of the last widget under a stable name, published in the
   // state JSON ("widgets") so browser tests can click real widgets like a student.
   void mark(const std::string& name);
 
-  Lab lab_;
+  Session lab_;
   UiOptions opt_;
   FrameStats stats_;
   float scale_ = 0.0f;
@@ -135,11 +140,10 @@ class App {
   std::vector<Run> jointRuns_;
   long jointRunsVersion_ = -1;
   bool jointRunsDegrees_ = false;
-  std::string pendingLab_;
+  std::optional<LabSettings> pendingViews_;  // views of a loaded file, once panels are laid out
+  bool gestureOpen_ = false;
   std::map<std::string, Rect> widgets_;
   PlatformServices* services_ = nullptr;
-  LessonWatch lessonWatch_;
-  LessonCheck lessonCheck_;
   std::string selectedLesson_;
   char filePath_[256] = "five-bar-lab.json";
   Rect plotsRect_;

@@ -5,7 +5,6 @@
 #include "ui/app.hpp"
 
 #include <imgui.h>
-#include <nlohmann/json.hpp>
 
 #include <cmath>
 
@@ -23,57 +22,7 @@ std::string withExtension(const std::string& path, const char* ext) {
 }
 }  // namespace
 
-std::string App::labJson() const {
-  nlohmann::json j;
-  j["mode"] = modeName(lab_.mode());
-  j["tab"] = tabName(tab_);
-  j["degrees"] = opt_.degrees;
-  j["theme"] = opt_.theme == ThemeKind::Dark ? "dark" : "light";
-  j["speed"] = lab_.speed();
-  j["show_plots"] = opt_.showPlots;
-  j["show_ellipses"] = opt_.showEllipses;
-  j["show_loci"] = opt_.showLoci;
-  j["show_workspace"] = opt_.showWorkspace;
-  j["views"] = {{"mechanism", {{"center", {mechView_.center.x(), mechView_.center.y()}}, {"ppu", mechView_.pixelsPerUnit}}},
-                {"joint", {{"center", {jointView_.center.x(), jointView_.center.y()}}, {"ppu", jointView_.pixelsPerUnit}}}};
-  if (lessonWatch_.lesson()) j["lesson"] = lessonWatch_.lesson()->id;
-  return j.dump();
-}
-
-Scenario App::currentScenario() const {
-  Scenario s;
-  s.model = lab_.model();
-  s.model.design = lab_.design();
-  InitialState& in = s.initial;
-  // The variables the student sets are stored exactly: θ in forward mode, P in inverse
-  // mode (the others are recomputed by the same kinematics, hence identical on load).
-  const Branch& b = lab_.branch();
-  auto nonZero = [](Sign g) { return g == Sign::Zero ? Sign::Plus : g; };
-  const double twoPiTurns = std::floor(lab_.pose().q.x() / kTwoPi) + std::floor(lab_.pose().q.y() / kTwoPi);
-  if (lab_.mode() == KinematicsMode::Inverse && !lab_.simulationActive() && twoPiTurns == 0.0 &&
-      lab_.poseLabels().working1 != Sign::Zero && lab_.poseLabels().working2 != Sign::Zero) {
-    in.kind = InitialState::Kind::Point;
-    in.p = lab_.pose().p;
-    in.working1 = b.working1;
-    in.working2 = b.working2;
-  } else {
-    in.kind = InitialState::Kind::Angles;
-  }
-  in.theta = lab_.pose().q;
-  in.assembly = nonZero(b.assembly);
-  in.omega = lab_.simulationActive() ? lab_.simOutputs().omega : Vec2::Zero();
-  Event e;
-  e.t = 0.0;
-  e.hasSetpoint = true;
-  e.setpoint = lab_.setpoint();
-  e.hasForce = true;
-  e.force = lab_.force();
-  s.events.push_back(e);
-  s.duration = 20.0;
-  s.outputDt = 0.01;
-  s.lab = labJson();
-  return s;
-}
+Scenario App::currentScenario() const { return lab_.save(displaySettings()); }
 
 std::string App::currentScenarioJson() const { return serialiseScenario(currentScenario()); }
 
@@ -82,7 +31,7 @@ bool App::openFileText(const std::string& name, const std::string& text, const s
     lab_.post(name + ": " + error, Severity::Error);
     return false;
   }
-  if (!loadScenarioText(text)) return false;
+  if (!loadScenarioText(text, "load " + name)) return false;
   lab_.post("loaded " + name);
   return true;
 }
@@ -94,7 +43,12 @@ bool App::openLink(const std::string& fragment) {
     lab_.post("link not opened: " + d.message + " (the lab keeps its state)", Severity::Error);
     return false;
   }
-  if (!loadScenarioText(serialiseScenario(d.scenario))) return false;
+  LabSettings display;
+  if (!lab_.load(d.scenario, "open link", &display)) return false;
+  mechFitted_ = jointFitted_ = false;
+  if (lab_.lesson()) selectedLesson_ = lab_.lesson()->id;
+  applyDisplay(display, false);
+  if (display.mechanismView || display.jointView) pendingViews_ = display;
   lab_.post("opened the link");
   return true;
 }
@@ -105,11 +59,12 @@ bool App::loadLesson(const std::string& id) {
     lab_.post("no lesson '" + id + "'", Severity::Error);
     return false;
   }
-  if (!loadScenarioText(serialiseScenario(l->scenario))) return false;
-  lessonWatch_ = LessonWatch(*l);
-  lessonCheck_ = lessonWatch_.update(lab_.model(), lab_.simState(), &lab_.pose());
+  std::vector<std::string> ignored;
+  const LabSettings display = readLabSettings(l->scenario.lab, ignored);
+  if (!lab_.startLesson(id)) return false;
+  mechFitted_ = jointFitted_ = false;
   selectedLesson_ = l->id;
-  lab_.post("lesson: " + l->title);
+  applyDisplay(display, false);
   return true;
 }
 
@@ -122,20 +77,28 @@ std::string App::csvText() const {
 }
 
 void App::drawLessonBanner() {
-  const Lesson* l = lessonWatch_.lesson();
+  const Lesson* l = lab_.lesson();
   if (!l) return;
   const Palette& pal = palette(opt_.theme);
+  const bool attached = lab_.lessonAttached();
+  const LessonCheck& check = lab_.lessonCheck();
   ImGui::PushStyleColor(ImGuiCol_ChildBg, ImGui::ColorConvertU32ToFloat4((pal.canvas & 0x00FFFFFFu) | 0xFF000000u));
   ImGui::BeginChild("##lesson", ImVec2(0, ImGui::GetTextLineHeightWithSpacing() * 3.2f), true);
   ImGui::TextUnformatted(l->title.c_str());
-  const ImU32 col = lessonCheck_.holds ? pal.ok : pal.warning;
-  ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(col), "%s %s", lessonCheck_.holds ? "✓" : "…",
-                     lessonCheck_.text.c_str());
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Computed live from the simulation, not scripted");
+  if (attached) {
+    const ImU32 col = check.holds ? pal.ok : pal.warning;
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(col), "%s %s", check.holds ? "✓" : "…", check.text.c_str());
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Computed live from the simulation, not scripted");
+  } else {
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(pal.warning), "%s", kLessonDetachedNote);
+  }
+  mark("lesson.check");
   if (ImGui::SmallButton("Restart lesson")) loadLesson(l->id);
   mark("lesson.restart");
   ImGui::SameLine();
-  if (ImGui::SmallButton("Close lesson")) { lessonWatch_ = LessonWatch(); lessonCheck_ = LessonCheck{}; }
+  if (ImGui::SmallButton("Close lesson")) lab_.closeLesson();
+  mark("lesson.close");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Removes the lesson's timeline (events after t = 0) and its check");
   ImGui::EndChild();
   ImGui::PopStyleColor();
 }
@@ -144,7 +107,7 @@ void App::drawLessonsTab() {
   ImGui::TextWrapped("Each lesson loads a full scenario — robot, controller, setpoints and forces on a "
                      "timeline — and says what to watch; the check above turns true when it happens.");
   for (const Lesson& l : lessons()) {
-    const bool active = lessonWatch_.lesson() && lessonWatch_.lesson()->id == l.id;
+    const bool active = lab_.lesson() && lab_.lesson()->id == l.id;
     if (ImGui::Selectable(l.title.c_str(), active || selectedLesson_ == l.id)) selectedLesson_ = l.id;
     mark("lesson." + l.id);
     if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) loadLesson(l.id);
@@ -159,6 +122,18 @@ void App::drawLessonsTab() {
 }
 
 void App::drawFileSection() {
+  ImGui::BeginDisabled(lab_.undoCount() == 0);
+  if (ImGui::SmallButton("Undo")) lab_.undo();
+  ImGui::EndDisabled();
+  mark("edit.undo");
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("Undo the last edit (Ctrl+Z)");
+  ImGui::SameLine();
+  ImGui::BeginDisabled(lab_.redoCount() == 0);
+  if (ImGui::SmallButton("Redo")) lab_.redo();
+  ImGui::EndDisabled();
+  mark("edit.redo");
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("Redo (Ctrl+Shift+Z or Ctrl+Y)");
+  ImGui::SameLine();
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 9);
   ImGui::InputText("##path", filePath_, sizeof filePath_);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("File name (in the browser) or path (desktop) for Save, Load and exports");

@@ -7,6 +7,7 @@
 #include "fivebar/simulation.hpp"
 #include "io/csv.hpp"
 #include "io/scenario.hpp"
+#include "io/timeline.hpp"
 
 #include <Eigen/Dense>
 

@@ -4,6 +4,7 @@
 
 #include "fivebar/simulation.hpp"
 #include "io/scenario.hpp"
+#include "io/timeline.hpp"
 
 #include <catch2/catch.hpp>
 

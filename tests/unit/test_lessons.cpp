@@ -8,6 +8,7 @@
 #include "fivebar/statics.hpp"
 #include "io/csv.hpp"
 #include "io/scenario.hpp"
+#include "io/timeline.hpp"
 #include "io/simulate_command.hpp"
 
 #include <catch2/catch.hpp>

@@ -64,7 +64,7 @@ TEST_CASE("permalink: every lesson round-trips exactly, lab JSON included") {
   for (const Lesson& l : lessons()) {
     const std::string f = encodePermalink(l.scenario);
     INFO(l.id << " " << f.size() << " chars");
-    CHECK(f.rfind("#v1=", 0) == 0);
+    CHECK(f.rfind("#v2=", 0) == 0);
     CHECK(permalinkFits(f));
     CHECK(f.find_first_not_of("#=ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_") ==
           std::string::npos);
@@ -147,7 +147,7 @@ TEST_CASE("permalink: empty, foreign, malformed, truncated and oversized fragmen
   CHECK(decodePermalink("#").empty);
   CHECK_FALSE(decodePermalink("#").ok);
   CHECK(contains(decodeMessage("#section-2"), "not a Five-Bar Lab link"));
-  CHECK(contains(decodeMessage("#v2=abcd"), "version '2'"));
+  CHECK(contains(decodeMessage("#v3=abcd"), "version '3'"));
   CHECK(contains(decodeMessage("#v1="), "empty"));
   CHECK(contains(decodeMessage("#v1=eyJ*"), "not base64url"));
   CHECK(contains(decodeMessage("#v1=eyJ%22"), "'%' at position 4"));

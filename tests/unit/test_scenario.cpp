@@ -146,7 +146,7 @@ TEST_CASE("bad scenarios are rejected with a message naming the key, and nothing
       {edited(R"("duration": 20)", R"("duration": 0)"), "duration"},
       {edited(R"("duration": 20)", R"("duration": 20, "dt": 0.5)"), "dt"},
       {edited(R"("duration": 20)", R"("duration": 20, "lab": [1])"), "lab"},
-      {edited(R"("duration": 20)", R"("duration": 20, "version": 2)"), "version"},
+      {edited(R"("duration": 20)", R"("duration": 20, "version": 3)"), "version"},
       {edited(R"("duration": 20)", R"("duration": 20, "duration": 30)"), "duplicate key \"duration\""},
   };
   for (const Bad& b : cases) {

@@ -5,6 +5,7 @@
 
 #include "io/csv.hpp"
 #include "io/scenario.hpp"
+#include "io/timeline.hpp"
 #include "sim_fixture.hpp"
 
 #include <catch2/catch.hpp>
@@ -78,13 +79,14 @@ TEST_CASE("passive frictionless motion conserves energy within 1e-8 over 10 s, t
 TEST_CASE("with friction the kinetic energy never increases (every step)") {
   const Scenario sc = loadScenario("passive_friction.json");
   ScenarioRun run;
-  REQUIRE(startScenario(sc, run).ok);
-  double e = kineticEnergy(run.model.design, run.model.dynamics, run.state.q, run.state.qd);
+  REQUIRE(startRun(sc, run).ok);
+  const Model& m = sc.model;
+  double e = kineticEnergy(m.design, m.dynamics, run.state.q, run.state.qd);
   const double e0 = e;
   int increases = 0;
-  for (std::int64_t n = 0; n < run.totalSteps; ++n) {
-    REQUIRE(step(run.model, run.state).ok);
-    const double en = kineticEnergy(run.model.design, run.model.dynamics, run.state.q, run.state.qd);
+  for (std::int64_t n = 0; n < totalSteps(sc); ++n) {
+    REQUIRE(stepRun(sc, run).ok);
+    const double en = kineticEnergy(m.design, m.dynamics, run.state.q, run.state.qd);
     increases += en > e + kEnergyRoundoff * e0;
     e = en;
   }

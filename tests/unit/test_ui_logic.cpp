@@ -3,7 +3,7 @@
 #include "fivebar/jacobian.hpp"
 #include "fivebar/kinematics.hpp"
 #include "ui/interaction.hpp"
-#include "ui/lab.hpp"
+#include "session/session.hpp"
 #include "ui/view.hpp"
 #include "ui/workspace_fill.hpp"
 
@@ -146,7 +146,7 @@ TEST_CASE("joint-plane shading covers exactly the assemblable inputs (cell centr
 }
 
 TEST_CASE("lab: an impossible design is refused with a reason and the last valid one is kept") {
-  Lab lab;
+  Session lab;
   const Design before = lab.design();
   const long version = lab.lociVersion();
   Design bad = before;
@@ -166,7 +166,7 @@ TEST_CASE("lab: an impossible design is refused with a reason and the last valid
 }
 
 TEST_CASE("lab: a drag out of the workspace stops at the edge on the same branch") {
-  Lab lab;
+  Session lab;
   lab.setMode(KinematicsMode::Inverse);
   const Branch b = lab.branch();
   lab.moveOutput(Vec2(0.23, 0.9));
@@ -183,7 +183,7 @@ TEST_CASE("lab: a drag out of the workspace stops at the edge on the same branch
 }
 
 TEST_CASE("lab: the simulation advances on its fixed step — whatever the frame times") {
-  Lab a, b;
+  Session a, b;
   a.setSetpoint(Vec2(1.4, 2.3));
   b.setSetpoint(Vec2(1.4, 2.3));
   a.start();
@@ -204,7 +204,7 @@ TEST_CASE("lab: the simulation advances on its fixed step — whatever the frame
 }
 
 TEST_CASE("lab: bad control inputs are refused and change nothing") {
-  Lab lab;
+  Session lab;
   const State before = lab.simState();
   CHECK_FALSE(lab.setForce(Vec2(1e9, 0)));
   CHECK_FALSE(lab.setForce(Vec2(std::nan(""), 0)));
@@ -221,7 +221,7 @@ TEST_CASE("lab: a design the dynamics cannot step is refused — the simulation 
   // Found by the UI fuzzer: a very short bar made the model too stiff for dt; the design
   // was applied, the simulation could not be re-initialised, Start ran the old state and
   // the drawn robot broke.
-  Lab lab;
+  Session lab;
   DynamicsParams p;
   p.mass = {4.0, 0.5, 0.5, 9.0};
   REQUIRE(lab.setDynamics(p));

@@ -1,0 +1,44 @@
+// The timeline of a scenario: the one place where events meet steps. The command line
+// (`simulate`), the lab session, the lessons and the tests all play scenarios through it.
+//
+//   start:  the initial state (or the scenario's "run" snapshot), then the events due at
+//           its step, in file order;
+//   step:   one step of model.dt, then the events due at the new step.
+// So a ScenarioRun always has the events of its own step applied, and a row sampled at step n
+// already shows an event at t = n·dt. Saving a ScenarioRun at any step and continuing from it gives
+// bit-identical rows (README, "Lifecycle").
+#pragma once
+
+#include "io/scenario.hpp"
+
+#include <cstdint>
+#include <functional>
+
+namespace fivebar {
+
+// The step index of an event time (t on the dt grid).
+std::int64_t eventStep(const Scenario& s, const Event& e);
+// The last step of the scenario: duration / dt.
+std::int64_t totalSteps(const Scenario& s);
+// output_dt / dt (≥ 1).
+std::int64_t outputEvery(const Scenario& s);
+
+// The run at the start: s.run if the scenario has one, else the initial state with the
+// events due at step 0 applied. Fails only for a scenario that was not validated.
+Check startRun(const Scenario& s, ScenarioRun& run);
+// The initial state with the events due at step 0, ignoring s.run (what Reset returns to).
+Check startFromInitial(const Scenario& s, ScenarioRun& run);
+// Applies the events due at run.state.step (t = step·dt), in file order.
+Check applyDueEvents(const Scenario& s, ScenarioRun& run);
+// One step of s.model.dt, then the events due at the new step. On failure the message
+// says when and why, and `run` is unchanged.
+Check stepRun(const Scenario& s, ScenarioRun& run);
+
+// Plays the scenario from startRun: a sample at every step n that is a multiple of
+// output_dt / dt, from the start's step to `untilStep` (default: the end, duration / dt).
+// `finalRun`, if given, receives the run at untilStep (to save and continue later).
+using SampleFn = std::function<void(const Model&, const State&)>;
+Check runScenario(const Scenario& s, const SampleFn& onSample, std::int64_t untilStep = -1,
+                  ScenarioRun* finalRun = nullptr);
+
+}  // namespace fivebar

@@ -1,0 +1,199 @@
+// One lab session: the document (what a file holds, document.hpp), the run (io's ScenarioRun: the
+// core State and the timeline cursor), the results derived from the two (computed in one
+// place, refresh()), the undo history and the messages. No ImGui, GL or browser here: the
+// UI reads the session and reports edits, the platform calls advance() once per frame.
+//
+// Every student action is one validated edit: on bad input it returns false, changes
+// nothing and posts a message saying why. The lifecycle rules (README, "Lifecycle"):
+// - Reset returns to the document's initial state (its ω included) at t = 0 with the
+//   timeline rewound and the plots cleared.
+// - Setpoint and force edits at t = 0 edit the document's step-0 events; later they act on
+//   the running experiment only (Reset forgets them). Gains, friction and masses edit the
+//   document and act at once. A design change, a drag, a choice of solution, a lesson or a
+//   file restarts the run from the edited document (a design change clears the plots).
+// - Any edit of the setup while a lesson is attached detaches its check, with a note.
+//   Close lesson removes the lesson's timeline (events after t = 0) and its check.
+// - Undo restores the document bit for bit; for edits of the experiment it also restores
+//   the run as it was just before the edit, paused. One drag or slider gesture = one step.
+#pragma once
+
+#include "fivebar/continuation.hpp"
+#include "fivebar/ellipses.hpp"
+#include "fivebar/kinematics.hpp"
+#include "fivebar/kinetostatics.hpp"
+#include "fivebar/loci.hpp"
+#include "fivebar/simulation.hpp"
+#include "fivebar/statics.hpp"
+#include "io/lab_settings.hpp"
+#include "io/lessons.hpp"
+#include "io/scenario.hpp"
+#include "session/document.hpp"
+#include "session/undo.hpp"
+#include "ui/history.hpp"
+
+#include <string>
+#include <vector>
+
+namespace fivebar {
+
+using ui::PlotSample;
+using ui::Ring;
+
+enum class Severity { Info, Warning, Error };
+struct Message {
+  std::string text;
+  Severity severity = Severity::Info;
+  double wallTime = 0.0;  // s, Session::wallClock() when posted
+};
+
+constexpr int kMaxStepsPerFrame = 20000;   // catch-up cap: a stalled tab never freezes
+constexpr double kMaxFrameSeconds = 0.25;  // wall time taken into account per frame
+
+// The note shown when an edit detaches a lesson's check.
+constexpr const char* kLessonDetachedNote =
+    "you changed the setup: the check is off; Restart lesson runs it again";
+
+class Session {
+ public:
+  Session();
+
+  // ---- edits of the setup -----------------------------------------------------------
+  bool setDesign(const Design& d);   // keeps the last valid design when d is impossible
+  void resetDesign();                // the paper's defaults
+  bool setMode(KinematicsMode m);
+  // Forward mode: move the inputs toward q on the current branch (drag ROBOT or a link, or
+  // type θ). Stops at the edge of the branch and says why. False if it did not move.
+  bool moveInputs(const Vec2& q);
+  // Inverse mode: move P toward p on the current working modes.
+  bool moveOutput(const Vec2& p);
+  // Another solution: forward mode picks the assembly mode, inverse mode the working modes.
+  bool selectAssembly(Sign s);
+  bool selectWorking(Sign w1, Sign w2);
+  bool setDynamics(const DynamicsParams& p);
+  bool setControl(const ControlParams& c);
+  bool setSetpoint(const Vec2& thetaD);
+  bool setForce(const Vec2& f);
+  bool setSpeed(double simSecondsPerWallSecond);
+
+  // ---- lessons, files, links ---------------------------------------------------------
+  bool startLesson(const std::string& id);
+  bool restartLesson();   // the lesson the setup came from, from t = 0 with its check
+  bool closeLesson();
+  // A validated scenario (a file or a link): document, run snapshot, and the "lab" fields
+  // the session owns (mode, speed, running, lesson). The rest of the "lab" object goes to
+  // `display` for the UI. `label` names the edit ("load file.json", "open link").
+  bool load(const Scenario& s, const std::string& label, LabSettings* display = nullptr);
+  // The whole session as a scenario: the document, the run snapshot (when the run is not at
+  // its start), and the "lab" object: `display` (the UI's fields) plus the session's.
+  Scenario save(const LabSettings& display) const;
+
+  // ---- undo and redo -----------------------------------------------------------------
+  // The edits between begin and end of one gesture (a drag, a slider) make one undo step.
+  void beginGesture();
+  void endGesture();
+  bool undo();
+  bool redo();
+  std::size_t undoCount() const { return undo_.size(); }
+  std::size_t redoCount() const { return redo_.size(); }
+  std::size_t undoBytes() const { return undo_.bytes() + redo_.bytes(); }
+
+  // ---- the run (not edits) -----------------------------------------------------------
+  void start();   // runs (or resumes) the experiment from where the run is
+  void pause();
+  void togglePause() { running_ ? pause() : start(); }
+  void reset();   // the document's initial state at t = 0, timeline rewound, plots cleared
+  // Advances by wall time × speed in steps of dt (capped catch-up), plays the events due
+  // and refreshes every derived result.
+  void advance(double wallSeconds);
+  // Runs (not the wall clock) until simulated time t; paused afterwards.
+  bool runUntil(double t);
+
+  // ---- reads -------------------------------------------------------------------------
+  const Document& document() const { return doc_; }
+  const ScenarioRun& run() const { return run_; }
+  const Design& design() const { return doc_.setup.model.design; }
+  const Model& model() const { return doc_.setup.model; }
+  KinematicsMode mode() const { return doc_.mode; }
+  double speed() const { return doc_.speed; }
+  const Pose& pose() const { return pose_; }
+  const Branch& branch() const { return branch_; }      // tracked labels (never 0 where known)
+  const Branch& poseLabels() const { return labels_; }  // labels of pose() (0 on a singularity)
+  const Kinetostatics& kinetostatics() const { return kin_; }
+  const Ellipses& ellipses() const { return ell_; }
+  const StaticsResult& statics() const { return statics_; }  // for the current force
+  const LociSet& loci() const { return loci_; }
+  long lociVersion() const { return lociVersion_; }
+  const ForwardSolutions& forwardSolutions() const { return fk_; }
+  const InverseSolutions& inverseSolutions() const { return ik_; }
+  const State& simState() const { return run_.state; }
+  const Outputs& simOutputs() const { return out_; }
+  bool running() const { return running_; }
+  bool simulationActive() const { return running_ || run_.state.step > 0; }  // started, not reset
+  const Vec2& setpoint() const { return run_.state.setpoint; }
+  const Vec2& force() const { return run_.state.force; }
+  double simTime() const { return run_.state.t; }
+  const Ring<PlotSample>& plots() const { return plots_; }
+  const Ring<Vec2>& trace() const { return trace_; }
+  const Ring<Outputs>& samples() const { return samples_; }  // for the CSV export
+  const Lesson* lesson() const;                // the lesson the setup came from, or nullptr
+  bool lessonAttached() const { return doc_.lessonAttached && lesson() != nullptr; }
+  const LessonCheck& lessonCheck() const { return lessonCheck_; }
+
+  const std::vector<Message>& messages() const { return messages_; }
+  const Message* lastMessage() const { return messages_.empty() ? nullptr : &messages_.back(); }
+  void post(const std::string& text, Severity s = Severity::Info);
+  double wallClock() const { return wall_; }
+  long stepsTaken() const { return stepsTaken_; }
+
+ private:
+  // Applies `change` to copies of the document and run; if it succeeds and changed
+  // anything, records the undo step, commits, and refreshes. `change` returns a Check whose
+  // message (prefixed by `refusal`) is posted on failure.
+  template <class F>
+  bool edit(const char* label, EditKind kind, const char* refusal, F&& change);
+  void commit(Document doc, ScenarioRun run, EditKind kind);
+  void restore(const UndoEntry& e);
+  void refresh();          // every derived result, from the document and the run
+  void recordSample();     // plots, trace, CSV samples, lesson check: on simulated time
+  bool stepOnce();
+  void clearPlots();
+  void detachLesson(Document& d);
+  bool moveTo(const Vec2& target, DragMode how);
+  Check restartFrom(Document& d, ScenarioRun& r) const;  // r = the start of d
+
+  Document doc_;
+  ScenarioRun run_;
+  bool running_ = false;
+  double stepDebt_ = 0.0;  // simulated seconds owed to the wall clock
+  long runId_ = 0;         // changes when the plotted run stops being one continuous run
+
+  // derived (refresh)
+  Pose pose_;
+  Branch branch_, labels_;
+  Kinetostatics kin_;
+  Ellipses ell_;
+  StaticsResult statics_;
+  ForwardSolutions fk_;
+  InverseSolutions ik_;
+  LociSet loci_;
+  Design lociDesign_;
+  long lociVersion_ = 0;
+  Outputs out_;
+  LessonWatch watch_;
+  LessonCheck lessonCheck_;
+
+  // the record of the run (cleared by reset, design changes and restores to another run)
+  Ring<PlotSample> plots_{ui::kPlotCapacity};
+  Ring<Vec2> trace_{ui::kTraceCapacity};
+  Ring<Outputs> samples_{ui::kCsvCapacity};
+  std::int64_t lastSampleStep_ = -1;
+
+  UndoStack undo_, redo_;
+  bool gestureOpen_ = false, gestureRecorded_ = false;
+
+  std::vector<Message> messages_;
+  double wall_ = 0.0;
+  long stepsTaken_ = 0;
+};
+
+}  // namespace fivebar

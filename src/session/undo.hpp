@@ -1,0 +1,51 @@
+// Undo and redo as whole snapshots (the memento pattern): before each edit the session
+// pushes a copy of its document and run; undo swaps the current pair with the newest copy.
+// A document is a few KB, so bitwise-exact undo costs a copy, and the stack is bounded by
+// count and by bytes (the oldest entries go first).
+#pragma once
+
+#include "io/scenario.hpp"
+#include "session/document.hpp"
+
+#include <cstddef>
+#include <deque>
+#include <string>
+
+namespace fivebar {
+
+// What an edit touches, which says what undo restores.
+enum class EditKind {
+  Setting,  // the document only (mode, speed): the run goes on untouched
+  Live,     // the running experiment (setpoint, force, gains …): undo also restores the run
+  Restart,  // the run restarts from the edited document (design, drags, lessons, loads)
+};
+
+struct UndoEntry {
+  std::string label;   // what the edit was, for the status line ("design", "drag P", …)
+  EditKind kind = EditKind::Setting;
+  Document document;   // before the edit (after it, on the redo stack)
+  ScenarioRun run;
+  long runId = 0;      // which continuous run the snapshot was taken in (plots, session.hpp)
+};
+
+constexpr std::size_t kUndoMaxEntries = 256;             // ≥ 200 edits (issue 11)
+constexpr std::size_t kUndoMaxBytes = 32u * 1024u * 1024u;  // whole stack
+
+class UndoStack {
+ public:
+  void push(UndoEntry e);   // drops the oldest beyond the bounds
+  bool empty() const { return entries_.empty(); }
+  std::size_t size() const { return entries_.size(); }
+  std::size_t bytes() const { return bytes_; }
+  UndoEntry pop();          // newest; precondition !empty()
+  void clear();
+
+ private:
+  std::deque<UndoEntry> entries_;
+  std::size_t bytes_ = 0;
+};
+
+// Memory held by an entry (the bound's measure).
+std::size_t entryBytes(const UndoEntry& e);
+
+}  // namespace fivebar
