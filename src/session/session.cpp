@@ -57,6 +57,8 @@ void setInitialPose(Scenario& s, const Pose& pose, const Branch& b, bool byPoint
     in.kind = InitialState::Kind::Angles;
     in.theta = pose.q;
   }
+  completeInitialLabels(s);  // the labels of the pose the document gives (equal to pose's but
+                             // for round-off near a singularity), as a file of it reads back
 }
 
 // Moving the robot by hand makes it hold the new position: no step-0 setpoint event.
@@ -96,6 +98,7 @@ std::string timeText(double t) {
 }  // namespace
 
 Session::Session() {
+  completeInitialLabels(doc_.setup);
   ScenarioRun r;
   if (startFromInitial(doc_.setup, r).ok) run_ = r;
   recordSample();
@@ -588,6 +591,7 @@ bool Session::load(const Scenario& s, const std::string& label, LabSettings* dis
     doc.setup = s;
     doc.setup.lab.clear();
     doc.setup.run.reset();
+    completeInitialLabels(doc.setup);  // as a file of it reads back
     if (lab.mode) doc.mode = *lab.mode == "inverse" ? KinematicsMode::Inverse : KinematicsMode::Forward;
     if (lab.speed) doc.speed = *lab.speed;
     doc.lesson = lab.lesson.value_or("");

@@ -1,0 +1,280 @@
+// The lab session (src/session/session.hpp): the lifecycle rules of the README one by one,
+// and a seeded property test over random session actions — after each action save → load
+// gives an equal session, save → load → continue equals continue bit for bit, and undo of
+// everything returns the first document, redo of everything the last.
+#include "io/lessons.hpp"
+#include "io/scenario.hpp"
+#include "io/timeline.hpp"
+#include "session/session.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <cstdlib>
+#include <random>
+
+using namespace fivebar;
+
+namespace {
+
+constexpr int kPropertyActions = 10000;   // random actions (FIVEBAR_SESSION_ACTIONS overrides)
+constexpr int kSegmentActions = 120;      // actions per fresh session (< kUndoMaxEntries edits)
+constexpr int kContinueSteps = 500;       // steps compared after save → load
+constexpr int kContinueEvery = 7;         // the continuation check every so many actions
+constexpr double kResidualTol = 1e-9;     // m, checkState's closure bound
+
+// The session as a file would hold it, read back into a new session.
+Session reloaded(const Session& s) {
+  const std::string text = serialiseScenario(s.save(LabSettings{}));
+  const ScenarioParse p = parseScenario(text);
+  INFO(p.message << "\n" << text);
+  REQUIRE(p.ok);
+  Session back;
+  REQUIRE(back.load(p.scenario, "load"));
+  return back;
+}
+
+void requireSameSession(const Session& a, const Session& b) {
+  const Document &da = a.document(), &db = b.document();
+  INFO("mode " << int(da.mode) << "/" << int(db.mode) << " speed " << da.speed << "/" << db.speed << " lesson "
+       << da.lesson << int(da.lessonAttached) << "/" << db.lesson << int(db.lessonAttached));
+  INFO("setup equal " << (da.setup == db.setup) << "\n" << (da.setup == db.setup ? "" : serialiseScenario(da.setup) + serialiseScenario(db.setup)));
+  CHECK(da == db);
+  CHECK(a.run() == b.run());
+  CHECK(a.running() == b.running());
+}
+
+int actionCount() {
+  const char* env = std::getenv("FIVEBAR_SESSION_ACTIONS");
+  return env ? std::max(1, std::atoi(env)) : kPropertyActions;
+}
+
+}  // namespace
+
+TEST_CASE("session: Reset then Start keeps the document's initial velocity") {
+  Session s;
+  REQUIRE(s.startLesson("cross-parallel"));
+  const Vec2 omega0 = s.simOutputs().omega;
+  REQUIRE(omega0.norm() > 0.1);
+  REQUIRE(s.runUntil(0.2));
+  s.reset();
+  CHECK(s.simTime() == 0.0);
+  CHECK(s.simOutputs().omega == omega0);
+  CHECK(s.plots().size() == 1);
+  const Vec2 q0 = s.pose().q;
+  s.start();
+  s.advance(0.1);
+  CHECK((s.pose().q - q0).norm() > 1e-3);  // it moves again
+}
+
+TEST_CASE("session: Close lesson removes its timeline — nothing replays after Reset") {
+  Session s;
+  REQUIRE(s.startLesson("fig6-serial-force"));
+  const std::size_t events = s.document().setup.events.size();
+  REQUIRE(events == 2);  // the singular setpoint at 0, the force at 60 s
+  REQUIRE(s.closeLesson());
+  CHECK(s.lesson() == nullptr);
+  CHECK(s.document().setup.events.size() == 1);  // only the start stays
+  s.reset();
+  REQUIRE(s.runUntil(61.0));
+  CHECK(s.force() == Vec2::Zero());
+}
+
+TEST_CASE("session: a drag in a paused lesson restarts it from t = 0 with the timeline rewound") {
+  Session s;
+  REQUIRE(s.startLesson("fig6-serial-force"));
+  REQUIRE(s.runUntil(61.0));
+  REQUIRE(s.force() != Vec2::Zero());
+  REQUIRE(s.moveInputs(s.pose().q + Vec2(0.01, 0.0)));
+  CHECK(s.simTime() == 0.0);
+  // The robot holds where it was put (the singular setpoint is gone); the force is pending again.
+  REQUIRE(s.document().setup.events.size() == 1);
+  CHECK(s.run().nextEvent == 0);
+  CHECK(s.force() == Vec2::Zero());
+  CHECK_FALSE(s.lessonAttached());
+  REQUIRE(s.runUntil(60.0));
+  CHECK(s.force() != Vec2::Zero());
+}
+
+TEST_CASE("session: a link made at 30 s of Fig. 6 keeps t, the setpoint, the integral and the pending force") {
+  Session s;
+  REQUIRE(s.startLesson("fig6-serial-force"));
+  REQUIRE(s.runUntil(30.0));
+  Session link = reloaded(s);
+  requireSameSession(s, link);
+  CHECK(link.simTime() == 30.0);
+  CHECK(link.lessonAttached());
+  CHECK(link.run().nextEvent == 1);
+  REQUIRE(link.runUntil(120.0));
+  REQUIRE(s.runUntil(120.0));
+  CHECK(link.run() == s.run());  // continues identically
+  CHECK(link.simState().tau.norm() < kLessonZeroTorque);
+  CHECK(link.lessonCheck().holds);
+}
+
+TEST_CASE("session: a design change clears the plots; a setpoint edit detaches the lesson's check") {
+  Session s;
+  REQUIRE(s.startLesson("fig7-parallel-force"));
+  REQUIRE(s.runUntil(1.0));
+  REQUIRE(s.plots().size() > 50);
+  CHECK(s.lessonAttached());
+  REQUIRE(s.setSetpoint(Vec2(1.2, 2.0)));
+  CHECK_FALSE(s.lessonAttached());
+  REQUIRE(s.lastMessage());
+  CHECK(s.lastMessage()->text == kLessonDetachedNote);
+  REQUIRE(s.restartLesson());
+  CHECK(s.lessonAttached());
+  Design d = s.design();
+  d.l1 = 0.21;
+  REQUIRE(s.setDesign(d));
+  CHECK(s.plots().size() == 1);
+  CHECK(s.simTime() == 0.0);
+}
+
+TEST_CASE("session: undo and redo of a mode change leave the run going; of a force, pause at the state before") {
+  Session s;
+  REQUIRE(s.startLesson("fig6-serial-force"));
+  s.start();
+  s.advance(0.2);
+  const double t1 = s.simTime();
+  REQUIRE(s.setMode(KinematicsMode::Inverse));
+  s.advance(0.2);
+  REQUIRE(s.undo());
+  CHECK(s.mode() == KinematicsMode::Forward);
+  CHECK(s.running());
+  CHECK(s.simTime() > t1);
+  REQUIRE(s.redo());
+  CHECK(s.mode() == KinematicsMode::Inverse);
+  const ScenarioRun before = s.run();
+  REQUIRE(s.setForce(Vec2(1.0, 2.0)));
+  s.advance(0.2);
+  REQUIRE(s.undo());
+  CHECK_FALSE(s.running());
+  CHECK(s.run() == before);
+  CHECK(s.lastMessage()->text.find("paused at t =") != std::string::npos);
+}
+
+TEST_CASE("session: one drag gesture is one undo step") {
+  Session s;
+  const Document first = s.document();
+  s.beginGesture();
+  for (int i = 1; i <= 20; ++i) REQUIRE(s.moveInputs(Vec2(1.2 + 0.005 * i, 2.0)));
+  s.endGesture();
+  CHECK(s.undoCount() == 1);
+  REQUIRE(s.undo());
+  CHECK(s.document() == first);
+}
+
+TEST_CASE("session: the undo history is bounded in count") {
+  Session s;
+  for (int i = 0; i < static_cast<int>(kUndoMaxEntries) + 50; ++i)
+    REQUIRE(s.setSpeed(i % 2 ? 2.0 : 3.0));
+  CHECK(s.undoCount() == kUndoMaxEntries);
+  CHECK(s.undoBytes() <= kUndoMaxBytes);
+}
+
+TEST_CASE("session property: random actions — save/load, continuation and undo/redo are exact") {
+  const int total = actionCount();
+  std::mt19937_64 rng(20261216);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto pick = [&](int n) { return static_cast<int>(u(rng) * n) % n; };
+  const std::vector<Lesson>& ls = lessons();
+  const Document firstDocument = Session().document();
+  int done = 0, edits = 0, refused = 0, continued = 0, undoWalks = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  Session s;
+  while (done < total) {
+    // A fresh session per segment, handed the current state by a load (one edit), so that
+    // "undo everything" fits the bounded history.
+    Session seg;
+    if (done > 0) REQUIRE(seg.load(parseScenario(serialiseScenario(s.save(LabSettings{}))).scenario, "load"));
+    for (int k = 0; k < kSegmentActions && done < total; ++k, ++done) {
+      const std::size_t undoBefore = seg.undoCount();
+      bool ok = true;
+      switch (pick(20)) {
+        case 0: {
+          Design d = seg.design();
+          double* l[5] = {&d.l1, &d.l2, &d.l3, &d.l4, &d.l5};
+          *l[pick(5)] *= 0.8 + 0.4 * u(rng);
+          ok = seg.setDesign(d);
+          break;
+        }
+        case 1: ok = seg.setMode(pick(2) ? KinematicsMode::Forward : KinematicsMode::Inverse); break;
+        case 2: {
+          seg.beginGesture();
+          for (int i = 0; i < 3; ++i) ok = seg.moveInputs(seg.pose().q + Vec2(u(rng) - 0.5, u(rng) - 0.5) * 0.3) && ok;
+          seg.endGesture();
+          break;
+        }
+        case 3: ok = seg.moveOutput(seg.pose().p + Vec2(u(rng) - 0.5, u(rng) - 0.5) * 0.1); break;
+        case 4: ok = seg.selectAssembly(pick(2) ? Sign::Plus : Sign::Minus); break;
+        case 5: ok = seg.selectWorking(pick(2) ? Sign::Plus : Sign::Minus, pick(2) ? Sign::Plus : Sign::Minus); break;
+        case 6: {
+          DynamicsParams p = seg.model().dynamics;
+          p.mass[static_cast<std::size_t>(pick(4))] = 0.2 + u(rng);
+          p.friction.B1 = pick(3) == 0 ? -1.0 : 0.002 * u(rng);  // sometimes invalid
+          ok = seg.setDynamics(p);
+          break;
+        }
+        case 7: {
+          ControlParams c = seg.model().control;
+          c.type = pick(4) == 0 ? ControlType::ComputedTorque : ControlType::Pid;
+          c.P[static_cast<std::size_t>(pick(2))] = pick(5) == 0 ? 1e9 : 20 * u(rng);
+          ok = seg.setControl(c);
+          break;
+        }
+        case 8: ok = seg.setSetpoint(seg.pose().q + Vec2(u(rng) - 0.5, u(rng) - 0.5)); break;
+        case 9: ok = seg.setForce(Vec2(10 * u(rng) - 5, pick(6) == 0 ? 1e9 : 10 * u(rng) - 5)); break;
+        case 10: ok = seg.setSpeed(pick(6) == 0 ? 100.0 : 0.1 + 5 * u(rng)); break;
+        case 11: seg.start(); seg.advance(0.05 * u(rng)); break;
+        case 12: seg.pause(); break;
+        case 13: seg.reset(); break;
+        case 14: ok = seg.runUntil(seg.simTime() + 0.001 * pick(200)); break;
+        case 15: ok = seg.startLesson(ls[static_cast<std::size_t>(pick(static_cast<int>(ls.size())))].id); break;
+        case 16: ok = pick(2) ? seg.closeLesson() : seg.restartLesson(); break;
+        case 17: ok = seg.undo(); break;
+        case 18: ok = seg.redo(); break;
+        case 19: seg = reloaded(seg); break;
+      }
+      refused += !ok;
+      edits += seg.undoCount() > undoBefore;
+      // Invariants after every action: a closed loop, a consistent run, save → load equal.
+      INFO("action " << done);
+      REQUIRE(checkState(seg.model(), seg.simState()).ok);
+      REQUIRE(seg.simOutputs().constraintError <= kResidualTol);
+      const Session back = reloaded(seg);
+      requireSameSession(seg, back);
+      if (done % kContinueEvery == 0) {
+        Session a = seg, b = back;
+        const double until = seg.simTime() + kContinueSteps * seg.model().dt;
+        const bool ra = a.runUntil(until), rb = b.runUntil(until);
+        CHECK(ra == rb);
+        CHECK(a.run() == b.run());
+        ++continued;
+      }
+    }
+    // Undo of everything returns the first document; redo of everything the last.
+    const Document last = seg.document();
+    const ScenarioRun lastRun = seg.run();
+    seg.pause();
+    const std::size_t n = seg.undoCount();
+    REQUIRE(n < kUndoMaxEntries);
+    for (std::size_t i = 0; i < n; ++i) REQUIRE(seg.undo());
+    CHECK(seg.document() == firstDocument);
+    // The run is the one before the oldest edit of the experiment (settings leave it going).
+    CHECK(checkState(seg.model(), seg.simState()).ok);
+    for (std::size_t i = 0; i < n; ++i) REQUIRE(seg.redo());
+    CHECK(seg.document() == last);
+    CHECK(checkState(seg.model(), seg.simState()).ok);
+    if (!seg.running()) CHECK(seg.run() == lastRun);  // redo of the newest edit restores its run
+    ++undoWalks;
+    s = seg;
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  WARN("session property: " << done << " actions (" << edits << " undo steps, " << refused << " refused), "
+       << continued << " continuations of " << kContinueSteps << " steps, " << undoWalks
+       << " undo/redo walks, " << seconds << " s");
+  CHECK(done == total);
+  CHECK(edits > total / 4);   // the walk really edits
+  CHECK(refused > total / 50); // and really tries bad input
+}
