@@ -55,6 +55,9 @@ bad duplicate_key '{"duration": 1, "duration": 2}' 'duplicate key "duration"'
 row missing_file 1 "simulate: $work/none.json: cannot open the file" -- simulate --scenario "$work/none.json" --csv "$work/out.csv"
 row no_scenario 2 "simulate: give --scenario FILE.json or --lesson ID" -- simulate --csv "$work/out.csv"
 row unknown_argument 2 "simulate: unexpected argument '--bogus'" -- simulate --bogus --csv "$work/out.csv"
+row until_not_a_time 2 "simulate: --until must be a time in s" -- simulate --scenario "$here/tests/scenarios/default.json" --until soon --csv "$work/out.csv"
+row until_off_grid 1 "simulate: --until 0.0005 s is not a multiple of dt" -- simulate --scenario "$here/tests/scenarios/default.json" --until 0.0005 --csv "$work/out.csv"
+row until_after_end 1 "simulate: --until 99 s is after the end" -- simulate --scenario "$here/tests/scenarios/default.json" --until 99 --csv "$work/out.csv"
 
 # Control: a good scenario does write the CSV (so the checks above can fail).
 "$bin" simulate --scenario "$here/tests/scenarios/default.json" --csv "$work/out.csv" 2>"$work/stderr"

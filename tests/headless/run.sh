@@ -10,9 +10,11 @@ bin="${FIVEBAR_BIN:-$here/build/native}"
 check="python3 $here/tests/headless/check_png.py"
 
 "$bin/fivebar-headless" render --png "$out/ui-1280x800.png"
-$check "$out/ui-1280x800.png" 1280 800 && echo "ok render 1280x800"
+$check "$out/ui-1280x800.png" 1280 800
+echo "ok render 1280x800"
 "$bin/fivebar-headless" render --png "$out/ui-640x480.png" --width 640 --height 480
-$check "$out/ui-640x480.png" 640 480 && echo "ok render 640x480"
+$check "$out/ui-640x480.png" 640 480
+echo "ok render 640x480"
 if "$bin/fivebar-headless" render --png "$out/bad.png" --width -5 2>/dev/null; then
   echo "FAIL: a negative width was accepted"; exit 1
 fi
@@ -29,8 +31,10 @@ for fig in fig3_parallel_inverse fig4_serial_forward; do
     --colors "$serial:400@joint" --colors "$parallel:150@joint"
   echo "ok render $fig: serial and parallel loci in both panels"
 done
-grep -q '"classification":"parallel"' "$out/fig3_parallel_inverse.json" && echo "ok fig3 is a parallel singularity"
-grep -q '"classification":"serial"' "$out/fig4_serial_forward.json" && echo "ok fig4 is a serial singularity"
+grep -q '"classification":"parallel"' "$out/fig3_parallel_inverse.json" || { echo "FAIL: fig3 is not a parallel singularity"; exit 1; }
+echo "ok fig3 is a parallel singularity"
+grep -q '"classification":"serial"' "$out/fig4_serial_forward.json" || { echo "FAIL: fig4 is not a serial singularity"; exit 1; }
+echo "ok fig4 is a serial singularity"
 
 # Every built-in lesson renders (briefly simulated) and simulates to its end with its check holding.
 lessons=$("$bin/fivebar-headless" lessons | cut -f1)
@@ -48,4 +52,8 @@ if "$bin/fivebar-headless" render --lesson no-such-lesson --png "$out/bad.png" 2
 fi
 
 xvfb-run -a -s "-screen 0 1280x800x24" "$bin/fivebar" --frames 30 | tee "$out/desktop.log"
-grep -q "30 frames" "$out/desktop.log" && echo "ok desktop window under Xvfb"
+grep -q "30 frames" "$out/desktop.log" || { echo "FAIL: the desktop window did not draw 30 frames"; exit 1; }
+echo "ok desktop window under Xvfb"
+
+# Save at T and continue: the rows are byte-identical to the uninterrupted run's (issue 11).
+python3 "$here/tests/headless/check_continuation.py" "$bin/fivebar-headless" "$here/tests/scenarios" "$out/continuation"
