@@ -19,6 +19,8 @@ enum class Sign : std::int8_t { Minus = -1, Zero = 0, Plus = 1 };
 
 // '+', '-' or '0' (ASCII, for files and the command line).
 char signChar(Sign s);
+// "+", "−" (U+2212) or "0": the label as a student reads it (UI, messages, lesson checks).
+const char* signSymbol(Sign s);
 // Parses "+" / "-" (also the Unicode minus "−"); returns false on anything else.
 bool parseSign(const char* text, Sign& out);
 
@@ -28,6 +30,14 @@ inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y()
 inline Vec2 perp(const Vec2& a) { return Vec2(-a.y(), a.x()); }
 // Unit vector at angle t.
 inline Vec2 unit(double t);
+// adj(a), so that a⁻¹ = adj(a) / det a for a regular 2×2 matrix.
+inline Mat2 adjugate(const Mat2& a) {
+  Mat2 r;
+  r << a(1, 1), -a(0, 1), -a(1, 0), a(0, 0);
+  return r;
+}
+// a⁻¹ from its determinant (the caller has checked det ≠ 0).
+inline Mat2 inverse2(const Mat2& a, double det) { return adjugate(a) / det; }
 
 }  // namespace fivebar
 

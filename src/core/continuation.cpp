@@ -7,7 +7,6 @@ namespace fivebar {
 
 namespace {
 
-bool finite2(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
 
 bool matches(Sign want, Sign have) { return want == Sign::Zero || have == Sign::Zero || want == have; }
 
@@ -128,7 +127,7 @@ void continueAny(const Design& d, const Pose& prev, const Branch& branch, DragMo
   out.pose = prev;
   out.poseLabels = branchOf(d, prev);
   Branch tracked = branch;
-  if (!finite2(target)) {
+  if (!target.allFinite()) {
     out.status = StepStatus::Unreachable;
     out.reach.why = Reach::NotFinite;
     finish(out, tracked);
@@ -169,7 +168,7 @@ void dragFarthest(const Design& d, const Pose& prev, const Branch& branch, DragM
                   const Vec2& target, DragResult& out) {
   out = DragResult{};
   const Vec2 a = startOf(prev, mode);
-  if (!finite2(target)) {
+  if (!target.allFinite()) {
     continueAny(d, prev, branch, mode, target, out.step);
     out.reachedTarget = false;
     out.fraction = 0.0;

@@ -112,10 +112,8 @@ Vec2 computedTorque(const Design& d, const DynamicsParams& p, const Vec4& q, con
   N(1, 1) += mu2;
   const double detN = N(0, 0) * N(1, 1) - N(0, 1) * N(1, 0);
   if (!(detN > 0.0)) return Vec2::Zero();
-  Mat2 Ninv;
-  Ninv << N(1, 1), -N(0, 1), -N(1, 0), N(0, 0);
   const Vec2 rhs = K.transpose() * (v - Vec2(a0[kTheta1], a0[kTheta2]));
-  return (Ninv * rhs) / detN;
+  return (adjugate(N) * rhs) / detN;
 }
 
 }  // namespace

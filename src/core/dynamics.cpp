@@ -22,13 +22,6 @@ std::string fmtField(const char* name, double v, const char* rule) {
   return buf;
 }
 
-// Inverse of a 2×2 matrix with its determinant.
-Mat2 inverse2(const Mat2& a, double det) {
-  Mat2 r;
-  r << a(1, 1), -a(0, 1), -a(1, 0), a(0, 0);
-  return r / det;
-}
-
 }  // namespace
 
 Check checkDynamics(const DynamicsParams& p) {

@@ -13,6 +13,7 @@
 namespace fivebar {
 
 char signChar(Sign s) { return s == Sign::Plus ? '+' : (s == Sign::Minus ? '-' : '0'); }
+const char* signSymbol(Sign s) { return s == Sign::Plus ? "+" : (s == Sign::Minus ? "−" : "0"); }
 
 bool parseSign(const char* t, Sign& out) {
   if (!t) return false;
@@ -78,7 +79,6 @@ Sign signWithTol(double c, double scale) {
   return Sign::Zero;
 }
 
-bool finite2(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
 
 double angleOf(const Vec2& v) { return wrapTwoPi(std::atan2(v.y(), v.x())); }
 
@@ -86,7 +86,7 @@ double angleOf(const Vec2& v) { return wrapTwoPi(std::atan2(v.y(), v.x())); }
 
 ForwardSolutions solveForward(const Design& d, const Vec2& q) {
   ForwardSolutions out;
-  if (!finite2(q)) { out.reach.why = Reach::NotFinite; return out; }
+  if (!q.allFinite()) { out.reach.why = Reach::NotFinite; return out; }
   const Vec2 b1 = jointB1(d, q.x()), b2 = jointB2(d, q.y());
   const Intersection in = intersectCircles(b1, d.l2, b2, d.l3);
   out.reach = {in.why, 0, in.value, in.limit};
@@ -102,7 +102,7 @@ ForwardSolutions solveForward(const Design& d, const Vec2& q) {
 
 InverseSolutions solveInverse(const Design& d, const Vec2& p) {
   InverseSolutions out;
-  if (!finite2(p)) { out.reach.why = Reach::NotFinite; return out; }
+  if (!p.allFinite()) { out.reach.why = Reach::NotFinite; return out; }
   const Vec2 a1(0.0, 0.0), a2(d.l5, 0.0);
   // Leg i: Bi on circle(Ai, li) ∩ circle(P, l_distal). cross(Bi−Ai, P−Bi) = cross(Bi−Ai, P−Ai),
   // positive when Bi lies right of Ai→P: the "right" intersection has working mode "+".

@@ -51,9 +51,7 @@ void computeKinetostatics(const Design& d, const Pose& pose, Kinetostatics& out,
   }
   if (!par) {
     // −A⁻¹B by the adjugate: A⁻¹ = adj(A)/det A.
-    Mat2 adjA;
-    adjA << A(1, 1), -A(0, 1), -A(1, 0), A(0, 0);
-    out.J = Mat2(-(adjA * B) / out.m.detA);
+    out.J = Mat2(-(adjugate(A) * B) / out.m.detA);
   }
   if (!ser) {
     Mat2 Binv = Mat2::Zero();

@@ -8,7 +8,6 @@
 namespace fivebar {
 
 namespace {
-bool finite2(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
 // d is "vertical" when its τ1 component is below this fraction of |d|: the slope form
 // τ2 = k τ1 + c would need |k| > 1e12.
 constexpr double kVerticalTol = 1e-12;
@@ -19,7 +18,7 @@ static void solveStaticsUnchecked(const Kinetostatics& k, const Vec2& f, Statics
   out.kind = k.kind;
   const Mat2& A = k.m.A;
   const Mat2& B = k.m.B;
-  if (!finite2(f) || !A.allFinite() || !B.allFinite()) {
+  if (!f.allFinite() || !A.allFinite() || !B.allFinite()) {
     out.result = StaticsCase::NotResistible;
     return;
   }
@@ -35,8 +34,7 @@ static void solveStaticsUnchecked(const Kinetostatics& k, const Vec2& f, Statics
   if (!parallel) {
     out.result = StaticsCase::Unique;
     // λ = A⁻ᵀ f by the adjugate (A regular here).
-    const double det = k.m.detA;
-    out.lambda = Vec2(A(1, 1) * f.x() - A(1, 0) * f.y(), -A(0, 1) * f.x() + A(0, 0) * f.y()) / det;
+    out.lambda = (adjugate(A).transpose() * f) / k.m.detA;
     out.tau = B.transpose() * out.lambda;
     return;
   }

@@ -39,7 +39,7 @@ constexpr double kParallelForceAt = 100.0;   // s
 constexpr double kControlSpeed = 10.0;       // simulated s per wall s in the app
 constexpr double kCrossingSpeed = 0.25;      // slow motion for the 1 s crossings
 
-std::string signText(Sign s) { return s == Sign::Plus ? "+" : s == Sign::Minus ? "−" : "0"; }
+std::string signText(Sign s) { return signSymbol(s); }
 int sgn(double v) { return (v > 0.0) - (v < 0.0); }
 
 std::string labJson(const char* mode, const char* tab, bool running, double speed, bool plots) {

@@ -341,7 +341,7 @@ Json arr(const std::array<double, N>& v) {
   for (double x : v) a.push_back(x);
   return a;
 }
-std::string signText(Sign s) { return std::string(1, signChar(s)); }
+std::string signText(Sign s) { return std::string(1, signChar(s)); }  // ASCII in files
 
 }  // namespace
 

@@ -7,16 +7,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <utility>
 
 namespace fivebar {
 
 namespace {
 
-const char* signWord(Sign s) { return s == Sign::Plus ? "+" : (s == Sign::Minus ? "−" : "0"); }
-
-bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
-bool sameBits(const Vec2& a, const Vec2& b) { return a.x() == b.x() && a.y() == b.y() && finite(a) == finite(b); }
+bool sameBits(const Vec2& a, const Vec2& b) { return std::memcmp(a.data(), b.data(), 2 * sizeof(double)) == 0; }
 
 // A kept label must never be Zero where something better is known.
 Sign nonZeroOr(Sign now, Sign fallback) { return now == Sign::Zero ? fallback : now; }
@@ -422,7 +420,7 @@ bool Session::setMode(KinematicsMode m) {
 
 bool Session::moveTo(const Vec2& target, DragMode how) {
   const bool forward = how == DragMode::Forward;
-  if (!finite(target)) {
+  if (!target.allFinite()) {
     post(forward ? "θ must be finite numbers" : "x, y must be finite numbers", Severity::Error);
     return false;
   }
@@ -450,11 +448,11 @@ bool Session::moveTo(const Vec2& target, DragMode how) {
   if (forward && (r.step.working1Changed || r.step.working2Changed)) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "crossed a serial singularity: working modes now (%s, %s)",
-                  signWord(branch_.working1), signWord(branch_.working2));
+                  signSymbol(branch_.working1), signSymbol(branch_.working2));
     post(buf);
   }
   if (!forward && r.step.assemblyChanged)
-    post(std::string("crossed a parallel singularity: assembly mode now ") + signWord(branch_.assembly));
+    post(std::string("crossed a parallel singularity: assembly mode now ") + signSymbol(branch_.assembly));
   if (!r.reachedTarget) post("drag stopped at the edge: " + r.why(), Severity::Warning);
   return r.fraction > 0.0;
 }
@@ -474,7 +472,7 @@ bool Session::selectAssembly(Sign s) {
       return restartFrom(doc, r);
     });
   }
-  post(std::string("no forward solution with assembly mode ") + signWord(s) + " here", Severity::Warning);
+  post(std::string("no forward solution with assembly mode ") + signSymbol(s) + " here", Severity::Warning);
   return false;
 }
 
@@ -490,7 +488,7 @@ bool Session::selectWorking(Sign w1, Sign w2) {
       return restartFrom(doc, r);
     });
   }
-  post(std::string("no inverse solution with working modes (") + signWord(w1) + ", " + signWord(w2) + ") here",
+  post(std::string("no inverse solution with working modes (") + signSymbol(w1) + ", " + signSymbol(w2) + ") here",
        Severity::Warning);
   return false;
 }

@@ -39,6 +39,17 @@ void UiFuzzer::inject(ImGuiIO& io, App& app) {
     const int k = io.KeyMap[keys[static_cast<int>(uniform(0, 6)) % 6]];
     if (k >= 0 && k < static_cast<int>(sizeof io.KeysDown / sizeof io.KeysDown[0])) io.KeysDown[k] = chance(0.5);
   }
+  // Undo and redo chords now and then: Ctrl+Z, Ctrl+Shift+Z, Ctrl+Y.
+  {
+    const bool chord = chance(0.02);
+    io.KeyCtrl = chord;
+    io.KeyShift = chord && chance(0.5);
+    const int n = static_cast<int>(sizeof io.KeysDown / sizeof io.KeysDown[0]);
+    const int z = io.KeyMap[ImGuiKey_Z], y = io.KeyMap[ImGuiKey_Y];
+    const bool useZ = chance(0.7);
+    if (z >= 0 && z < n) io.KeysDown[z] = chord && useZ;
+    if (y >= 0 && y < n) io.KeysDown[y] = chord && !useZ;
+  }
   // Two-pointer gestures: pan and pinch about a random point.
   if (chance(0.04)) {
     const Vec2 c(uniform(0, size.x()), uniform(0, size.y()));

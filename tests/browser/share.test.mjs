@@ -28,7 +28,7 @@ test('Link puts the whole state in the URL fragment and opening it restores it e
   await clickWidget(page, 'file.link');
   s = await state(page);
   const url = await page.evaluate(() => location.href);
-  assert.match(url, /#v1=/);
+  assert.match(url, /#v2=/);
   const want = essentials(s);
   const other = await openApp(browser, url.replace(server.url, server.url));
   const got = essentials(await state(other.page));
@@ -91,6 +91,84 @@ test('a lesson starts in one click and its live check turns true (Fig. 6: τ →
   s = await state(page);
   assert.match(s.lesson.check, /τ/);
   assert.ok(Math.hypot(...s.torque) < 1e-4, `|τ| = ${Math.hypot(...s.torque)}`);
+  assert.deepEqual(log.errors, []);
+  await context.close();
+});
+
+// The fragment's scenario, decoded as the lab does (base64url of compact JSON).
+function decodeFragment(url) {
+  const body = url.slice(url.indexOf('#') + 1).replace(/^v[12]=/, '');
+  return JSON.parse(Buffer.from(body, 'base64url').toString('utf8'));
+}
+
+async function pressChord(page, chord) {  // down, a frame, up: ImGui 1.86 has no input queue
+  const keys = chord.split('+');
+  for (const k of keys) await page.keyboard.down(k);
+  await waitFrames(page, 2);
+  for (const k of keys.reverse()) await page.keyboard.up(k);
+  await waitFrames(page, 2);
+}
+
+test('a link made at t ≈ 30 s of Fig. 6 continues in a new page: the force fires at 60 s and τ → 0; M, Ctrl+Z, Ctrl+Shift+Z',
+     { timeout: 200000 }, async () => {
+  const { context, page, log } = await openApp(browser, server.url);
+  await typeKey(page, '6');
+  await clickWidget(page, 'lesson.fig6-serial-force');
+  await clickWidget(page, 'lesson.start');
+  await page.waitForFunction(() => JSON.parse(Module.ccall('fivebar_state_json', 'string', [], [])).time > 30,
+                             null, { timeout: 60000 });
+  await clickWidget(page, 'file.link');
+  const url = await page.evaluate(() => location.href);
+  assert.match(url, /#v2=/);
+  const linked = decodeFragment(url);
+  assert.equal(linked.version, 2);
+  assert.ok(linked.run.t >= 30 && linked.run.t < 60, `run.t = ${linked.run.t}`);
+  assert.equal(linked.run.next_event, 1, 'the force at 60 s is still pending');
+  assert.deepEqual(linked.events[1].force.length, 2);
+  assert.equal(linked.lab.lesson, 'fig6-serial-force');
+  await context.close();
+
+  const other = await openApp(browser, url);
+  let s = await state(other.page);
+  assert.equal(s.lesson.id, 'fig6-serial-force');
+  assert.equal(s.lesson.attached, true);
+  assert.ok(s.time >= linked.run.t, `t = ${s.time} continues from ${linked.run.t}`);
+  assert.deepEqual(s.setpoint, linked.run.setpoint);
+  if (s.time < 60) assert.deepEqual(s.force, [0, 0]);
+  assert.match(s.link, /^#v2=/);
+  await other.page.waitForFunction(() => {
+    const j = JSON.parse(Module.ccall('fivebar_state_json', 'string', [], []));
+    return j.time > 75 && j.lesson && j.lesson.holds;
+  }, null, { timeout: 120000 });
+  s = await state(other.page);
+  assert.deepEqual(s.force, linked.events[1].force);
+  assert.ok(Math.hypot(...s.torque) < 1e-4, `|τ| = ${Math.hypot(...s.torque)}`);
+
+  // Undo and redo from the keyboard: M, then Ctrl+Z restores the mode, Ctrl+Shift+Z redoes it.
+  const mode0 = s.mode;
+  await typeKey(other.page, 'm');
+  s = await state(other.page);
+  assert.notEqual(s.mode, mode0);
+  assert.ok(s.undo.undo >= 1);
+  await pressChord(other.page, 'Control+z');
+  s = await state(other.page);
+  assert.equal(s.mode, mode0);
+  assert.ok(s.undo.redo >= 1);
+  await pressChord(other.page, 'Control+Shift+Z');
+  assert.notEqual((await state(other.page)).mode, mode0);
+  assert.deepEqual(other.log.errors, []);
+  assert.deepEqual(log.errors, []);
+  await other.context.close();
+});
+
+test('a version-1 link (#v1=) still opens', async () => {
+  const v1 = { version: 1, design: { l1: 0.2, l2: 0.2, l3: 0.2, l4: 0.21, l5: 0.48 },
+               initial: { theta: [1.2, 2.0], assembly: '+' }, lab: { mode: 'inverse' } };
+  const frag = '#v1=' + Buffer.from(JSON.stringify(v1)).toString('base64url');
+  const { context, page, log } = await openApp(browser, server.url + frag);
+  const s = await state(page);
+  assert.equal(s.design.l4, 0.21);
+  assert.equal(s.mode, 'inverse');
   assert.deepEqual(log.errors, []);
   await context.close();
 });
