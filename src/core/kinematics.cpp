@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace fivebar {
 
@@ -162,13 +163,20 @@ std::string describe(const ReachInfo& r, bool forward) {
     return buf;
   }
   const bool far = r.why == Reach::TooFar;
-  if (forward) {
-    std::snprintf(buf, sizeof buf, "unreachable: |B1B2| = %.4f m %s %s = %.4f m", r.value,
-                  far ? ">" : "<", far ? "l2 + l3" : "|l2 − l3|", r.limit);
+  const char* lim = forward ? (far ? "l2 + l3" : "|l2 − l3|")
+                  : r.leg == 1 ? (far ? "l1 + l2" : "|l1 − l2|") : (far ? "l4 + l3" : "|l4 − l3|");
+  char what[16];
+  if (forward) std::snprintf(what, sizeof what, "|B1B2|");
+  else std::snprintf(what, sizeof what, "|P − A%d|", r.leg);
+  char v4[32], l4[32];
+  std::snprintf(v4, sizeof v4, "%.4f", r.value);
+  std::snprintf(l4, sizeof l4, "%.4f", r.limit);
+  if (std::string(v4) != l4) {
+    std::snprintf(buf, sizeof buf, "unreachable: %s = %s m %s %s = %s m", what, v4, far ? ">" : "<", lim, l4);
   } else {
-    const char* lim = r.leg == 1 ? (far ? "l1 + l2" : "|l1 − l2|") : (far ? "l4 + l3" : "|l4 − l3|");
-    std::snprintf(buf, sizeof buf, "unreachable: |P − A%d| = %.4f m %s %s = %.4f m", r.leg,
-                  r.value, far ? ">" : "<", lim, r.limit);
+    // At the edge: four decimals would print two equal numbers, so give the excess itself.
+    std::snprintf(buf, sizeof buf, "unreachable: %s %s %s = %s m by %.2g m", what,
+                  far ? "exceeds" : "is below", lim, l4, std::fabs(r.value - r.limit));
   }
   return buf;
 }

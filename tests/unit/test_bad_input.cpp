@@ -265,7 +265,9 @@ TEST_CASE("bad input: IK drag to an unreachable point") {
   CHECK(dr.fraction > 0.0);
   CHECK(dr.fraction < 1.0);
   // from (1.2, 2.0) toward (0, 1) leg 2 is the first to reach full extension
-  CHECK(dr.why() == "unreachable: |P − A2| = 0.4000 m > l4 + l3 = 0.4000 m");
+  // At the edge the two lengths print alike with 4 decimals: the message gives the excess
+  // instead of "0.4000 m > 0.4000 m" (issue 13).
+  CHECK(contains(dr.why(), "unreachable: |P − A2| exceeds l4 + l3 = 0.4000 m by "));
 }
 TEST_CASE("bad input: FK drag to unreachable angles") {
   const Design d;
