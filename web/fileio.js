@@ -149,6 +149,15 @@
 
   window.fivebarCurrentFragment = function () { return location.hash || ''; };
 
+  // Small remembered settings (the dismissed welcome card). localStorage can throw (private
+  // mode, storage disabled): then nothing is remembered and the app behaves as on a first visit.
+  window.fivebarLoadSetting = function (key) {
+    try { return window.localStorage.getItem('fivebar.' + String(key)); } catch (e) { return null; }
+  };
+  window.fivebarSaveSetting = function (key, value) {
+    try { window.localStorage.setItem('fivebar.' + String(key), String(value)); return true; } catch (e) { return false; }
+  };
+
   window.fivebarSetFragment = function (fragment) {
     var f = String(fragment || '');
     if (f && f.charAt(0) !== '#') f = '#' + f;

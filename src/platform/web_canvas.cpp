@@ -177,6 +177,18 @@ std::string takeString(char* p) {
   return s;
 }
 
+// localStorage through web/fileio.js (it may be unavailable: private mode, file://).
+EM_JS(char*, jsLoadSetting, (const char* key), {
+  var v = typeof fivebarLoadSetting === 'function' ? fivebarLoadSetting(UTF8ToString(key)) : null;
+  if (v === null || v === undefined) return 0;
+  var n = lengthBytesUTF8(v) + 1, p = _malloc(n);
+  stringToUTF8(v, p, n);
+  return p;
+});
+EM_JS(void, jsSaveSetting, (const char* key, const char* value), {
+  if (typeof fivebarSaveSetting === 'function') fivebarSaveSetting(UTF8ToString(key), UTF8ToString(value));
+});
+
 class WebServices final : public ui::PlatformServices {
  public:
   std::string saveText(const std::string& name, const std::string& mime, const std::string& text) override {
@@ -187,6 +199,15 @@ class WebServices final : public ui::PlatformServices {
   void showLink(const std::string& fragment) override { jsSetFragment(fragment.c_str()); }
   std::string linkFor(const std::string& fragment) override { return takeString(jsLinkFor(fragment.c_str())); }
   void requestPng(const std::string& name) override { pendingPng = name; }
+  bool remembersSettings() const override { return true; }
+  std::string loadSetting(const std::string& key, const std::string& fallback) override {
+    char* v = jsLoadSetting(key.c_str());
+    if (!v) return fallback;
+    return takeString(v);
+  }
+  void saveSetting(const std::string& key, const std::string& value) override {
+    jsSaveSetting(key.c_str(), value.c_str());
+  }
   std::string pendingPng;
 };
 WebServices g_services;

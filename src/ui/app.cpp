@@ -1,6 +1,7 @@
 // App: the frame loop of the UI, layout, keyboard, and the JSON views of the state.
 #include "ui/app.hpp"
 
+#include "fivebar/locus_point.hpp"
 #include "io/scenario.hpp"
 #include "ui/fonts.hpp"
 #include "ui/interaction.hpp"
@@ -15,6 +16,7 @@
 namespace fivebar::ui {
 
 namespace {
+constexpr const char* kWelcomeKey = "welcome";
 const char* kTabNames[kTabCount] = {"Kinematics", "Design", "Dynamics", "Control", "Jacobian", "Lessons"};
 
 std::string signText(Sign g) { return std::string(1, signChar(g)); }
@@ -83,6 +85,11 @@ void App::frame(double elapsedSeconds) {
   }
   // Update, then draw: the simulation advances here, on its fixed step, before any panel.
   lab_.advance(elapsedSeconds);
+  updateClassification();
+  if (!welcomeChecked_ && services_) {  // first visit (web): the welcome card, until dismissed
+    welcomeChecked_ = true;
+    welcomeOpen_ = services_->remembersSettings() && services_->loadSetting(kWelcomeKey, "") != "dismissed";
+  }
   if (lessonWatch_.lesson()) lessonCheck_ = lessonWatch_.update(lab_.model(), lab_.simState(), &lab_.pose());
   handleKeyboard();
   widgets_.clear();
@@ -112,7 +119,8 @@ void App::handleKeyboard() {
     const ImWchar ch = io.InputQueueCharacters[i];
     if (ch == ' ') lab_.togglePause();
     else if (ch == 'r' || ch == 'R') lab_.reset();
-    else if (ch == 'f' || ch == 'F') mechFitted_ = jointFitted_ = false;
+    else if (ch == 'f' || ch == 'F') { mechFitted_ = jointFitted_ = false; mechUserView_ = false; }
+    else if (ch == '?' || ch == 'h' || ch == 'H') welcomeOpen_ = true;
     else if (ch == 'm' || ch == 'M')
       lab_.setMode(lab_.mode() == KinematicsMode::Forward ? KinematicsMode::Inverse : KinematicsMode::Forward);
     else if (ch >= '1' && ch < '1' + kTabCount) requestTab_ = ch - '1';
@@ -151,7 +159,7 @@ void App::layoutAndDraw() {
   ImGui::PopStyleVar();
   if (opt_.showPlots) {
     place(0, panelH, areaW, plotsH);
-    if (ImGui::Begin("Plots  θd (green), θ (red), τ", nullptr, fixed | ImGuiWindowFlags_NoScrollbar))
+    if (ImGui::Begin("Plots  θd (green), θ (red), τ (blue)###plots", nullptr, fixed | ImGuiWindowFlags_NoScrollbar))
       drawPlotsWindow();
     ImGui::End();
   }
@@ -163,24 +171,32 @@ void App::layoutAndDraw() {
   if (ImGui::Begin("##status", nullptr, fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar))
     drawStatusLine();
   ImGui::End();
+  if (welcomeOpen_) drawWelcomeCard();
 }
 
 void App::panAndZoom(View2D& v, const Rect& r, bool hovered, Drag panKind) {
   const ImGuiIO& io = ImGui::GetIO();
   const Vec2 mouse(io.MousePos.x, io.MousePos.y);
-  if (hovered && io.MouseWheel != 0.0f) v.zoomAt(mouse, wheelZoomFactor(io.MouseWheel), r);
+  const bool mech = panKind == Drag::PanMechanism;
+  if (hovered && io.MouseWheel != 0.0f) {
+    v.zoomAt(mouse, wheelZoomFactor(io.MouseWheel), r);
+    if (mech) mechUserView_ = true;
+  }
   if (hovered && (ImGui::IsMouseClicked(ImGuiMouseButton_Right) || ImGui::IsMouseClicked(ImGuiMouseButton_Middle)))
     drag_ = panKind;
   if (drag_ == panKind) {
     if (ImGui::IsMouseDown(ImGuiMouseButton_Right) || ImGui::IsMouseDown(ImGuiMouseButton_Middle))
+    {
       v.panByPixels(Vec2(io.MouseDelta.x, io.MouseDelta.y));
-    else
+      if (mech && (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f)) mechUserView_ = true;
+    } else
       drag_ = Drag::None;
   }
   for (const Gesture& g : gestures_) {
     if (!r.contains(g.centroid)) continue;
     v.panByPixels(g.pan);
     v.zoomAt(g.centroid, g.zoom, r);
+    if (mech) mechUserView_ = true;
   }
 }
 
@@ -192,6 +208,12 @@ bool App::loadScenarioText(const std::string& text) {
   }
   if (!lab_.loadScenario(parsed.scenario)) return false;
   mechFitted_ = jointFitted_ = false;
+  mechUserView_ = false;
+  // The plots show the whole run the scenario describes (a lesson's 500 s at once).
+  plotWindow_.runDuration = parsed.scenario.duration;
+  plotWindow_.mode = PlotMode::Whole;
+  plotWindow_.resetZoom();
+  forceDraftEdited_ = false;
   lessonWatch_ = LessonWatch();
   lessonCheck_ = LessonCheck{};
   // Mode, tab, running and display options apply at once; views once the panels are laid
@@ -236,6 +258,7 @@ void App::applyLabJson(const std::string& text, bool viewsOnly) {
     } else if (k == "views" && v.is_object()) {
       if (v.contains("mechanism")) ok = readView(v["mechanism"], mechView_) && ok;
       if (v.contains("joint")) ok = readView(v["joint"], jointView_) && ok;
+      if (v.contains("mechanism")) mechUserView_ = true;  // the file chose this view
     } else if (k == "lesson" && v.is_string()) {
       const Lesson* l = findLesson(v.get<std::string>());
       ok = l != nullptr;
@@ -270,7 +293,8 @@ std::string App::stateJson() const {
                         {"working", {signText(lab_.branch().working1), signText(lab_.branch().working2)}}};
   j["labels"] = {{"assembly", signText(lab_.poseLabels().assembly)},
                  {"working", {signText(lab_.poseLabels().working1), signText(lab_.poseLabels().working2)}}};
-  j["classification"] = singularityName(k.kind);
+  j["classification"] = singularityName(status_.kind);  // the one rule (classification.hpp)
+  j["classification_exact"] = singularityName(k.kind);  // det = 0 to the core's 1e-9
   j["detA"] = k.m.detA;
   j["detB"] = k.m.detB;
   j["proximity"] = {{"parallel", k.parallelProximity}, {"serial", {k.serialProximity[0], k.serialProximity[1]}}};
@@ -293,7 +317,32 @@ std::string App::stateJson() const {
   j["statics"] = {{"case", st.result == StaticsCase::Unique ? "unique"
                            : st.result == StaticsCase::Line ? "line" : "not_resistible"},
                   {"tau", vec(st.tau)}, {"residual", st.residual}};
-  j["plots"] = {{"samples", lab_.plots().size()}, {"paused", opt_.plotsPaused}};
+  {
+    const double latest = lab_.plots().empty() ? 0.0 : lab_.plots().back().t;
+    const TimeRange tr = plotWindow_.range(latest, lab_.speed());
+    j["plots"] = {{"samples", lab_.plots().size()}, {"paused", opt_.plotsPaused},
+                  {"window", tr.span()}, {"mode", plotModeName(plotWindow_.mode)},
+                  {"range", {tr.t0, tr.t1}}, {"zoomed", plotWindow_.zoomed()},
+                  {"stride", lab_.plots().stride()},
+                  {"first_t", lab_.plots().empty() ? 0.0 : lab_.plots()[0].t}};
+  }
+  // issue 13: where the setpoint lies, the one classification rule, the proximity map.
+  {
+    const SetpointPlace place = locateSetpoint(lab_.design(), lab_.setpoint(), lab_.branch().assembly);
+    j["setpoint_source"] = setpointSourceName(place.source);
+    j["setpoint_place"] = {{"offset", place.offset}, {"detA", place.detA}, {"detB", place.detB},
+                           {"proximity", place.proximity}, {"keep_on_locus", opt_.keepOnLocus}};
+    j["status"] = {{"classification", singularityName(status_.kind)}, {"proximity", status_.proximity},
+                   {"exact", status_.exact}, {"tolerance", kSingularProximityTol},
+                   {"hysteresis", kSingularHysteresis}};
+    j["map"] = opt_.showMap;
+    j["map_cost_ms"] = mapCostMs_;
+    j["force_draft"] = {{"value", vec(forceDraftEdited_ ? forceDraft_ : lab_.force())}, {"pending", forceDraftEdited_}};
+    j["welcome"] = welcomeOpen_;
+    const Palette& pal = palette(opt_.theme);
+    auto rgb = [](ImU32 c) { return json{c & 0xFF, (c >> 8) & 0xFF, (c >> 16) & 0xFF}; };
+    j["colors"] = {{"serial", rgb(pal.serial)}, {"parallel", rgb(pal.parallel)}, {"canvas", rgb(pal.canvas)}};
+  }
   if (lessonWatch_.lesson())
     j["lesson"] = {{"id", lessonWatch_.lesson()->id}, {"holds", lessonCheck_.holds}, {"check", lessonCheck_.text}};
   const Message* m = lab_.lastMessage();

@@ -5,8 +5,12 @@
 // drawing code) and then draws the panels, which turn pointer input into Lab actions.
 #pragma once
 
+#include "fivebar/classification.hpp"
+#include "fivebar/proximity_map.hpp"
 #include "io/lessons.hpp"
 #include "ui/lab.hpp"
+#include "ui/plot_window.hpp"
+#include "ui/proximity_shading.hpp"
 #include "ui/platform_services.hpp"
 #include "ui/theme.hpp"
 #include "ui/view.hpp"
@@ -37,7 +41,8 @@ struct UiOptions {
   bool showPlots = true;
   bool snapSetpoint = true;    // setpoint clicks snap onto a nearby singularity locus
   bool plotsPaused = false;
-  double plotWindow = 10.0;    // s of history shown
+  bool showMap = false;        // shade by the proximity to the nearest singularity (issue 13)
+  bool keepOnLocus = false;    // typed θ1d keeps the setpoint on its locus (θ2d solved)
   double ellipseScaleX = 1.0;  // user factor on E_ẋ, E_f
   double ellipseScaleQ = 1.0;  // user factor on E_q̇, E_τ
   bool forcePolar = false;     // force entered as |f|, angle
@@ -95,6 +100,11 @@ class App {
   std::string stateJson() const;
   const FrameStats& stats() const { return stats_; }
   std::array<float, 3> clearColor() const;
+  // The one classification of the configuration (fivebar/classification.hpp), with hysteresis.
+  const Classification& classification() const { return status_; }
+  // Proximity-map cost of the last recomputation, ms (both planes).
+  double mapCostMs() const { return mapCostMs_; }
+  bool welcomeOpen() const { return welcomeOpen_; }
 
  private:
   void handleKeyboard();
@@ -113,6 +123,14 @@ class App {
   void drawPlotsWindow();
   void drawStatusLine();
   void drawLegend(bool mechanism, const Rect& r);
+  // issue 13: classification, proximity map, force draft, welcome card
+  void updateClassification();
+  void refreshProximityMaps();
+  void drawProximityScale(const Rect& r);
+  void drawForceEntry();
+  void drawSetpointEntry();
+  void drawSetpointStatics();
+  void drawWelcomeCard();
   void panAndZoom(View2D& v, const Rect& r, bool hovered, Drag panKind);
   void fitMechanism(const Rect& r);
   void fitJoint(const Rect& r);
@@ -143,6 +161,20 @@ class App {
   std::string selectedLesson_;
   char filePath_[256] = "five-bar-lab.json";
   Rect plotsRect_;
+  // issue 13
+  ClassifierState classifier_;
+  Classification status_;
+  PlotWindow plotWindow_;
+  bool mechUserView_ = false;       // the user zoomed or panned: no re-fit on a design change
+  long mechFitLoci_ = -1;           // loci version the mechanism view was fitted for
+  Vec2 forceDraft_ = Vec2::Zero();  // the force being typed, applied with Apply / Enter
+  bool forceDraftEdited_ = false;
+  ProximityGrid taskMap_, jointMap_;
+  std::vector<ShadedRun> taskRuns_, jointMapRuns_;
+  long mapLoci_ = -1;
+  Branch mapBranch_{Sign::Zero, Sign::Zero, Sign::Zero};
+  double mapCostMs_ = 0.0;
+  bool welcomeOpen_ = false, welcomeChecked_ = false;
 };
 
 }  // namespace fivebar::ui

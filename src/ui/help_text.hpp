@@ -34,9 +34,28 @@ inline constexpr const char* kGhost = "Faint: the other solutions of the forward
 inline constexpr const char* kForce = "Yellow arrow at P: the external force f applied in the Control tab.";
 inline constexpr const char* kSetpoint = "Cross: the setpoint (θ1d, θ2d) of the PI-D controllers.";
 inline constexpr const char* kTrace = "Orange trace: the path of the inputs during the control simulation.";
+inline constexpr const char* kForcePreview =
+    "Dashed yellow arrow: a force typed in the Control tab but not applied yet (Apply or Enter).";
 inline constexpr const char* kRobot =
     "ROBOT: the current inputs (θ1, θ2). Drag it in forward mode; in the Control tab, click to set "
     "the setpoint.";
+
+// The welcome card (first visit, and Help / H / ? at any time).
+inline constexpr const char* kWelcomeWhat =
+    "Five-Bar Lab simulates the five-bar parallel robot of Peidró et al. (ETFA 2019): its kinematics, "
+    "the serial (red, solid) and parallel (blue, dashed) singularity loci, the velocity and force "
+    "ellipses, and the PI-D control of the robot under external forces.";
+inline constexpr const char* kWelcomeStart =
+    "Start with the Lessons tab: each lesson reproduces one figure of the paper in one click and checks "
+    "what to watch live.";
+inline constexpr const char* kWelcomeGestures =
+    "Pointer: drag P (inverse mode) or the bars l1, l4 (forward mode) in the mechanism panel, or ROBOT in "
+    "the joint plane. In the Control tab a click in the joint plane sets the setpoint — near a locus, its "
+    "exact singular point. Right- or middle-drag pans, the wheel zooms (two fingers on a touch screen); "
+    "over the plots the wheel zooms in time.";
+inline constexpr const char* kWelcomeKeys =
+    "Keys: space start / pause, R reset, 1–6 the tabs, M forward / inverse, F fit the views, H or ? this "
+    "help. Map shades both planes by the distance to the nearest singularity.";
 
 struct Property {
   const char* name;

@@ -131,8 +131,8 @@ class Lab {
   double stepDebt_ = 0.0;   // simulated seconds owed to the wall clock
   std::vector<Event> events_;  // scenario timeline still to play (sorted)
   std::size_t nextEvent_ = 0;
-  Ring<PlotSample> plots_{kPlotCapacity};
-  Ring<Vec2> trace_{kTraceCapacity};
+  Ring<PlotSample> plots_{kPlotCapacity, RingPolicy::Decimate};  // the whole run (issue 13)
+  Ring<Vec2> trace_{kTraceCapacity, RingPolicy::Decimate};
   Ring<Outputs> samples_{kCsvCapacity};
   std::int64_t lastSampleStep_ = -1;
 

@@ -3,59 +3,18 @@
 // a message, keeping the last valid value).
 #include "ui/app.hpp"
 #include "ui/help_text.hpp"
+#include "ui/widgets.hpp"
 
 #include <imgui.h>
 
 #include <cmath>
 #include <cstdio>
-#include <unordered_map>
 
 namespace fivebar::ui {
 
 namespace {
 
 const char* signLabel(Sign s) { return s == Sign::Plus ? "+" : s == Sign::Minus ? "−" : "0"; }
-
-void helpMarker(const char* text) {
-  ImGui::SameLine();
-  ImGui::TextDisabled("(?)");
-  if (ImGui::IsItemHovered()) {
-    ImGui::BeginTooltip();
-    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 26.0f);
-    ImGui::TextUnformatted(text);
-    ImGui::PopTextWrapPos();
-    ImGui::EndTooltip();
-  }
-}
-
-// The value being typed into each number field, by widget id, until it is committed.
-std::unordered_map<ImGuiID, double>& pendingEdits() {
-  static std::unordered_map<ImGuiID, double> pending;
-  return pending;
-}
-
-// A number field that commits when the edit ends (Enter, Tab or a click elsewhere), so
-// half-typed numbers ("0.") never reach the lab; shows 0 for a non-finite value.
-bool numberField(const char* label, double& v, const char* fmt = "%.6g", float widthEm = 7.5f) {
-  auto& pending = pendingEdits();
-  const ImGuiID id = ImGui::GetID(label);
-  const auto it = pending.find(id);
-  double tmp = it != pending.end() ? it->second : (std::isfinite(v) ? v : 0.0);
-  ImGui::SetNextItemWidth(ImGui::GetFontSize() * widthEm);
-  ImGui::InputDouble(label, &tmp, 0.0, 0.0, fmt);
-  if (ImGui::IsItemActive()) {
-    pending[id] = tmp;
-    return false;
-  }
-  if (it != pending.end()) {
-    pending.erase(id);
-    if (ImGui::IsItemDeactivatedAfterEdit() || tmp != v) {
-      v = tmp;
-      return true;
-    }
-  }
-  return false;
-}
 
 // One or two 2×2 matrices side by side, each with a title, in fixed-width columns.
 void matrixPair(const char* id, const char* nameA, const Mat2* a, const char* nameB, const Mat2* b,
@@ -84,6 +43,10 @@ void matrixPair(const char* id, const char* nameA, const Mat2* a, const char* na
 
 ImVec4 col4(ImU32 c) { return ImGui::ColorConvertU32ToFloat4(c); }
 
+// Design drags: relative rate per pixel (100 px = 10 %).
+// compounded over 100 px (the rate follows the value): 1.00095^100 = 1.0996, ≤ 10 %.
+constexpr double kDesignDragPerPx = 0.00095;
+
 }  // namespace
 
 void App::drawControlPanel() {
@@ -99,15 +62,33 @@ void App::drawControlPanel() {
   ImGui::Checkbox("Plots", &opt_.showPlots);
   ImGui::SameLine();
   ImGui::Checkbox("Legend", &opt_.showLegend);
+  ImGui::SameLine();
+  ImGui::Checkbox("Map", &opt_.showMap);
+  mark("options.map");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Proximity map: shade the workspace and the assemblable inputs by the distance to the "
+                      "nearest singularity (the meter's measure)");
+  ImGui::SameLine();
+  if (ImGui::SmallButton("Help")) welcomeOpen_ = true;
+  mark("options.help");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("What the lab is, where to start, gestures and keys (H or ?)");
   drawFileSection();
   drawLessonBanner();
   if (!ImGui::BeginTabBar("tabs")) return;
+  // Narrow windows (a phone): shorter labels, so that every tab — Lessons above all — is
+  // readable instead of cut off.
+  static const char* kShort[kTabCount] = {"Kin.", "Design", "Dyn.", "Ctrl", "Jac.", "Lessons"};
+  float full = 0.0f;
+  for (int i = 0; i < kTabCount; ++i)
+    full += ImGui::CalcTextSize(tabName(static_cast<Tab>(i))).x + 2.0f * ImGui::GetStyle().FramePadding.x +
+            ImGui::GetStyle().ItemInnerSpacing.x;
+  const bool narrow = full > ImGui::GetContentRegionAvail().x;
   for (int i = 0; i < kTabCount; ++i) {
     ImGuiTabItemFlags flags = requestTab_ == i ? ImGuiTabItemFlags_SetSelected : 0;
-    char label[32];
-    std::snprintf(label, sizeof label, "%s", tabName(static_cast<Tab>(i)));
+    char label[48];
+    std::snprintf(label, sizeof label, "%s###tab%d", narrow ? kShort[i] : tabName(static_cast<Tab>(i)), i);
     const bool open = ImGui::BeginTabItem(label, nullptr, flags);
-    mark(std::string("tab.") + label);
+    mark(std::string("tab.") + tabName(static_cast<Tab>(i)));
     if (open) {
       tab_ = static_cast<Tab>(i);
       ImGui::BeginChild("##tab", ImVec2(0, 0), false);
@@ -161,11 +142,20 @@ void App::drawKinematicsTab() {
   ImGui::EndDisabled();
   ImGui::Separator();
   const Branch& b = lab_.branch();
-  ImGui::Text("Assembly mode %s    working modes (%s, %s)", signLabel(b.assembly), signLabel(b.working1),
-              signLabel(b.working2));
+  // One notation: the labels of the pose itself, as the solution lists below show them
+  // (0 exactly on a singularity), with the branch the robot continues on named next to a 0.
+  const Branch& pl = lab_.poseLabels();
+  ImGui::Text("Assembly mode %s    working modes (%s, %s)", signLabel(pl.assembly), signLabel(pl.working1),
+              signLabel(pl.working2));
+  mark("kinematics.labels");
   helpMarker("Assembly mode: which side of the line B1→B2 the point P lies (+ left, − right); the two "
              "solutions of the forward kinematics. Working mode of leg i: the elbow sign, + when "
-             "cross(Bi−Ai, P−Bi) > 0; the four solutions of the inverse kinematics. 0 = on a singularity.");
+             "cross(Bi−Ai, P−Bi) > 0; the four solutions of the inverse kinematics. 0 = exactly on a "
+             "singularity, where two solutions coincide (parallel: assembly 0; serial, leg i: working "
+             "mode i is 0); the lab then remembers the branch it came from and continues on it.");
+  if (pl.assembly == Sign::Zero || pl.working1 == Sign::Zero || pl.working2 == Sign::Zero)
+    ImGui::TextDisabled("0 = on a singularity; continuing on assembly %s, working (%s, %s)", signLabel(b.assembly),
+                        signLabel(b.working1), signLabel(b.working2));
   if (lab_.mode() == KinematicsMode::Forward) {
     ImGui::TextUnformatted("Forward solutions for these θ:");
     const ForwardSolutions& fk = lab_.forwardSolutions();
@@ -210,16 +200,25 @@ void App::drawKinematicsTab() {
 
 void App::drawDesignTab() {
   Design d = lab_.design();
-  ImGui::TextWrapped("Link lengths in m. The loci and the workspace follow while you drag.");
+  ImGui::TextWrapped("Link lengths in m: drag a value (100 px = 10 %%) or type it. The loci, the workspace and "
+                     "the view follow while you drag.");
   double* len[5] = {&d.l1, &d.l2, &d.l3, &d.l4, &d.l5};
   const char* names[5] = {"l1 (A1B1)", "l2 (B1P)", "l3 (B2P)", "l4 (A2B2)", "l5 (A1A2, base)"};
   bool changed = false;
   for (int i = 0; i < 5; ++i) {
     ImGui::PushID(i);
-    float v = static_cast<float>(*len[i]);
-    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 11);
-    if (ImGui::SliderFloat("##s", &v, 0.02f, 1.0f, "%.4f m")) { *len[i] = v; changed = true; }
+    // A drag at a rate proportional to the length: 100 px change it by kDesignDragPerPx × 100
+    // = 10 % at most (Shift ×10 faster is ImGui's own; Alt ÷10 slower), never the whole range.
+    double v = *len[i];
+    const double lo = kMinLength, hi = kMaxLength;
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8);
+    if (ImGui::DragScalar("##s", ImGuiDataType_Double, &v, static_cast<float>(kDesignDragPerPx * *len[i]), &lo, &hi,
+                          "%.4f m", ImGuiSliderFlags_AlwaysClamp) && v != *len[i]) {
+      *len[i] = v;
+      changed = true;
+    }
     mark("design.l" + std::to_string(i + 1));
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Drag: 100 px change the length by at most 10 %%; double-click to type a value");
     ImGui::SameLine();
     double t = *len[i];
     if (numberField(names[i], t, "%.6g")) { *len[i] = t; changed = true; }
@@ -273,16 +272,9 @@ void App::drawControlTab() {
   if (ImGui::SliderFloat("speed", &speed, static_cast<float>(kMinSpeed), static_cast<float>(kMaxSpeed), "%.2f×",
                          ImGuiSliderFlags_Logarithmic))
     lab_.setSpeed(speed);
+  mark("control.speed");
   ImGui::Separator();
-  // Setpoint
-  const double k = opt_.degrees ? 180.0 / kPi : 1.0;
-  Vec2 sp = lab_.setpoint() * k;
-  ImGui::TextUnformatted("Setpoint (or click in the joint plane)");
-  bool e = numberField("θ1d##c", sp.x(), "%.6f");
-  ImGui::SameLine();
-  e |= numberField("θ2d##c", sp.y(), "%.6f");
-  if (e) lab_.setSetpoint(sp / k);
-  ImGui::Checkbox("snap clicks onto a singularity locus (exact point)", &opt_.snapSetpoint);
+  drawSetpointEntry();
   ImGui::Separator();
   // Controller
   ControlParams c = lab_.model().control;
@@ -308,42 +300,7 @@ void App::drawControlTab() {
   ce |= numberField("torque limit 2 [N·m] (0 = none)", c.torqueLimit[1], "%.4g");
   if (ce) lab_.setControl(c);
   ImGui::Separator();
-  // Force
-  ImGui::TextUnformatted("External force f at P");
-  ImGui::SameLine();
-  ImGui::Checkbox("as |f|, angle", &opt_.forcePolar);
-  Vec2 f = lab_.force();
-  bool fe = false;
-  if (opt_.forcePolar) {
-    double mag = f.norm(), ang = std::atan2(f.y(), f.x()) * k;
-    fe |= numberField("|f| [N]", mag, "%.6g");
-    ImGui::SameLine();
-    fe |= numberField(opt_.degrees ? "angle [°]" : "angle [rad]", ang, "%.6g");
-    if (fe) f = mag * unit(ang / k);
-  } else {
-    fe |= numberField("fx [N]", f.x(), "%.6g");
-    ImGui::SameLine();
-    fe |= numberField("fy [N]", f.y(), "%.6g");
-  }
-  if (fe) lab_.setForce(f);
-  const double mag = f.norm() > 0.0 ? f.norm() : 10.0;
-  const Ellipses& E = lab_.ellipses();
-  ImGui::BeginDisabled(!E.defined);
-  if (ImGui::Button("along E_f")) lab_.setForce(mag * E.f.major.dir);
-  mark("force.along_Ef");
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("Direction of the long axis of E_f (at a parallel singularity: along bars l2–l3, angle φ of eq. 12)");
-  ImGui::SameLine();
-  if (ImGui::Button("along the zero axis of E_ẋ")) lab_.setForce(mag * E.xdot.minor.dir);
-  mark("force.along_Exdot_zero");
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("Direction of the short axis of E_ẋ (at a serial singularity: the direction P cannot move)");
-  ImGui::EndDisabled();
-  ImGui::SameLine();
-  if (ImGui::Button("−f")) lab_.setForce(-f);
-  ImGui::SameLine();
-  if (ImGui::Button("remove")) lab_.setForce(Vec2::Zero());
-  mark("force.remove");
+  drawForceEntry();
   ImGui::Separator();
   const State& st = lab_.simState();
   ImGui::Text("τ1 = %+.6f N·m   τ2 = %+.6f N·m   |τ| = %.3g", st.tau.x(), st.tau.y(), st.tau.norm());
@@ -354,11 +311,15 @@ void App::drawControlTab() {
 void App::drawJacobianTab() {
   const Palette& pal = palette(opt_.theme);
   const Kinetostatics& k = lab_.kinetostatics();
-  ImGui::Text("Configuration: %s", singularityName(k.kind));
-  ImGui::Text("proximity to parallel %.4f, to serial %.4f / %.4f", k.parallelProximity, k.serialProximity[0],
+  ImGui::Text("Configuration: %s%s", singularityName(status_.kind),
+              status_.kind == SingularityKind::Regular ? "" : status_.exact ? " (exactly: det = 0)" : " (within tolerance)");
+  ImGui::Text("proximity to parallel %.3g, to serial %.3g / %.3g", k.parallelProximity, k.serialProximity[0],
               k.serialProximity[1]);
   helpMarker("Scale-free nearness: the sine of the angle between bars l2 and l3 (parallel), and between "
-             "the two bars of each leg (serial). 0 = on the singularity, 1 = perpendicular bars.");
+             "the two bars of each leg (serial). 0 = on the singularity, 1 = perpendicular bars. The status "
+             "line, the meter and this tab call a configuration singular when the sine is at most 0.01 "
+             "(and keep the label until it exceeds 0.02, so it does not flicker); J or J_inv stop existing "
+             "only when the determinant is 0 to round-off.");
   matrixPair("##AB", "A = ∂C/∂x [m]", &k.m.A, "B = ∂C/∂q [m²/rad]", &k.m.B);
   ImGui::Text("det A = %+.6e    det B = %+.6e", k.m.detA, k.m.detB);
   matrixPair("##J", "J = −A⁻¹B [m/rad]", k.J ? &*k.J : nullptr, "J_inv = −B⁻¹A [rad/m]", k.Jinv ? &*k.Jinv : nullptr,
@@ -388,10 +349,11 @@ void App::drawJacobianTab() {
     ImGui::TextColored(col4(pal.error), "cannot be resisted with finite torques here (eq. 8 inconsistent)");
     ImGui::Text("residual %.3g of |f| across the bars (tolerance %.0e)", st.residual, kResistTol);
   }
+  drawSetpointStatics();
   ImGui::Separator();
   ImGui::TextUnformatted("Properties at singularities (hover for meaning; bright = holds now)");
-  const bool serial = k.kind == SingularityKind::Serial || k.kind == SingularityKind::Both;
-  const bool parallel = k.kind == SingularityKind::Parallel || k.kind == SingularityKind::Both;
+  const bool serial = status_.kind == SingularityKind::Serial || status_.kind == SingularityKind::Both;
+  const bool parallel = status_.kind == SingularityKind::Parallel || status_.kind == SingularityKind::Both;
   for (int i = 0; i < 8; ++i) {
     const bool holds = i < 4 ? serial : parallel;
     if (i % 4) ImGui::SameLine();

@@ -1,10 +1,12 @@
 // Joint-space panel, (θ1, θ2) plane (paper Fig. 2a, centre): the assemblable inputs,
 // the loci, the ROBOT point with E_q̇ and E_τ, the setpoint and the trajectory trace.
-// Forward mode: drag ROBOT. Control tab: click to set the setpoint (snapping onto a
-// nearby locus, at the exact singular θ2 for the clicked θ1).
+// Forward mode: drag ROBOT. Control tab: click to set the setpoint; near a locus the exact point
+// of the clicked locus branch, θ1 rounded to 0.05 rad (1° in degree mode; Alt-click: not
+// rounded) and θ2 solved on that branch (setpoint_snap.hpp).
 #include "ui/app.hpp"
 #include "ui/draw2d.hpp"
 #include "ui/interaction.hpp"
+#include "ui/setpoint_snap.hpp"
 
 #include <imgui.h>
 
@@ -48,15 +50,23 @@ void App::drawJointPanel() {
   // ---- input
   if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && drag_ == Drag::None) {
     if (settingSetpoint) {
-      Vec2 target = jointView_.toWorld(mouse, r);
-      LocusKind kind = LocusKind::Serial;
-      const bool snapped = opt_.snapSetpoint &&
-                           snapToLocus(lab_.design(), lab_.loci(), jointView_, r, mouse, kSnapRadiusPx * scale_, target, kind);
-      if (lab_.setSetpoint(target)) {
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "setpoint (%.6f, %.6f) rad%s", target.x(), target.y(),
-                      snapped ? (kind == LocusKind::Serial ? " — on the serial locus (exact)"
-                                                           : " — on the parallel locus (exact)") : "");
+      const double grid = io.KeyAlt ? 0.0 : opt_.degrees ? kSetpointGridDeg : kSetpointGridRad;
+      SnappedSetpoint sp;
+      sp.q = jointView_.toWorld(mouse, r);
+      if (opt_.snapSetpoint)
+        sp = snapSetpoint(lab_.design(), lab_.loci(), jointView_, r, mouse, kSnapRadiusPx * scale_, grid);
+      if (lab_.setSetpoint(sp.q)) {
+        opt_.keepOnLocus = sp.onLocus;  // a locus setpoint keeps its locus when θ1d is typed
+        char buf[200];
+        const double k = opt_.degrees ? 180.0 / kPi : 1.0;
+        if (sp.onLocus)
+          std::snprintf(buf, sizeof buf, "setpoint (%.6f, %.6f) %s on the %s locus (exact%s)", sp.q.x() * k,
+                        sp.q.y() * k, opt_.degrees ? "°" : "rad",
+                        sp.branch.kind == LocusKind::Serial ? "serial" : "parallel",
+                        sp.rounded ? (opt_.degrees ? ", θ1 rounded to 1°" : ", θ1 rounded to 0.05 rad") : "");
+        else
+          std::snprintf(buf, sizeof buf, "setpoint (%.6f, %.6f) %s, free (not on a locus)", sp.q.x() * k,
+                        sp.q.y() * k, opt_.degrees ? "°" : "rad");
         lab_.post(buf);
       }
     } else if (lab_.mode() == KinematicsMode::Forward && nearRobot) {
@@ -81,7 +91,13 @@ void App::drawJointPanel() {
   Canvas c{ImGui::GetWindowDrawList(), r, &jointView_, scale_, (pal.canvas & 0x00FFFFFFu) | 0xB4000000u};
   c.dl->PushClipRect(toIm(r.min), toIm(r.max), true);
   c.dl->AddRectFilled(toIm(r.min), toIm(r.max), pal.canvas);
-  if (opt_.showWorkspace) {
+  if (opt_.showMap) {
+    refreshProximityMaps();
+    for (const ShadedRun& sr : jointMapRuns_) {
+      const Vec2 a = c.toScreen(Vec2(sr.run.x0, sr.run.y1)), b = c.toScreen(Vec2(sr.run.x1, sr.run.y0));
+      c.dl->AddRectFilled(toIm(a), toIm(b), bandColour(sr.band, opt_.theme));
+    }
+  } else if (opt_.showWorkspace) {
     if (jointRunsVersion_ != lab_.lociVersion()) {
       jointReachableRuns(lab_.design(), Vec2(0, 0), Vec2(kTwoPi, kTwoPi), kJointShadeCells, jointRuns_);
       jointRunsVersion_ = lab_.lociVersion();
@@ -141,6 +157,7 @@ void App::drawJointPanel() {
   c.dl->AddCircle(rp, 6.0f * scale_, pal.jointOutline, 0, 1.5f * scale_);
   drawLabel(c, Vec2(rp.x + 9 * scale_, rp.y - 20 * scale_), pal.text, "ROBOT");
   if (opt_.showLegend) drawLegend(false, r);
+  if (opt_.showMap) drawProximityScale(r);
   if (hovered) {
     const Vec2 w = jointView_.toWorld(mouse, r);
     char buf[64];

@@ -64,6 +64,12 @@ void App::drawMechanismPanel() {
   const Palette& pal = palette(opt_.theme);
   const Rect r = reserveCanvas("##mechanism");
   mechRect_ = r;
+  // A design change re-fits the view so the robot stays on screen, unless the user chose the
+  // view (zoom, pan, a file's view).
+  if (mechFitLoci_ != lab_.lociVersion()) {
+    if (!mechUserView_ && mechFitLoci_ >= 0) mechFitted_ = false;
+    mechFitLoci_ = lab_.lociVersion();
+  }
   if (!mechFitted_) fitMechanism(r);
   const bool hovered = ImGui::IsItemHovered();
   panAndZoom(mechView_, r, hovered, Drag::PanMechanism);
@@ -102,7 +108,13 @@ void App::drawMechanismPanel() {
   c.dl->PushClipRect(toIm(r.min), toIm(r.max), true);
   c.dl->AddRectFilled(toIm(r.min), toIm(r.max), pal.canvas);
   const Design& d = lab_.design();
-  if (opt_.showWorkspace) {
+  if (opt_.showMap) {
+    refreshProximityMaps();
+    for (const ShadedRun& sr : taskRuns_) {
+      const Vec2 a = c.toScreen(Vec2(sr.run.x0, sr.run.y1)), b = c.toScreen(Vec2(sr.run.x1, sr.run.y0));
+      c.dl->AddRectFilled(toIm(a), toIm(b), bandColour(sr.band, opt_.theme));
+    }
+  } else if (opt_.showWorkspace) {
     // Exact workspace rows, 2 px high.
     const double rowPx = 2.0 * scale_;
     double x0[4], x1[4];
@@ -165,11 +177,20 @@ void App::drawMechanismPanel() {
     std::snprintf(buf, sizeof buf, "f = %.3g N", f.norm());
     drawLabel(c, c.toScreen(s.p + len * f.normalized()) + Vec2(6 * scale_, 0), pal.forceArrow, buf);
   }
+  // The force being typed, before it is applied: a dashed arrow (issue 13).
+  if (forceDraftEdited_ && forceDraft_ != f && forceDraft_.norm() > 0.0 && std::isfinite(forceDraft_.norm())) {
+    const double len = std::min(kMaxArrowMetres, forceDraft_.norm() * kForceArrowMetresPerNewton);
+    const Vec2 tip = s.p + len * forceDraft_.normalized();
+    const ImU32 col = (pal.forceArrow & 0x00FFFFFFu) | 0xB0000000u;
+    drawSegment(c, s.p, tip, col, 2.0f * scale_, LineStyle::Dashed);
+    drawLabel(c, c.toScreen(tip) + Vec2(6 * scale_, 0), col, "f (not applied yet)");
+  }
   if (opt_.showLegend) drawLegend(true, r);
+  if (opt_.showMap) drawProximityScale(r);
   c.dl->PopClipRect();
   // Fit button in the corner.
   ImGui::SetCursorScreenPos(ImVec2(static_cast<float>(r.max.x() - 44 * scale_), static_cast<float>(r.min.y() + 4 * scale_)));
-  if (ImGui::SmallButton("Fit##mech")) fitMechanism(r);
+  if (ImGui::SmallButton("Fit##mech")) { fitMechanism(r); mechUserView_ = false; }
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Fit the robot and its workspace in view (F)");
 }
 

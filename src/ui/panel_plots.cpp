@@ -1,7 +1,13 @@
-// Plots window (paper Fig. 2b): θdi (green) and θi (red) above, τi below, for i = 1, 2,
-// scrolling over the last few seconds, autoscaled, pausable; hovering reads the values.
+// Plots window (paper Fig. 2b): θdi (green) and θi (red) above, τi (blue) below, for i = 1, 2.
+// The time axis is a PlotWindow (plot_window.hpp): the whole run by default, or a fixed window
+// that scales with the speed; the wheel zooms in time about the pointer, a drag pans, a
+// double-click goes back. Tick labels are laid out from their measured text (ticks.hpp); every
+// setpoint or force change is a labelled vertical marker (plot_events.hpp); hovering reads the
+// values.
 #include "ui/app.hpp"
 #include "ui/draw2d.hpp"
+#include "ui/plot_events.hpp"
+#include "ui/ticks.hpp"
 
 #include <imgui.h>
 
@@ -23,15 +29,24 @@ struct PlotArea {
   }
 };
 
-void drawOnePlot(ImDrawList* dl, const Palette& pal, const Ring<PlotSample>& ring, std::size_t first,
-                 std::size_t last, int joint, Series series, const Rect& r, double t0, double t1, float scale,
-                 const char* title, bool degrees, double hoverT) {
+double textWidth(const std::string& s) { return ImGui::CalcTextSize(s.c_str()).x; }
+double textHeight(const std::string&) { return ImGui::GetTextLineHeight(); }
+
+struct PlotInput {
+  const Ring<PlotSample>* ring;
+  std::size_t first, last;
+  const PlotSample* tail;  // the newest sample when the decimating ring did not store it
+  const std::vector<PlotEvent>* events;
+};
+
+void drawOnePlot(ImDrawList* dl, const Palette& pal, const PlotInput& in, int joint, Series series, const Rect& r,
+                 double t0, double t1, float scale, const char* title, bool degrees, double hoverT, bool timeLabels) {
   dl->AddRectFilled(toIm(r.min), toIm(r.max), pal.canvas);
   dl->AddRect(toIm(r.min), toIm(r.max), pal.gridMajor);
+  const Ring<PlotSample>& ring = *in.ring;
   const double k = series == Series::Angle && degrees ? 180.0 / kPi : 1.0;
   double lo = 1e300, hi = -1e300;
-  for (std::size_t i = first; i < last; ++i) {
-    const PlotSample& s = ring[i];
+  auto extend = [&](const PlotSample& s) {
     if (series == Series::Angle) {
       lo = std::min({lo, s.theta[joint] * k, s.thetaD[joint] * k});
       hi = std::max({hi, s.theta[joint] * k, s.thetaD[joint] * k});
@@ -39,33 +54,55 @@ void drawOnePlot(ImDrawList* dl, const Palette& pal, const Ring<PlotSample>& rin
       lo = std::min(lo, s.tau[joint]);
       hi = std::max(hi, s.tau[joint]);
     }
-  }
-  if (!(lo <= hi)) { lo = -1; hi = 1; }
+  };
+  for (std::size_t i = in.first; i < in.last; ++i) extend(ring[i]);
+  if (in.tail) extend(*in.tail);
+  if (!(lo <= hi) || !std::isfinite(lo) || !std::isfinite(hi)) { lo = -1; hi = 1; }
   const double pad = std::max((hi - lo) * 0.08, series == Series::Angle ? 1e-3 * k : 1e-4);
   lo -= pad;
   hi += pad;
   const PlotArea a{r, t0, t1, lo, hi};
-  // y grid with labels
-  const double step = niceStep((hi - lo) / 3.0);
-  char buf[64];
-  for (double y = std::ceil(lo / step) * step; y <= hi; y += step) {
-    const Vec2 p = a.toScreen(t0, y);
+  const float th = ImGui::GetTextLineHeight();
+  // y ticks: labels from their measured height, never overlapping
+  for (const Tick& tk : layoutTicks(lo, hi, r.size().y(), textHeight, 2.0 * scale, 6)) {
+    const Vec2 p = a.toScreen(t0, tk.value);
     dl->AddLine(toIm(p), toIm(Vec2(r.max.x(), p.y())), pal.grid);
-    std::snprintf(buf, sizeof buf, "%g", std::round(y / step) * step + 0.0);
-    dl->AddText(ImVec2(static_cast<float>(r.min.x() + 2 * scale), static_cast<float>(p.y() - 14 * scale)), pal.textDim, buf);
+    const float y = std::clamp(static_cast<float>(p.y() - 0.5 * th), static_cast<float>(r.min.y()),
+                               static_cast<float>(r.max.y()) - th);
+    dl->AddText(ImVec2(static_cast<float>(r.min.x() + 2 * scale), y), pal.textDim, tk.label.c_str());
+  }
+  // t ticks along the bottom edge (labels only on the lower row of plots)
+  for (const Tick& tk : layoutTicks(t0, t1, r.size().x(), textWidth, 8.0 * scale, 10)) {
+    const Vec2 p = a.toScreen(tk.value, lo);
+    dl->AddLine(toIm(Vec2(p.x(), r.min.y())), toIm(Vec2(p.x(), r.max.y())), pal.grid);
+    if (!timeLabels) continue;
+    const float x = std::clamp(static_cast<float>(p.x() - 0.5 * tk.extent), static_cast<float>(r.min.x()),
+                               static_cast<float>(r.max.x() - tk.extent));
+    dl->AddText(ImVec2(x, static_cast<float>(r.max.y()) - th - 1.0f), pal.textDim, tk.label.c_str());
   }
   dl->AddText(ImVec2(static_cast<float>(r.min.x() + 60 * scale), static_cast<float>(r.min.y() + 2 * scale)), pal.text, title);
+  dl->PushClipRect(toIm(r.min), toIm(r.max), true);
+  // Event markers: a vertical dotted line with its label ("θd" setpoint, "f" force).
+  for (const PlotEvent& e : *in.events) {
+    if (e.t < t0 || e.t > t1) continue;
+    const ImU32 col = e.kind == PlotEventKind::Setpoint ? pal.plotSetpoint : pal.forceArrow;
+    const Vec2 top = a.toScreen(e.t, hi), bottom = a.toScreen(e.t, lo);
+    strokeScreenSegment(dl, toIm(top), toIm(bottom), col, 1.2f * scale, LineStyle::Dotted, scale);
+    const char* label = e.kind == PlotEventKind::Setpoint ? "θd" : "f";
+    dl->AddText(ImVec2(static_cast<float>(top.x() + 3 * scale), static_cast<float>(r.min.y() + th + 3 * scale)), col,
+                label);
+  }
   auto line = [&](auto value, ImU32 col) {
     ImVec2 prev{};
     bool have = false;
-    for (std::size_t i = first; i < last; ++i) {
+    for (std::size_t i = in.first; i < in.last; ++i) {
       const ImVec2 p = toIm(a.toScreen(ring[i].t, value(ring[i])));
       if (have) dl->AddLine(prev, p, col, 1.8f * scale);
       prev = p;
       have = true;
     }
+    if (in.tail && have) dl->AddLine(prev, toIm(a.toScreen(in.tail->t, value(*in.tail))), col, 1.8f * scale);
   };
-  dl->PushClipRect(toIm(r.min), toIm(r.max), true);
   if (series == Series::Angle) {
     line([&](const PlotSample& s) { return s.thetaD[joint] * k; }, pal.plotSetpoint);
     line([&](const PlotSample& s) { return s.theta[joint] * k; }, pal.plotTheta);
@@ -85,18 +122,33 @@ void App::drawPlotsWindow() {
   const Palette& pal = palette(opt_.theme);
   const Ring<PlotSample>& ring = lab_.plots();
   ImGui::Checkbox("pause plots", &opt_.plotsPaused);
+  mark("plots.pause");
   ImGui::SameLine();
-  float w = static_cast<float>(opt_.plotWindow);
-  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8);
-  if (ImGui::SliderFloat("window", &w, 1.0f, 120.0f, "%.0f s", ImGuiSliderFlags_Logarithmic)) opt_.plotWindow = w;
+  int mode = plotWindow_.mode == PlotMode::Whole ? 0 : 1;
+  if (ImGui::RadioButton("whole run", &mode, 0)) { plotWindow_.mode = PlotMode::Whole; plotWindow_.resetZoom(); }
+  mark("plots.whole");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Show the whole run from t = 0 (a lesson: its whole duration)");
   ImGui::SameLine();
-  ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(pal.plotSetpoint), "θd");
+  if (ImGui::RadioButton("last", &mode, 1)) { plotWindow_.mode = PlotMode::Fixed; plotWindow_.resetZoom(); }
+  mark("plots.fixed");
   ImGui::SameLine();
-  ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(pal.plotTheta), "θ");
+  float w = static_cast<float>(plotWindow_.fixedWallSeconds);
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
+  if (ImGui::SliderFloat("##window", &w, 1.0f, 60.0f, "%.0f s wall", ImGuiSliderFlags_Logarithmic)) {
+    plotWindow_.fixedWallSeconds = w;
+    plotWindow_.mode = PlotMode::Fixed;
+    plotWindow_.resetZoom();
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("The last seconds of wall time: %.0f s × speed %.2g = %.3g s of simulated time", w,
+                      lab_.speed(), w * lab_.speed());
+  if (plotWindow_.zoomed()) {
+    ImGui::SameLine();
+    if (ImGui::SmallButton("unzoom")) plotWindow_.resetZoom();
+    mark("plots.unzoom");
+  }
   ImGui::SameLine();
-  ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(pal.plotTau), "τ");
-  ImGui::SameLine();
-  ImGui::TextDisabled("%zu samples", ring.size());
+  ImGui::TextDisabled("wheel: zoom t, drag: pan");
 
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
   ImVec2 sz = ImGui::GetContentRegionAvail();
@@ -105,30 +157,52 @@ void App::drawPlotsWindow() {
   ImGui::InvisibleButton("##plots", sz);
   plotsRect_ = Rect{Vec2(p0.x, p0.y), Vec2(p0.x + sz.x, p0.y + sz.y)};
   const bool hovered = ImGui::IsItemHovered();
-  // The time window: the latest samples, or frozen where it was when paused.
+  // The time window: pause freezes "now" where it was.
   static double frozenEnd = 0.0;
-  const double latest = ring.empty() ? 0.0 : ring.back().t;
+  const PlotSample* tail = ring.latestUnstored();
+  const double latest = tail ? tail->t : ring.empty() ? 0.0 : ring.back().t;
   if (!opt_.plotsPaused) frozenEnd = latest;
-  const double t1 = std::max(frozenEnd, opt_.plotWindow), t0 = t1 - opt_.plotWindow;
-  std::size_t first = 0, last = ring.size();
-  while (first < last && ring[first].t < t0) ++first;
-  while (last > first && ring[last - 1].t > t1) --last;
   const float gap = 4.0f * scale_;
   const float cw = (sz.x - gap) * 0.5f, ch = (sz.y - gap) * 0.5f;
-  ImDrawList* dl = ImGui::GetWindowDrawList();
-  const Vec2 mouse(ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y);
-  double hoverT = NAN;
-  if (hovered) {
-    const double fx = std::fmod(mouse.x() - p0.x, cw + gap) / cw;
-    if (fx >= 0 && fx <= 1) hoverT = t0 + fx * (t1 - t0);
+  const ImGuiIO& io = ImGui::GetIO();
+  const Vec2 mouse(io.MousePos.x, io.MousePos.y);
+  // Pointer → time: the column under the pointer (two plots side by side).
+  auto timeAt = [&](const TimeRange& tr, double x) {
+    const double fx = std::clamp(std::fmod(x - p0.x, cw + gap) / cw, 0.0, 1.0);
+    return tr.t0 + fx * tr.span();
+  };
+  TimeRange tr = plotWindow_.range(frozenEnd, lab_.speed());
+  if (hovered && io.MouseWheel != 0.0f)
+    plotWindow_.zoomAbout(timeAt(tr, mouse.x()), std::pow(1.2, io.MouseWheel), frozenEnd, lab_.speed());
+  if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f) && io.MouseDelta.x != 0.0f)
+    plotWindow_.panBy(-io.MouseDelta.x / cw * tr.span(), frozenEnd, lab_.speed());
+  if (hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) plotWindow_.resetZoom();
+  tr = plotWindow_.range(frozenEnd, lab_.speed());
+  const double t0 = tr.t0, t1 = tr.t1;
+  std::size_t first = 0, last = ring.size();
+  while (first < last && ring[first].t < t0) ++first;
+  if (first > 0) --first;  // one sample before the window, so the line reaches its left edge
+  while (last > first && ring[last - 1].t > t1) --last;
+  if (last < ring.size()) ++last;
+  const PlotSample* shownTail = tail && tail->t <= t1 && last == ring.size() ? tail : nullptr;
+  std::vector<PlotEvent> events;
+  findPlotEvents(ring, 0, ring.size(), events);
+  if (tail && !ring.empty()) {  // a change in the newest, not yet stored, sample
+    const PlotSample& b = ring.back();
+    if (b.thetaD[0] != tail->thetaD[0] || b.thetaD[1] != tail->thetaD[1]) events.push_back({tail->t, PlotEventKind::Setpoint});
+    if (b.force[0] != tail->force[0] || b.force[1] != tail->force[1]) events.push_back({tail->t, PlotEventKind::Force});
   }
+  const PlotInput in{&ring, first, last, shownTail, &events};
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  double hoverT = NAN;
+  if (hovered) hoverT = timeAt(tr, mouse.x());
   const char* titles[2][2] = {{"θ1d, θ1", "θ2d, θ2"}, {"τ1 [N·m]", "τ2 [N·m]"}};
   for (int row = 0; row < 2; ++row)
     for (int joint = 0; joint < 2; ++joint) {
       const Rect r{Vec2(p0.x + joint * (cw + gap), p0.y + row * (ch + gap)),
                    Vec2(p0.x + joint * (cw + gap) + cw, p0.y + row * (ch + gap) + ch)};
-      drawOnePlot(dl, pal, ring, first, last, joint, row == 0 ? Series::Angle : Series::Torque, r, t0, t1, scale_,
-                  titles[row][joint], opt_.degrees, hoverT);
+      drawOnePlot(dl, pal, in, joint, row == 0 ? Series::Angle : Series::Torque, r, t0, t1, scale_,
+                  titles[row][joint], opt_.degrees, hoverT, row == 1);
     }
   if (hovered && std::isfinite(hoverT) && last > first) {
     std::size_t best = first;
@@ -136,38 +210,9 @@ void App::drawPlotsWindow() {
       if (std::fabs(ring[i].t - hoverT) < std::fabs(ring[best].t - hoverT)) best = i;
     const PlotSample& s = ring[best];
     const double k = opt_.degrees ? 180.0 / kPi : 1.0;
-    ImGui::SetTooltip("t = %.3f s\nθ1d %.5f  θ1 %.5f\nθ2d %.5f  θ2 %.5f\nτ1 %+.5f  τ2 %+.5f N·m", s.t,
-                      s.thetaD[0] * k, s.theta[0] * k, s.thetaD[1] * k, s.theta[1] * k, s.tau[0], s.tau[1]);
-  }
-}
-
-void App::drawStatusLine() {
-  const Palette& pal = palette(opt_.theme);
-  const Kinetostatics& k = lab_.kinetostatics();
-  const ImU32 kindCol = k.kind == SingularityKind::Regular ? pal.ok
-                      : k.kind == SingularityKind::Parallel ? pal.parallel : pal.serial;
-  ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kindCol), "%s", singularityName(k.kind));
-  ImGui::SameLine();
-  ImGui::Text("det A %+.3e  det B %+.3e", k.m.detA, k.m.detB);
-  ImGui::SameLine();
-  const float prox = static_cast<float>(std::min(k.parallelProximity, k.serialProximityMin));
-  ImGui::PushStyleColor(ImGuiCol_PlotHistogram, ImGui::ColorConvertU32ToFloat4(prox < 0.05f ? pal.error : prox < 0.2f ? pal.warning : pal.ok));
-  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f", prox);
-  ImGui::ProgressBar(std::clamp(prox, 0.0f, 1.0f), ImVec2(ImGui::GetFontSize() * 6, 0), buf);
-  ImGui::PopStyleColor();
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("Distance to the nearest singularity (0 = on it): the smaller of the parallel and serial proximities");
-  ImGui::SameLine();
-  ImGui::Text("t = %.2f s %s", lab_.simTime(), lab_.running() ? "▶ running" : lab_.simulationActive() ? "■ paused" : "");
-  ImGui::SameLine();
-  ImGui::TextDisabled("%.0f FPS %.2f ms", stats_.fps, stats_.lastFrameCpuMs);
-  const Message* m = lab_.lastMessage();
-  if (m && lab_.wallClock() - m->wallTime < 8.0) {
-    ImGui::SameLine();
-    const ImU32 col = m->severity == Severity::Error ? pal.error : m->severity == Severity::Warning ? pal.warning : pal.text;
-    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(col), "  %s", m->text.c_str());
+    ImGui::SetTooltip("t = %.3f s\nθ1d %.5f  θ1 %.5f\nθ2d %.5f  θ2 %.5f\nτ1 %+.3e  τ2 %+.3e N·m\nf = (%.4g, %.4g) N",
+                      s.t, s.thetaD[0] * k, s.theta[0] * k, s.thetaD[1] * k, s.theta[1] * k, s.tau[0], s.tau[1],
+                      s.force[0], s.force[1]);
   }
 }
 

@@ -24,6 +24,11 @@ class PlatformServices {
   virtual std::string linkFor(const std::string& fragment) = 0;
   // Saves the next drawn frame as PNG.
   virtual void requestPng(const std::string& fileName) = 0;
+  // A small remembered setting (web: localStorage; elsewhere nothing is remembered and
+  // loadSetting returns `fallback`). Used for the dismissed welcome card (issue 13).
+  virtual bool remembersSettings() const { return false; }
+  virtual std::string loadSetting(const std::string& /*key*/, const std::string& fallback) { return fallback; }
+  virtual void saveSetting(const std::string& /*key*/, const std::string& /*value*/) {}
 };
 
 }  // namespace fivebar::ui

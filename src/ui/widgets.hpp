@@ -1,0 +1,17 @@
+// Small ImGui widgets shared by the control-panel files: a help marker and a number field
+// that commits only when the edit ends.
+#pragma once
+
+namespace fivebar::ui {
+
+// "(?)" after the last item, with a wrapped tooltip.
+void helpMarker(const char* text);
+
+// A number field that commits when the edit ends (Enter, Tab or a click elsewhere), so
+// half-typed numbers ("0.") never reach the lab; shows 0 for a non-finite value.
+bool numberField(const char* label, double& v, const char* fmt = "%.6g", float widthEm = 7.5f);
+
+// Enter (or keypad Enter) was pressed this frame: an edit that ended now ended with Enter.
+bool enterPressed();
+
+}  // namespace fivebar::ui
