@@ -5,6 +5,7 @@
 #include "io/scenario.hpp"
 #include "ui/fonts.hpp"
 #include "ui/interaction.hpp"
+#include "ui/plot_events.hpp"
 
 #include <imgui.h>
 #include <nlohmann/json.hpp>
@@ -325,6 +326,11 @@ std::string App::stateJson() const {
                   {"range", {tr.t0, tr.t1}}, {"zoomed", plotWindow_.zoomed()},
                   {"stride", lab_.plots().stride()},
                   {"first_t", lab_.plots().empty() ? 0.0 : lab_.plots()[0].t}};
+    std::vector<PlotEvent> ev;  // the markers the plots draw
+    findPlotEvents(lab_.plots(), 0, lab_.plots().size(), ev);
+    json evj = json::array();
+    for (const PlotEvent& e : ev) evj.push_back({{"t", e.t}, {"kind", e.kind == PlotEventKind::Setpoint ? "setpoint" : "force"}});
+    j["plots"]["events"] = evj;
   }
   // issue 13: where the setpoint lies, the one classification rule, the proximity map.
   {

@@ -34,6 +34,11 @@ inline constexpr const char* kGhost = "Faint: the other solutions of the forward
 inline constexpr const char* kForce = "Yellow arrow at P: the external force f applied in the Control tab.";
 inline constexpr const char* kSetpoint = "Cross: the setpoint (θ1d, θ2d) of the PI-D controllers.";
 inline constexpr const char* kTrace = "Orange trace: the path of the inputs during the control simulation.";
+inline constexpr const char* kMap =
+    "Proximity map (grey, brightest near a singularity in the dark theme, darkest in the light one): "
+    "each cell shaded by the distance to the nearest singularity, the meter's measure — the smallest "
+    "sine of the bar angles, 0 on a singularity, 1 for perpendicular bars — in bands of 0.1, for the "
+    "current working modes (x, y) or assembly mode (θ1, θ2). Unshaded: not reachable.";
 inline constexpr const char* kForcePreview =
     "Dashed yellow arrow: a force typed in the Control tab but not applied yet (Apply or Enter).";
 inline constexpr const char* kRobot =

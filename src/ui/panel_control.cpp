@@ -56,19 +56,19 @@ void App::drawControlPanel() {
     opt_.theme = dark ? ThemeKind::Dark : ThemeKind::Light;
     applyImGuiStyle(opt_.theme, scale_);
   }
-  ImGui::SameLine();
+  sameLineIfFits(checkboxWidth("Degrees"));
   ImGui::Checkbox("Degrees", &opt_.degrees);
-  ImGui::SameLine();
+  sameLineIfFits(checkboxWidth("Plots"));
   ImGui::Checkbox("Plots", &opt_.showPlots);
-  ImGui::SameLine();
+  sameLineIfFits(checkboxWidth("Legend"));
   ImGui::Checkbox("Legend", &opt_.showLegend);
-  ImGui::SameLine();
+  sameLineIfFits(checkboxWidth("Map"));
   ImGui::Checkbox("Map", &opt_.showMap);
   mark("options.map");
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("Proximity map: shade the workspace and the assemblable inputs by the distance to the "
                       "nearest singularity (the meter's measure)");
-  ImGui::SameLine();
+  sameLineIfFits(smallButtonWidth("Help"));
   if (ImGui::SmallButton("Help")) welcomeOpen_ = true;
   mark("options.help");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("What the lab is, where to start, gestures and keys (H or ?)");
@@ -303,7 +303,7 @@ void App::drawControlTab() {
   drawForceEntry();
   ImGui::Separator();
   const State& st = lab_.simState();
-  ImGui::Text("τ1 = %+.6f N·m   τ2 = %+.6f N·m   |τ| = %.3g", st.tau.x(), st.tau.y(), st.tau.norm());
+  ImGui::Text("τ = (%+.3e, %+.3e) N·m  |τ| = %.2e", st.tau.x(), st.tau.y(), st.tau.norm());
   ImGui::TextColored(col4(pal.textDim), "θ1 − θ1d = %+.3e   θ2 − θ2d = %+.3e rad", lab_.pose().q.x() - st.setpoint.x(),
                      lab_.pose().q.y() - st.setpoint.y());
 }

@@ -40,11 +40,15 @@ void App::drawProximityScale(const Rect& r) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const float s = scale_;
   const float th = ImGui::GetTextLineHeight();
-  const float w = 12.0f * s, h = std::min(160.0f * s, static_cast<float>(r.size().y()) * 0.45f);
-  const ImVec2 a(static_cast<float>(r.max.x()) - w - 8.0f * s - ImGui::CalcTextSize("far 1").x,
-                 static_cast<float>(r.min.y()) + 30.0f * s + th);
+  const float w = 12.0f * s, h = std::min(160.0f * s, static_cast<float>(r.size().y()) * 0.4f);
+  const char* labels[3] = {"far 1", "0.5", "0 singular"};
+  float labelW = ImGui::CalcTextSize("proximity").x - w - 4.0f * s;
+  for (const char* l : labels) labelW = std::max(labelW, ImGui::CalcTextSize(l).x);
+  // Top right, below the Fit button, fully inside the panel.
+  const float boxW = w + 4.0f * s + labelW + 8.0f * s;
+  const ImVec2 a(static_cast<float>(r.max.x()) - boxW, static_cast<float>(r.min.y()) + 34.0f * s + th);
   dl->AddRectFilled(ImVec2(a.x - 4 * s, a.y - th - 6 * s),
-                    ImVec2(static_cast<float>(r.max.x()) - 2 * s, a.y + h + 4 * s),
+                    ImVec2(static_cast<float>(r.max.x()) - 2 * s, a.y + h + 0.5f * th + 4 * s),
                     (pal.canvas & 0x00FFFFFFu) | 0xD0000000u, 4.0f);
   dl->AddText(ImVec2(a.x - 2 * s, a.y - th - 4 * s), pal.text, "proximity");
   for (int k = 0; k < kProximityBands; ++k) {
@@ -55,11 +59,11 @@ void App::drawProximityScale(const Rect& r) {
     dl->AddRectFilled(ImVec2(a.x, y0), ImVec2(a.x + w, y1), bandColour(k, opt_.theme));
   }
   dl->AddRect(ImVec2(a.x, a.y), ImVec2(a.x + w, a.y + h), pal.gridMajor);
-  dl->AddText(ImVec2(a.x + w + 4 * s, a.y - 0.5f * th), pal.textDim, "far 1");
-  dl->AddText(ImVec2(a.x + w + 4 * s, a.y + 0.5f * h - 0.5f * th), pal.textDim, "0.5");
-  dl->AddText(ImVec2(a.x + w + 4 * s, a.y + h - 0.5f * th), pal.textDim, "0 sing.");
+  dl->AddText(ImVec2(a.x + w + 4 * s, a.y - 0.5f * th), pal.textDim, labels[0]);
+  dl->AddText(ImVec2(a.x + w + 4 * s, a.y + 0.5f * h - 0.5f * th), pal.textDim, labels[1]);
+  dl->AddText(ImVec2(a.x + w + 4 * s, a.y + h - 0.5f * th), pal.textDim, labels[2]);
   const Vec2 mouse(ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y);
-  const Rect box{Vec2(a.x - 4 * s, a.y - th - 6 * s), Vec2(r.max.x(), a.y + h + 4 * s)};
+  const Rect box{Vec2(a.x - 4 * s, a.y - th - 6 * s), Vec2(r.max.x(), a.y + h + 0.5 * th + 4 * s)};
   if (box.contains(mouse) && ImGui::IsWindowHovered())
     ImGui::SetTooltip("Proximity map: each cell is shaded by the distance to the nearest singularity, the meter's "
                       "measure (the smallest sine of the bar angles: 0 = on a singularity, 1 = perpendicular "

@@ -203,7 +203,8 @@ void App::drawLegend(bool mechanism, const Rect& r) {
       {pal.parallel, kParallelStyle, "parallel locus (det A = 0)", help::kParallel, false},
       {pal.velocity, kVelocityStyle, "E_ẋ  velocity", help::kXdot, false},
       {pal.forceEll, kForceStyle, "E_f  force", help::kF, false},
-      {pal.workspace | 0xA0000000u, LineStyle::Solid, "workspace", help::kWorkspace, true},
+      opt_.showMap ? Entry{bandColour(0, opt_.theme), LineStyle::Solid, "proximity map (scale: top right)", help::kMap, true}
+                   : Entry{pal.workspace | 0xA0000000u, LineStyle::Solid, "workspace", help::kWorkspace, true},
       {pal.forceArrow, LineStyle::Solid, "external force f", help::kForce, false},
       {pal.ghost | 0xFF000000u, LineStyle::Solid, "other solutions", help::kGhost, false},
   };
@@ -212,7 +213,8 @@ void App::drawLegend(bool mechanism, const Rect& r) {
       {pal.parallel, kParallelStyle, "parallel locus (det A = 0)", help::kParallel, false},
       {pal.velocity, kVelocityStyle, "E_q̇  velocity", help::kQdot, false},
       {pal.forceEll, kForceStyle, "E_τ  torque", help::kTau, false},
-      {pal.workspace | 0xA0000000u, LineStyle::Solid, "assemblable inputs", help::kJointRegion, true},
+      opt_.showMap ? Entry{bandColour(0, opt_.theme), LineStyle::Solid, "proximity map (scale: top right)", help::kMap, true}
+                   : Entry{pal.workspace | 0xA0000000u, LineStyle::Solid, "assemblable inputs", help::kJointRegion, true},
       {pal.setpoint, LineStyle::Solid, "setpoint θd", help::kSetpoint, false},
       {pal.trace, LineStyle::Solid, "trajectory", help::kTrace, false},
   };

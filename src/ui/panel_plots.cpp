@@ -63,22 +63,24 @@ void drawOnePlot(ImDrawList* dl, const Palette& pal, const PlotInput& in, int jo
   hi += pad;
   const PlotArea a{r, t0, t1, lo, hi};
   const float th = ImGui::GetTextLineHeight();
-  // y ticks: labels from their measured height, never overlapping
-  for (const Tick& tk : layoutTicks(lo, hi, r.size().y(), textHeight, 2.0 * scale, 6)) {
+  // y ticks: labels from their measured height, never overlapping; on the lower row the
+  // bottom line is the time labels', so y labels stay above it.
+  const double yLabelsBottom = timeLabels ? r.max.y() - th - 2.0 * scale : r.max.y();
+  for (const Tick& tk : layoutTicks(lo, hi, r.size().y(), textHeight, 4.0 * scale, 5)) {
     const Vec2 p = a.toScreen(t0, tk.value);
     dl->AddLine(toIm(p), toIm(Vec2(r.max.x(), p.y())), pal.grid);
-    const float y = std::clamp(static_cast<float>(p.y() - 0.5 * th), static_cast<float>(r.min.y()),
-                               static_cast<float>(r.max.y()) - th);
-    dl->AddText(ImVec2(static_cast<float>(r.min.x() + 2 * scale), y), pal.textDim, tk.label.c_str());
+    const double y = p.y() - 0.5 * th;  // centred on its line; a label that would not fit is left out
+    if (y < r.min.y() || y + th > yLabelsBottom) continue;
+    dl->AddText(ImVec2(static_cast<float>(r.min.x() + 2 * scale), static_cast<float>(y)), pal.textDim, tk.label.c_str());
   }
   // t ticks along the bottom edge (labels only on the lower row of plots)
   for (const Tick& tk : layoutTicks(t0, t1, r.size().x(), textWidth, 8.0 * scale, 10)) {
     const Vec2 p = a.toScreen(tk.value, lo);
     dl->AddLine(toIm(Vec2(p.x(), r.min.y())), toIm(Vec2(p.x(), r.max.y())), pal.grid);
     if (!timeLabels) continue;
-    const float x = std::clamp(static_cast<float>(p.x() - 0.5 * tk.extent), static_cast<float>(r.min.x()),
-                               static_cast<float>(r.max.x() - tk.extent));
-    dl->AddText(ImVec2(x, static_cast<float>(r.max.y()) - th - 1.0f), pal.textDim, tk.label.c_str());
+    const double x = std::min(p.x() - 0.5 * tk.extent, r.max.x() - tk.extent);
+    if (x < r.min.x() + 2.0 * scale) continue;
+    dl->AddText(ImVec2(static_cast<float>(x), static_cast<float>(r.max.y()) - th - 1.0f), pal.textDim, tk.label.c_str());
   }
   dl->AddText(ImVec2(static_cast<float>(r.min.x() + 60 * scale), static_cast<float>(r.min.y() + 2 * scale)), pal.text, title);
   dl->PushClipRect(toIm(r.min), toIm(r.max), true);

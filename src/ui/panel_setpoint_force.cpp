@@ -75,9 +75,10 @@ void App::drawSetpointEntry() {
     const bool serial = place.source == SetpointSource::Serial;
     ImGui::TextColored(col4(serial ? pal.serial : pal.parallel), "θd is on the %s locus: %s = %.1e at θd",
                        kindWord(place.source), serial ? "det B" : "det A", serial ? place.detB : place.detA);
-    ImGui::TextColored(col4(pal.textDim), "%s", serial
-        ? "Fig. 6: a force along the zero axis of E_ẋ is held with τ → 0"
-        : "Figs. 7, 8: a force along E_f is held by a torque line; off it, not at all");
+    ImGui::PushStyleColor(ImGuiCol_Text, col4(pal.textDim));
+    ImGui::TextWrapped("%s", serial ? "Fig. 6: a force along the zero axis of E_ẋ is held with τ → 0"
+                                    : "Figs. 7, 8: a force along E_f is held by a torque line; off it, not at all");
+    ImGui::PopStyleColor();
   }
 }
 

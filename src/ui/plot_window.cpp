@@ -22,7 +22,7 @@ void PlotWindow::zoomAbout(double t, double factor, double latest, double speed)
   const TimeRange r = range(latest, speed);
   const double span = std::max(kMinPlotSpan, r.span() / factor);
   const double a = r.span() > 0.0 ? (t - r.t0) / r.span() : 0.5;
-  zoom_.t0 = t - a * span;
+  zoom_.t0 = std::max(0.0, t - a * span);  // nothing before the start of the run
   zoom_.t1 = zoom_.t0 + span;
   zoomed_ = true;
 }
@@ -30,7 +30,8 @@ void PlotWindow::zoomAbout(double t, double factor, double latest, double speed)
 void PlotWindow::panBy(double dt, double latest, double speed) {
   if (!std::isfinite(dt)) return;
   const TimeRange r = range(latest, speed);
-  zoom_ = {r.t0 + dt, r.t1 + dt};
+  const double shift = std::max(dt, -r.t0);  // nothing before the start of the run
+  zoom_ = {r.t0 + shift, r.t1 + shift};
   zoomed_ = true;
 }
 

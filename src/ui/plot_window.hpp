@@ -3,7 +3,8 @@
 //                    a lesson sets the run duration, so Fig. 8's 500 s are on screen at once;
 //   fixed:           the last `fixedWallSeconds` of wall time at the current speed, i.e.
 //                    width = fixedWallSeconds × speed simulated s (10× speed, 10 s → 100 s);
-//   zoomed:          the user zoomed (wheel) or panned (drag): that range, until reset.
+//   zoomed:          the user zoomed (wheel) or panned (drag): that range (never before t = 0),
+//                    until reset.
 // Pause freezes `latest` where it was.
 #pragma once
 

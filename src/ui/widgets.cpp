@@ -48,6 +48,20 @@ bool numberField(const char* label, double& v, const char* fmt, float widthEm) {
   return false;
 }
 
+void sameLineIfFits(float width) {
+  const ImGuiStyle& st = ImGui::GetStyle();
+  const float lastRight = ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x;
+  if (lastRight + st.ItemSpacing.x + width <= ImGui::GetWindowContentRegionMax().x) ImGui::SameLine();
+}
+
+float checkboxWidth(const char* label) {
+  return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(label).x;
+}
+
+float smallButtonWidth(const char* label) {
+  return ImGui::CalcTextSize(label).x + 2.0f * ImGui::GetStyle().FramePadding.x;
+}
+
 bool enterPressed() {
   return ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)) ||
          ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_KeyPadEnter));

@@ -11,6 +11,13 @@ void helpMarker(const char* text);
 // half-typed numbers ("0.") never reach the lab; shows 0 for a non-finite value.
 bool numberField(const char* label, double& v, const char* fmt = "%.6g", float widthEm = 7.5f);
 
+// SameLine() when an item `width` px wide still fits on the current line, else a new line:
+// rows of toggles that wrap on a narrow control panel instead of being cut off.
+void sameLineIfFits(float width);
+// The width of a checkbox / a small button with this label.
+float checkboxWidth(const char* label);
+float smallButtonWidth(const char* label);
+
 // Enter (or keypad Enter) was pressed this frame: an edit that ended now ended with Enter.
 bool enterPressed();
 

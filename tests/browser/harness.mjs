@@ -59,8 +59,12 @@ export async function launchBrowser() {
 }
 
 // Opens the app in a new context and page, recording console errors and every request.
-export async function openApp(browser, siteUrl, { width = 1280, height = 800, dpr = 1, query = '', touch = false } = {}) {
+// The welcome card of a first visit is dismissed beforehand (as a returning student has it)
+// unless `welcome` is true.
+export async function openApp(browser, siteUrl, { width = 1280, height = 800, dpr = 1, query = '', touch = false,
+                                                  welcome = false } = {}) {
   const context = await browser.newContext({ viewport: { width, height }, deviceScaleFactor: dpr, hasTouch: touch });
+  if (!welcome) await context.addInitScript(() => { try { localStorage.setItem('fivebar.welcome', 'dismissed'); } catch (e) {} });
   const page = await context.newPage();
   const log = { errors: [], requests: [], messages: [] };
   page.on('console', (m) => {

@@ -89,19 +89,19 @@ test('forward mode: dragging the bar l1 turns θ1 only', async () => {
   await context.close();
 });
 
-test('Design tab: dragging the l5 slider changes the design and the loci', async () => {
+test('Design tab: dragging the l5 value changes the design (at most 10 % per 100 px) and the loci', async () => {
   const { context, page, log } = await openApp(browser, server.url);
   await typeKey(page, '2');
   let s = await state(page);
   assert.equal(s.tab, 'Design');
   const v0 = s.loci.version, l50 = s.design.l5;
   const r = s.widgets['design.l5'];
-  const y = 0.5 * (r[1] + r[3]);
-  const frac = (l50 - 0.02) / (1.0 - 0.02);
-  const x0 = r[0] + frac * (r[2] - r[0]);
-  await drag(page, [x0, y], [x0 - 0.08 * (r[2] - r[0]), y], 8);
+  const y = 0.5 * (r[1] + r[3]), x0 = 0.5 * (r[0] + r[2]);
+  const dragPx = 80;
+  await drag(page, [x0, y], [x0 - dragPx, y], 8);
   s = await state(page);
   assert.ok(s.design.l5 < l50 - 0.02, `l5 = ${s.design.l5}`);
+  assert.ok(l50 - s.design.l5 <= 0.1 * l50 * dragPx / 100 + 1e-9, `a ${dragPx}-px drag changed l5 by ${l50 - s.design.l5}`);
   assert.ok(s.loci.version > v0, 'loci recomputed');
   assert.ok(s.loci.joint_parallel > 0 && s.loci.joint_serial > 0);
   await shot(page, 'ui-design.png');

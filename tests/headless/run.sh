@@ -20,7 +20,7 @@ echo "ok render rejects a bad size"
 
 # The paper's Fig. 3 (parallel singularity, inverse mode) and Fig. 4 (serial singularity,
 # forward mode): both loci colours in both panels (dark theme: serial red, parallel blue).
-serial="240,110,40"; parallel="70,150,230"
+serial="235,50,45"; parallel="70,150,230"
 for fig in fig3_parallel_inverse fig4_serial_forward; do
   "$bin/fivebar-headless" render --scenario "$here/tests/scenarios/$fig.json" --png "$out/$fig.png" \
     --state "$out/$fig.json"

@@ -42,6 +42,8 @@ TEST_CASE("plot window: zoom keeps the time under the pointer — pan shifts —
   CHECK(w.range(10.0, 1.0).t0 == Approx(z.t0 + 5.0));
   w.zoomAbout(60.0, 1e9, 10.0, 1.0);
   CHECK(w.range(10.0, 1.0).span() == Approx(kMinPlotSpan));
+  w.panBy(-1e6, 10.0, 1.0);  // not before the start of the run
+  CHECK(w.range(10.0, 1.0).t0 == 0.0);
   w.resetZoom();
   CHECK(w.range(10.0, 1.0).t1 == 100.0);
   w.zoomAbout(NAN, 2.0, 10.0, 1.0);  // bad input changes nothing
