@@ -5,7 +5,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { serveSite, launchBrowser, openApp, state, waitFrames, saveArtifact, decodePng, worldToScreen, click,
-         clickWidget, typeKey, allFinite, centreOf } from './harness.mjs';
+         clickWidget, typeKey, allFinite, centreOf, drag } from './harness.mjs';
 
 const kExactTol = 1e-12;          // rad: the snapped setpoint is the locus point to round-off
 const kPaperTheta2 = 3.2636421918936573;  // θ2 of the extended leg-1 locus at θ1 = 0.4
@@ -225,6 +225,33 @@ test('phone (390×844): welcome card, tabs readable, the exact click still works
   assert.equal(s.setpoint_source, 'serial');
   await clickWidget(page, 'options.map');
   await shot(page, 'byhand-map-390.png');
+  assert.deepEqual(log.errors, []);
+  await context.close();
+});
+
+test('Design: a 100-px drag changes l1 by at most 10 %, and the view re-fits unless the user zoomed', async () => {
+  const { context, page, log } = await openApp(browser, server.url);
+  await typeKey(page, '2');
+  let s = await state(page);
+  const ppu0 = s.views.mechanism.ppu;
+  const r = s.widgets['design.l1'];
+  const at = [0.5 * (r[0] + r[2]), 0.5 * (r[1] + r[3])];
+  await drag(page, at, [at[0] + 100, at[1]], 10);
+  s = await state(page);
+  assert.ok(s.design.l1 > 0.2 && s.design.l1 <= 0.2 * 1.1 + 1e-12, `l1 = ${s.design.l1}`);
+  assert.ok(s.views.mechanism.ppu < ppu0, `re-fitted to the longer reach: ppu ${ppu0} → ${s.views.mechanism.ppu}`);
+  // Zoom by hand: a later design change keeps the user's view.
+  const c = centreOf(s.panels.mechanism);
+  await page.mouse.move(c[0], c[1]);
+  await waitFrames(page, 2);
+  await page.mouse.wheel(0, -200);
+  await waitFrames(page, 3);
+  s = await state(page);
+  const ppuUser = s.views.mechanism.ppu;
+  await drag(page, at, [at[0] - 60, at[1]], 6);
+  s = await state(page);
+  assert.ok(s.design.l1 < 0.22, `l1 = ${s.design.l1}`);
+  assert.equal(s.views.mechanism.ppu, ppuUser, 'the zoomed view stays');
   assert.deepEqual(log.errors, []);
   await context.close();
 });
