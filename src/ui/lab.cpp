@@ -320,7 +320,7 @@ void Lab::recordSample() {
   p.theta[1] = sim_.q[kTheta2];
   p.tau[0] = sim_.tau.x();
   p.tau[1] = sim_.tau.y();
-  p.force[0] = sim_.force.x();
+  p.force[0] = sim_.force.x();  // issue 13: the plots mark force changes
   p.force[1] = sim_.force.y();
   plots_.push(p);
   trace_.push(Vec2(sim_.q[kTheta1], sim_.q[kTheta2]));
