@@ -179,14 +179,12 @@ void Session::restore(const UndoEntry& e) {
     if (e.runId == runId_ && e.run.state.step <= run_.state.step) {
       // An earlier moment of the plotted run: keep the plots up to it.
       const double t = e.run.state.t;
-      Ring<PlotSample> p(plots_.capacity());
-      std::size_t removed = 0;
-      for (std::size_t i = 0; i < plots_.size(); ++i) {
-        if (plots_[i].t <= t) p.push(plots_[i]);
-        else ++removed;
+      Ring<PlotSample> p(plots_.capacity(), ui::RingPolicy::Decimate);
+      Ring<Vec2> tr(trace_.capacity(), ui::RingPolicy::Decimate);  // the trace is the plots' θ
+      for (std::size_t i = 0; i < plots_.size() && plots_[i].t <= t; ++i) {
+        p.push(plots_[i]);
+        tr.push(Vec2(plots_[i].theta[0], plots_[i].theta[1]));
       }
-      Ring<Vec2> tr(trace_.capacity());
-      for (std::size_t i = 0; i + std::min(removed, trace_.size()) < trace_.size(); ++i) tr.push(trace_[i]);
       Ring<Outputs> sm(samples_.capacity());
       for (std::size_t i = 0; i < samples_.size(); ++i)
         if (samples_[i].t <= t) sm.push(samples_[i]);
@@ -278,6 +276,8 @@ void Session::recordSample() {
   p.theta[1] = s.q[kTheta2];
   p.tau[0] = s.tau.x();
   p.tau[1] = s.tau.y();
+  p.force[0] = s.force.x();  // the plots mark force changes
+  p.force[1] = s.force.y();
   plots_.push(p);
   trace_.push(Vec2(s.q[kTheta1], s.q[kTheta2]));
   samples_.push(observe(m, s));

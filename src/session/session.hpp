@@ -183,8 +183,8 @@ class Session {
   LessonCheck lessonCheck_;
 
   // the record of the run (cleared by reset, design changes and restores to another run)
-  Ring<PlotSample> plots_{ui::kPlotCapacity};
-  Ring<Vec2> trace_{ui::kTraceCapacity};
+  Ring<PlotSample> plots_{ui::kPlotCapacity, ui::RingPolicy::Decimate};  // the whole run, thinned
+  Ring<Vec2> trace_{ui::kTraceCapacity, ui::RingPolicy::Decimate};
   Ring<Outputs> samples_{ui::kCsvCapacity};
   std::int64_t lastSampleStep_ = -1;
 

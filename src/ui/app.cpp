@@ -1,10 +1,12 @@
 // App: the frame loop of the UI, layout, keyboard, and the JSON views of the state.
 #include "ui/app.hpp"
 
+#include "fivebar/locus_point.hpp"
 #include "io/permalink.hpp"
 #include "io/scenario.hpp"
 #include "ui/fonts.hpp"
 #include "ui/interaction.hpp"
+#include "ui/plot_events.hpp"
 
 #include <imgui.h>
 #include <nlohmann/json.hpp>
@@ -16,6 +18,7 @@
 namespace fivebar::ui {
 
 namespace {
+constexpr const char* kWelcomeKey = "welcome";
 const char* kTabNames[kTabCount] = {"Kinematics", "Design", "Dynamics", "Control", "Jacobian", "Lessons"};
 
 std::string signText(Sign g) { return std::string(1, signChar(g)); }
@@ -73,6 +76,11 @@ void App::frame(double elapsedSeconds) {
   // Update, then draw: the simulation advances here, on its fixed step, before any panel.
   lab_.advance(elapsedSeconds);
   trackGesture();
+  updateClassification();
+  if (!welcomeChecked_ && services_) {  // first visit (web): the welcome card, until dismissed
+    welcomeChecked_ = true;
+    welcomeOpen_ = services_->remembersSettings() && services_->loadSetting(kWelcomeKey, "") != "dismissed";
+  }
   handleKeyboard();
   widgets_.clear();
   layoutAndDraw();
@@ -115,7 +123,8 @@ void App::handleKeyboard() {
     const ImWchar ch = io.InputQueueCharacters[i];
     if (ch == ' ') lab_.togglePause();
     else if (ch == 'r' || ch == 'R') lab_.reset();
-    else if (ch == 'f' || ch == 'F') mechFitted_ = jointFitted_ = false;
+    else if (ch == 'f' || ch == 'F') { mechFitted_ = jointFitted_ = false; mechUserView_ = false; }
+    else if (ch == '?' || ch == 'h' || ch == 'H') welcomeOpen_ = true;
     else if (ch == 'm' || ch == 'M')
       lab_.setMode(lab_.mode() == KinematicsMode::Forward ? KinematicsMode::Inverse : KinematicsMode::Forward);
     else if (ch >= '1' && ch < '1' + kTabCount) requestTab_ = ch - '1';
@@ -154,7 +163,7 @@ void App::layoutAndDraw() {
   ImGui::PopStyleVar();
   if (opt_.showPlots) {
     place(0, panelH, areaW, plotsH);
-    if (ImGui::Begin("Plots  θd (green), θ (red), τ", nullptr, fixed | ImGuiWindowFlags_NoScrollbar))
+    if (ImGui::Begin("Plots  θd (green), θ (red), τ (blue)###plots", nullptr, fixed | ImGuiWindowFlags_NoScrollbar))
       drawPlotsWindow();
     ImGui::End();
   }
@@ -166,24 +175,32 @@ void App::layoutAndDraw() {
   if (ImGui::Begin("##status", nullptr, fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar))
     drawStatusLine();
   ImGui::End();
+  if (welcomeOpen_) drawWelcomeCard();
 }
 
 void App::panAndZoom(View2D& v, const Rect& r, bool hovered, Drag panKind) {
   const ImGuiIO& io = ImGui::GetIO();
   const Vec2 mouse(io.MousePos.x, io.MousePos.y);
-  if (hovered && io.MouseWheel != 0.0f) v.zoomAt(mouse, wheelZoomFactor(io.MouseWheel), r);
+  const bool mech = panKind == Drag::PanMechanism;
+  if (hovered && io.MouseWheel != 0.0f) {
+    v.zoomAt(mouse, wheelZoomFactor(io.MouseWheel), r);
+    if (mech) mechUserView_ = true;
+  }
   if (hovered && (ImGui::IsMouseClicked(ImGuiMouseButton_Right) || ImGui::IsMouseClicked(ImGuiMouseButton_Middle)))
     drag_ = panKind;
   if (drag_ == panKind) {
     if (ImGui::IsMouseDown(ImGuiMouseButton_Right) || ImGui::IsMouseDown(ImGuiMouseButton_Middle))
+    {
       v.panByPixels(Vec2(io.MouseDelta.x, io.MouseDelta.y));
-    else
+      if (mech && (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f)) mechUserView_ = true;
+    } else
       drag_ = Drag::None;
   }
   for (const Gesture& g : gestures_) {
     if (!r.contains(g.centroid)) continue;
     v.panByPixels(g.pan);
     v.zoomAt(g.centroid, g.zoom, r);
+    if (mech) mechUserView_ = true;
   }
 }
 
@@ -195,13 +212,25 @@ bool App::loadScenarioText(const std::string& text, const std::string& label) {
   }
   LabSettings display;
   if (!lab_.load(parsed.scenario, label, &display)) return false;
+  showLoaded(parsed.scenario, display);
+  return true;
+}
+
+// After a file, a link or a lesson: fit the views (unless the file has its own), show the
+// whole run in the plots, and apply the display part of the "lab" object.
+void App::showLoaded(const Scenario& s, const LabSettings& display) {
   mechFitted_ = jointFitted_ = false;
+  mechUserView_ = false;
+  // The plots show the whole run the scenario describes (a lesson's 500 s at once).
+  plotWindow_.runDuration = s.duration;
+  plotWindow_.mode = PlotMode::Whole;
+  plotWindow_.resetZoom();
+  forceDraftEdited_ = false;
   if (lab_.lesson()) selectedLesson_ = lab_.lesson()->id;
   // Tab and display options apply at once; views once the panels are laid out (the first
   // frame), since they are relative to the panels' rectangles.
   applyDisplay(display, false);
   if (display.mechanismView || display.jointView) pendingViews_ = display;
-  return true;
 }
 
 LabSettings App::displaySettings() const {
@@ -233,6 +262,7 @@ void App::applyDisplay(const LabSettings& l, bool viewsOnly) {
   if (viewsOnly) {
     view(l.mechanismView, mechView_, "mechanism");
     view(l.jointView, jointView_, "joint");
+    if (l.mechanismView) mechUserView_ = true;  // the file chose this view: no re-fit
     return;
   }
   if (l.tab) {
@@ -270,7 +300,8 @@ std::string App::stateJson() const {
                         {"working", {signText(lab_.branch().working1), signText(lab_.branch().working2)}}};
   j["labels"] = {{"assembly", signText(lab_.poseLabels().assembly)},
                  {"working", {signText(lab_.poseLabels().working1), signText(lab_.poseLabels().working2)}}};
-  j["classification"] = singularityName(k.kind);
+  j["classification"] = singularityName(status_.kind);  // the one rule (classification.hpp)
+  j["classification_exact"] = singularityName(k.kind);  // det = 0 to the core's 1e-9
   j["detA"] = k.m.detA;
   j["detB"] = k.m.detB;
   j["proximity"] = {{"parallel", k.parallelProximity}, {"serial", {k.serialProximity[0], k.serialProximity[1]}}};
@@ -293,7 +324,37 @@ std::string App::stateJson() const {
   j["statics"] = {{"case", st.result == StaticsCase::Unique ? "unique"
                            : st.result == StaticsCase::Line ? "line" : "not_resistible"},
                   {"tau", vec(st.tau)}, {"residual", st.residual}};
-  j["plots"] = {{"samples", lab_.plots().size()}, {"paused", opt_.plotsPaused}};
+  {
+    const double latest = lab_.plots().empty() ? 0.0 : lab_.plots().back().t;
+    const TimeRange tr = plotWindow_.range(latest, lab_.speed());
+    j["plots"] = {{"samples", lab_.plots().size()}, {"paused", opt_.plotsPaused},
+                  {"window", tr.span()}, {"mode", plotModeName(plotWindow_.mode)},
+                  {"range", {tr.t0, tr.t1}}, {"zoomed", plotWindow_.zoomed()},
+                  {"stride", lab_.plots().stride()},
+                  {"first_t", lab_.plots().empty() ? 0.0 : lab_.plots()[0].t}};
+    std::vector<PlotEvent> ev;  // the markers the plots draw
+    findPlotEvents(lab_.plots(), 0, lab_.plots().size(), ev);
+    json evj = json::array();
+    for (const PlotEvent& e : ev) evj.push_back({{"t", e.t}, {"kind", e.kind == PlotEventKind::Setpoint ? "setpoint" : "force"}});
+    j["plots"]["events"] = evj;
+  }
+  // issue 13: where the setpoint lies, the one classification rule, the proximity map.
+  {
+    const SetpointPlace place = locateSetpoint(lab_.design(), lab_.setpoint(), lab_.branch().assembly);
+    j["setpoint_source"] = setpointSourceName(place.source);
+    j["setpoint_place"] = {{"offset", place.offset}, {"detA", place.detA}, {"detB", place.detB},
+                           {"proximity", place.proximity}, {"keep_on_locus", opt_.keepOnLocus}};
+    j["status"] = {{"classification", singularityName(status_.kind)}, {"proximity", status_.proximity},
+                   {"exact", status_.exact}, {"tolerance", kSingularProximityTol},
+                   {"hysteresis", kSingularHysteresis}};
+    j["map"] = opt_.showMap;
+    j["map_cost_ms"] = mapCostMs_;
+    j["force_draft"] = {{"value", vec(forceDraftEdited_ ? forceDraft_ : lab_.force())}, {"pending", forceDraftEdited_}};
+    j["welcome"] = welcomeOpen_;
+    const Palette& pal = palette(opt_.theme);
+    auto rgb = [](ImU32 c) { return json{c & 0xFF, (c >> 8) & 0xFF, (c >> 16) & 0xFF}; };
+    j["colors"] = {{"serial", rgb(pal.serial)}, {"parallel", rgb(pal.parallel)}, {"canvas", rgb(pal.canvas)}};
+  }
   if (const Lesson* l = lab_.lesson())
     j["lesson"] = {{"id", l->id}, {"attached", lab_.lessonAttached()},
                    {"holds", lab_.lessonAttached() && lab_.lessonCheck().holds},

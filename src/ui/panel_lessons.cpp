@@ -45,10 +45,7 @@ bool App::openLink(const std::string& fragment) {
   }
   LabSettings display;
   if (!lab_.load(d.scenario, "open link", &display)) return false;
-  mechFitted_ = jointFitted_ = false;
-  if (lab_.lesson()) selectedLesson_ = lab_.lesson()->id;
-  applyDisplay(display, false);
-  if (display.mechanismView || display.jointView) pendingViews_ = display;
+  showLoaded(d.scenario, display);
   lab_.post("opened the link");
   return true;
 }
@@ -62,9 +59,7 @@ bool App::loadLesson(const std::string& id) {
   std::vector<std::string> ignored;
   const LabSettings display = readLabSettings(l->scenario.lab, ignored);
   if (!lab_.startLesson(id)) return false;
-  mechFitted_ = jointFitted_ = false;
-  selectedLesson_ = l->id;
-  applyDisplay(display, false);
+  showLoaded(l->scenario, display);
   return true;
 }
 
