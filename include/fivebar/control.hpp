@@ -53,9 +53,18 @@ constexpr double kComputedTorqueThreshold = 1e-2;  // σmin/σmax of K below whi
 // ("P[1] = -3: ...").
 Check checkControl(const ControlParams& c);
 
+// Where the controller does not deliver its law exactly (reported in the status line and
+// the CSV's control_limited column): a torque limit clipped τ, or computed torque damped
+// its inverse near a parallel singularity (σmin(K) < ε, where the demand is unbounded).
+struct ControlStatus {
+  bool saturated = false;    // some |τi| was clipped to torque_limit[i]
+  bool regularised = false;  // computed torque: damped least squares active (μ² > 0)
+};
+
 // The actuator torques (N·m) for a state: q4 rad, qd4 rad/s, integral rad·s, setpoint rad.
+// `status`, if given, receives the flags above.
 Vec2 computeControlTorque(const Design& d, const DynamicsParams& p, const ControlParams& c,
                           const Vec4& q4, const Vec4& qd4, const Vec2& integral,
-                          const Vec2& setpoint);
+                          const Vec2& setpoint, ControlStatus* status = nullptr);
 
 }  // namespace fivebar

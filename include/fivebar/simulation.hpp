@@ -4,7 +4,12 @@
 //   integrated state x = (q4, q̇4, z), 10 doubles:
 //     q4 = (θ1, α1, α2, θ2) rad, q̇4 rad/s, z = ∫(θd − θ)dt rad·s (controller integral)
 //   ẋ = (q̇4, q̈4(q4, q̇4, τ(x), f), θd − θ)        q̈4 from the DAE in dynamics.hpp
-//   one step = classical RK4 with fixed dt (default 1 ms), then
+//   one step() = one macro step of dt (default 1 ms): the run stays on the grid t = n·dt,
+//   where events apply. Inside it (integrator.hpp):
+//     adaptive (default): error-controlled Dormand–Prince 5(4) substeps, dt the largest;
+//       each substep's local error ≤ tolerance (mixed absolute/relative, see Model)
+//     fixed (for teaching what too large a step does): one classical RK4 step of dt
+//   and after every (sub)step
 //     position projection:  q ← q − M⁻¹Gᵀ(GM⁻¹Gᵀ)⁻¹ g(q)   (Newton, mass-weighted min-norm)
 //     velocity projection:  q̇ ← q̇ − M⁻¹Gᵀ(GM⁻¹Gᵀ)⁻¹ G q̇   (removes only constraint-violating
 //                           motion; in the M-metric it can only lower the kinetic energy)
@@ -13,7 +18,11 @@
 //   Setpoint θd and force f are held constant over a step; they change only between
 //   steps (events at t = n·dt), so results do not depend on frame rate or wall time.
 //
-// Why RK4 at 1 ms: the stiffest closed-loop mode of the default robot under PI-D is
+// Why the adaptive default: near a serial singularity at speed, or next to a parallel one
+// where the passive joints turn fast, the fixed 1 ms RK4 loses up to 5e-4 of the energy in
+// 10 s (its O(dt⁵) local error, not the model, is the limit); the error control shrinks the
+// substeps there and keeps the measured drift ≤ 1e-10 (tests/unit/test_integrator.cpp).
+// Why RK4 at 1 ms is fine for regular motion: the stiffest closed-loop mode of the default robot under PI-D is
 // bounded by D/J + √(P/J) ≈ 340 1/s (J = m l²/3 = 0.0067 kg·m² of bar l1 alone), i.e.
 // |λ|·dt ≤ 0.34, well inside RK4's stability region (≈ 2.8; checkModel rejects gains that
 // leave it). The local error is O(dt⁵): the measured relative energy drift of passive
@@ -47,13 +56,29 @@ constexpr double kMinDt = 1e-5;      // s
 constexpr double kMaxDt = 1e-2;      // s
 constexpr double kMaxOmega = 1e3;    // rad/s, initial input velocity bound
 constexpr double kMaxSetpoint = 1e3; // rad, |θdi|
+constexpr double kDefaultTolerance = 1e-12;  // local error bound of a substep (adaptive)
+constexpr double kMinTolerance = 1e-15;
+constexpr double kMaxTolerance = 1e-3;
+
+enum class Integrator : std::uint8_t {
+  Adaptive,  // error-controlled Dormand–Prince 5(4) substeps, dt the largest (default)
+  Fixed,     // one classical RK4 step of dt (the method of the first versions; for teaching)
+};
+// "adaptive", "fixed" (the scenario file's spelling).
+const char* integratorName(Integrator i);
+bool parseIntegrator(const char* text, Integrator& out);
 
 // Everything constant during a run. Defaults are the paper's.
 struct Model {
   Design design;
   DynamicsParams dynamics;
   ControlParams control;
-  double dt = kDefaultDt;  // s, fixed step
+  double dt = kDefaultDt;  // s, the macro step (events and outputs lie on t = n·dt); the
+                           // fixed step, or the largest substep of the adaptive integrator
+  Integrator integrator = Integrator::Adaptive;
+  // Adaptive only: each substep's estimated local error εᵢ of every integrated component xᵢ
+  // (angles rad, rates rad/s, integrals rad·s) satisfies |εᵢ| ≤ tolerance · max(1, |xᵢ|).
+  double tolerance = kDefaultTolerance;
 };
 
 // Design, dynamics, control and dt valid, and not too stiff for the fixed step: the
@@ -74,6 +99,10 @@ struct State {
   Vec2 force = Vec2::Zero();     // external force f at P, N
   Vec2 tau = Vec2::Zero();       // N·m, actuator torque at this state (controller output
                                  // after limits); kept current by step, init and setters
+  double hNext = 0.0;            // s, adaptive integrator: the substep size its controller
+                                 // proposes for the next macro step (≤ dt; 0 = none yet,
+                                 // start with dt). Part of the state so that save/restore
+                                 // re-steps bit for bit; untouched by the fixed integrator.
 };
 // Exact (bitwise for finite values) equality of every field.
 bool operator==(const State& a, const State& b);
@@ -93,11 +122,15 @@ Check initStateFromPoint(const Model& m, const Vec2& p, Sign working1, Sign work
 constexpr double kStateClosureTol = 1e-9;  // m
 Check checkState(const Model& m, const State& s);
 
-// One fixed step of m.dt. On failure (the loop locked with all four bars parallel, or a
-// non-finite result) returns ok = false with a static reason and leaves `s` unchanged.
+// One macro step of m.dt (t → t + dt, step → step + 1), by the model's integrator. On
+// failure (the loop locked with all four bars parallel, a non-finite result, or the
+// adaptive step size collapsed) returns ok = false with a static reason and leaves `s`
+// unchanged.
 struct StepResult {
   bool ok = true;
   const char* reason = "";  // static string, empty when ok
+  int substeps = 1;         // accepted substeps (fixed: 1)
+  int rejected = 0;         // rejected trial substeps (adaptive)
 };
 StepResult step(const Model& m, State& s);
 
@@ -116,6 +149,7 @@ struct Outputs {
   double detA = 0.0;             // eq. (2)/(10), m²;   0 at a parallel singularity
   double detB = 0.0;             // m⁴/rad²;            0 at a serial singularity
   Branch branch;                 // labels of `pose` (kinematics.hpp)
+  ControlStatus control;         // the controller's limits active at this state (control.hpp)
 };
 Outputs observe(const Model& m, const State& s);
 

@@ -65,23 +65,28 @@ Check checkControl(const ControlParams& c) {
 
 namespace {
 
-Vec2 clampTorque(const ControlParams& c, Vec2 tau) {
+Vec2 clampTorque(const ControlParams& c, Vec2 tau, ControlStatus* status) {
   for (int i = 0; i < 2; ++i) {
     const double lim = c.torqueLimit[static_cast<size_t>(i)];
-    if (lim > 0.0) tau[i] = std::fmin(std::fmax(tau[i], -lim), lim);
+    if (lim > 0.0) {
+      if (status && std::fabs(tau[i]) > lim) status->saturated = true;
+      tau[i] = std::fmin(std::fmax(tau[i], -lim), lim);
+    }
   }
   return tau;
 }
 
 Vec2 computedTorque(const Design& d, const DynamicsParams& p, const Vec4& q, const Vec4& qd,
-                    const Vec2& v) {
+                    const Vec2& v, ControlStatus* status) {
   detail::Terms t;
   detail::evalTerms(d, p, q, t);
   Vec4 a0;
   Vec2 lambda;
   if (!detail::solveAccelerations(t, detail::forcesMinusBias(d, p, t, qd, Vec2::Zero(), Vec2::Zero()),
-                                  detail::gdotQd(d, t, qd), a0, lambda))
+                                  detail::gdotQd(d, t, qd), a0, lambda)) {
+    if (status) status->regularised = true;
     return Vec2::Zero();
+  }
   // Columns of K: θ̈ per unit τ1, τ2 (the DAE is affine in τ; Ġq̇ does not depend on τ).
   const Mat2 Sinv = [&] {
     Mat2 r;
@@ -108,10 +113,14 @@ Vec2 computedTorque(const Design& d, const DynamicsParams& p, const Vec4& q, con
   const double smax2 = 0.5 * tr + disc, smin2 = std::fmax(0.0, 0.5 * tr - disc);
   const double eps2 = kComputedTorqueThreshold * kComputedTorqueThreshold * smax2;
   const double mu2 = smin2 < eps2 ? eps2 - smin2 : 0.0;
+  if (status && mu2 > 0.0) status->regularised = true;
   N(0, 0) += mu2;
   N(1, 1) += mu2;
   const double detN = N(0, 0) * N(1, 1) - N(0, 1) * N(1, 0);
-  if (!(detN > 0.0)) return Vec2::Zero();
+  if (!(detN > 0.0)) {
+    if (status) status->regularised = true;
+    return Vec2::Zero();
+  }
   Mat2 Ninv;
   Ninv << N(1, 1), -N(0, 1), -N(1, 0), N(0, 0);
   const Vec2 rhs = K.transpose() * (v - Vec2(a0[kTheta1], a0[kTheta2]));
@@ -122,7 +131,8 @@ Vec2 computedTorque(const Design& d, const DynamicsParams& p, const Vec4& q, con
 
 Vec2 computeControlTorque(const Design& d, const DynamicsParams& p, const ControlParams& c,
                           const Vec4& q, const Vec4& qd, const Vec2& integral,
-                          const Vec2& setpoint) {
+                          const Vec2& setpoint, ControlStatus* status) {
+  if (status) *status = ControlStatus{};
   if (c.type == ControlType::None) return Vec2::Zero();
   const Vec2 e(setpoint.x() - q[kTheta1], setpoint.y() - q[kTheta2]);
   const Vec2 w(qd[kTheta1], qd[kTheta2]);
@@ -131,8 +141,8 @@ Vec2 computeControlTorque(const Design& d, const DynamicsParams& p, const Contro
     const size_t k = static_cast<size_t>(i);
     v[i] = c.P[k] * e[i] + c.I[k] * integral[i] - c.D[k] * w[i];
   }
-  if (c.type == ControlType::Pid) return clampTorque(c, v);
-  return clampTorque(c, computedTorque(d, p, q, qd, v));
+  if (c.type == ControlType::Pid) return clampTorque(c, v, status);
+  return clampTorque(c, computedTorque(d, p, q, qd, v, status), status);
 }
 
 }  // namespace fivebar

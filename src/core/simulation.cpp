@@ -1,10 +1,12 @@
-// Fixed-step simulation (see simulation.hpp):
-//   x = (q4, q̇4, z) ∈ R¹⁰,  ẋ = (q̇4, q̈4, θd − θ),  RK4 with step dt,
-//   then q ← q − M⁻¹Gᵀ S⁻¹ g(q) (Newton, until |g| ≤ tol) and q̇ ← q̇ − M⁻¹Gᵀ S⁻¹ G q̇,
-//   S = G M⁻¹ Gᵀ. τ = controller(x) is re-evaluated at every RK4 stage.
+// Simulation (see simulation.hpp): model checks, initial states, the macro step, outputs.
+//   x = (q4, q̇4, z) ∈ R¹⁰,  ẋ = (q̇4, q̈4, θd − θ); one step() advances t by exactly dt
+//   through the integrator of the model (integrator.cpp: adaptive DOPRI5 substeps or one
+//   fixed RK4 step, each followed by the projections onto g = 0 and G q̇ = 0).
+//   τ = controller(x) is re-evaluated at every stage.
 #include "fivebar/simulation.hpp"
 
 #include "dynamics_detail.hpp"
+#include "integrator.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -16,105 +18,8 @@ namespace fivebar {
 
 namespace {
 
-constexpr int kMaxProjectionIters = 4;
-// Newton stops when |g|∞ is at round-off of the bar lengths (64 ulp of their sum).
-constexpr double kProjectionUlps = 64.0;
-// Below this residual (relative to the bar lengths) one Newton step is final. The velocity
-// projection then uses G before that step, off by ~|g| per unit q̇: 1e-11 of ≤ 50 m keeps
-// |G q̇| ≤ 5e-10 |q̇|, inside checkState's 1e-9 (1 + |q̇|). (1e-9 broke it; found by fuzzing.)
-constexpr double kOneNewtonResidual = 1e-11;
-// A projection that leaves more than this residual (relative to the bar lengths; converged
-// ones leave ~1e-16) has not converged — the step moved too far for Newton to come back — and
-// the step fails instead of returning an open loop. ≤ 5e-11 m for the longest designs.
-constexpr double kMaxProjectedResidual = 1e-12;
-
-struct Deriv {
-  Vec4 dq, dqd;
-  Vec2 dz;
-};
-
 bool finite4(const Vec4& v) { return v.allFinite(); }
 bool finite2v(const Vec2& v) { return v.allFinite(); }
-
-// ẋ at (q, q̇, z) with the configuration terms t already evaluated at q.
-bool evalDeriv(const Model& m, const detail::Terms& t, const Vec4& q, const Vec4& qd, const Vec2& z,
-               const State& s, Deriv& out) {
-  const Vec2 tau = computeControlTorque(m.design, m.dynamics, m.control, q, qd, z, s.setpoint);
-  Vec2 lambda;
-  if (!detail::solveAccelerations(t, detail::forcesMinusBias(m.design, m.dynamics, t, qd, tau, s.force),
-                                  detail::gdotQd(m.design, t, qd), out.dqd, lambda))
-    return false;
-  out.dq = qd;
-  out.dz = Vec2(s.setpoint.x() - q[kTheta1], s.setpoint.y() - q[kTheta2]);
-  return true;
-}
-
-Vec2 closureFromTerms(const Design& d, const detail::Terms& t) {
-  return Vec2(d.l1 * t.c[kTheta1] + d.l2 * t.c[kAlpha1] - d.l5 - d.l4 * t.c[kTheta2] -
-                  d.l3 * t.c[kAlpha2],
-              d.l1 * t.s[kTheta1] + d.l2 * t.s[kAlpha1] - d.l4 * t.s[kTheta2] -
-                  d.l3 * t.s[kAlpha2]);
-}
-
-Mat2 inv2(const Mat2& a, double det) {
-  Mat2 r;
-  r << a(1, 1), -a(0, 1), -a(1, 0), a(0, 0);
-  return r / det;
-}
-
-enum class Projection { Ok, Singular, NotConverged };
-
-// Projects q onto g = 0 and q̇ onto G q̇ = 0 (mass-weighted). Singular if S is singular,
-// NotConverged if |g| is still above kMaxProjectedResidual after kMaxProjectionIters.
-// After an RK4 step |g| is ~1e-13 m, so one Newton step leaves ~|g|²/l ≈ 1e-25 m: the
-// terms are then not re-evaluated (G at the uncorrected q is used for the velocity
-// projection, an O(|Δq|) ≈ 1e-13 relative difference). Larger residuals iterate.
-// `base`/`q0`: the step's stage-1 terms and angles (the first evaluation is an offset from them).
-Projection project(const Model& m, const detail::Terms& base, const Vec4& q0, Vec4& q, Vec4& qd) {
-  const Design& d = m.design;
-  const double tol = kProjectionUlps * std::numeric_limits<double>::epsilon() *
-                     (d.l1 + d.l2 + d.l3 + d.l4 + d.l5);
-  detail::Terms t;
-  bool stepped = false;  // q moved after t was evaluated
-  for (int it = 0;; ++it) {
-    if (it == 0)
-      detail::evalTermsOffset(d, m.dynamics, base, q, q - q0, t);
-    else
-      detail::evalTerms(d, m.dynamics, q, t);
-    if (!(std::fabs(t.detS) > detail::kRankTol * t.scaleS)) return Projection::Singular;
-    const Vec2 g = closureFromTerms(d, t);
-    const double gmax = g.cwiseAbs().maxCoeff();
-    if (gmax <= tol) break;
-    if (it == kMaxProjectionIters) {
-      if (!(gmax <= kMaxProjectedResidual * (d.l1 + d.l2 + d.l3 + d.l4 + d.l5))) return Projection::NotConverged;
-      break;
-    }
-    const Vec2 mu = inv2(t.S, t.detS) * g;
-    const Vec2 d1 = t.W1 * mu, d2 = t.W2 * mu;
-    q[kTheta1] -= d1.x();
-    q[kAlpha1] -= d1.y();
-    q[kTheta2] -= d2.x();
-    q[kAlpha2] -= d2.y();
-    stepped = true;
-    if (gmax <= kOneNewtonResidual * (d.l1 + d.l2 + d.l3 + d.l4 + d.l5)) break;
-    stepped = false;  // the next iteration re-evaluates t at the new q
-  }
-  // The velocity projection needs G at the final q: with G from before the last Newton step
-  // a near-degenerate loop (G M⁻¹ Gᵀ badly conditioned) left |G q̇| above checkState's bound
-  // (found by fuzzing: 1.4e-8 at |q̇| = 6, dt = 0.01 s, computed torque).
-  if (stepped) {
-    detail::evalTerms(d, m.dynamics, q, t);
-    if (!(std::fabs(t.detS) > detail::kRankTol * t.scaleS)) return Projection::Singular;
-  }
-  const Vec2 v = t.G1 * Vec2(qd[kTheta1], qd[kAlpha1]) + t.G2 * Vec2(qd[kTheta2], qd[kAlpha2]);
-  const Vec2 mu = inv2(t.S, t.detS) * v;
-  const Vec2 d1 = t.W1 * mu, d2 = t.W2 * mu;
-  qd[kTheta1] -= d1.x();
-  qd[kAlpha1] -= d1.y();
-  qd[kTheta2] -= d2.x();
-  qd[kAlpha2] -= d2.y();
-  return Projection::Ok;
-}
 
 Vec2 torqueAt(const Model& m, const State& s) {
   return computeControlTorque(m.design, m.dynamics, m.control, s.q, s.qd, s.integral, s.setpoint);
@@ -149,6 +54,19 @@ Check finishInit(const Model& m, const Pose& pose, const Vec2& omega, State& out
 
 }  // namespace
 
+const char* integratorName(Integrator i) { return i == Integrator::Fixed ? "fixed" : "adaptive"; }
+
+bool parseIntegrator(const char* text, Integrator& out) {
+  if (!text) return false;
+  for (Integrator i : {Integrator::Adaptive, Integrator::Fixed}) {
+    if (!std::strcmp(text, integratorName(i))) {
+      out = i;
+      return true;
+    }
+  }
+  return false;
+}
+
 Check checkModel(const Model& m) {
   const DesignCheck dc = checkDesign(m.design);
   if (!dc.ok) return {false, "design." + dc.message};
@@ -162,7 +80,15 @@ Check checkModel(const Model& m) {
                   m.dt, kMinDt, kMaxDt);
     return {false, buf};
   }
-  // Stiffness vs the fixed step. The reduced inertia seen by actuator i is at least that of
+  if (m.integrator != Integrator::Adaptive && m.integrator != Integrator::Fixed)
+    return {false, "integrator: must be \"adaptive\" or \"fixed\""};
+  if (!std::isfinite(m.tolerance) || m.tolerance < kMinTolerance || m.tolerance > kMaxTolerance) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "tolerance = %g: must be a finite number in [%g, %g]", m.tolerance,
+                  kMinTolerance, kMaxTolerance);
+    return {false, buf};
+  }
+  // Stiffness vs the (largest) step. The reduced inertia seen by actuator i is at least that of
   // its own bar about its pivot, J = m l²/3 (the other bars only add kinetic energy), so the
   // closed-loop rates are bounded by D/J + √(P/J) (computed torque: D + √P, the gains being
   // accelerations). Friction damps a rod at most at rate Σc / (m l²/12).
@@ -202,7 +128,7 @@ Check checkModel(const Model& m) {
 bool operator==(const State& a, const State& b) {
   return a.step == b.step && sameBits(a.t, b.t) && sameBitsV(a.q, b.q) && sameBitsV(a.qd, b.qd) &&
          sameBitsV(a.integral, b.integral) && sameBitsV(a.setpoint, b.setpoint) &&
-         sameBitsV(a.force, b.force) && sameBitsV(a.tau, b.tau);
+         sameBitsV(a.force, b.force) && sameBitsV(a.tau, b.tau) && sameBits(a.hNext, b.hNext);
 }
 
 Check initStateFromAngles(const Model& m, const Vec2& theta, Sign assembly, const Vec2& omega,
@@ -256,43 +182,42 @@ Check checkState(const Model& m, const State& s) {
 }
 
 StepResult step(const Model& m, State& s) {
-  const double h = m.dt;
-  const Design& d = m.design;
-  const DynamicsParams& p = m.dynamics;
-  constexpr StepResult kLocked{false, "the loop locked: all four bars are parallel (constraints lose rank)"};
-  detail::Terms t1, t2, t3, t4;
-  Deriv k1, k2, k3, k4;
-  detail::evalTerms(d, p, s.q, t1);
-  if (!evalDeriv(m, t1, s.q, s.qd, s.integral, s, k1)) return kLocked;
-  const Vec4 dq2 = 0.5 * h * k1.dq, q2 = s.q + dq2;
-  detail::evalTermsOffset(d, p, t1, q2, dq2, t2);
-  if (!evalDeriv(m, t2, q2, s.qd + 0.5 * h * k1.dqd, s.integral + 0.5 * h * k1.dz, s, k2)) return kLocked;
-  const Vec4 dq3 = 0.5 * h * k2.dq, q3 = s.q + dq3;
-  detail::evalTermsOffset(d, p, t1, q3, dq3, t3);
-  if (!evalDeriv(m, t3, q3, s.qd + 0.5 * h * k2.dqd, s.integral + 0.5 * h * k2.dz, s, k3)) return kLocked;
-  const Vec4 dq4 = h * k3.dq, q4 = s.q + dq4;
-  detail::evalTermsOffset(d, p, t1, q4, dq4, t4);
-  if (!evalDeriv(m, t4, q4, s.qd + h * k3.dqd, s.integral + h * k3.dz, s, k4)) return kLocked;
-  const double w = h / 6.0;
-  Vec4 q = s.q + w * (k1.dq + 2.0 * k2.dq + 2.0 * k3.dq + k4.dq);
-  Vec4 qd = s.qd + w * (k1.dqd + 2.0 * k2.dqd + 2.0 * k3.dqd + k4.dqd);
-  const Vec2 z = s.integral + w * (k1.dz + 2.0 * k2.dz + 2.0 * k3.dz + k4.dz);
-  const Projection pr = project(m, t1, s.q, q, qd);
-  if (pr == Projection::Singular) return kLocked;
-  if (pr == Projection::NotConverged)
-    return {false, "the step left the loop (motion too fast for dt): lower dt, the gains or the force"};
-  if (!finite4(q) || !finite4(qd) || !finite2v(z))
-    return {false, "the motion diverged (non-finite state)"};
+  detail::Vars v{s.q, s.qd, s.integral};
+  double hNext = s.hNext;
+  detail::AdaptiveStats stats;
+  const detail::Outcome o = m.integrator == Integrator::Fixed
+                                ? detail::integrateFixed(m, s, v)
+                                : detail::integrateAdaptive(m, s, v, hNext, stats);
+  StepResult r;
+  switch (o) {
+    case detail::Outcome::Ok: break;
+    case detail::Outcome::Locked:
+      return {false, "the loop locked: all four bars are parallel (constraints lose rank)", 0, stats.rejected};
+    case detail::Outcome::LeftLoop:
+      return {false, "the step left the loop (motion too fast for dt): lower dt, the gains or the force", 0,
+              stats.rejected};
+    case detail::Outcome::Diverged: return {false, "the motion diverged (non-finite state)", 0, stats.rejected};
+    case detail::Outcome::StepTooSmall:
+      return {false, "the adaptive step size collapsed (below 1e-10 dt): the motion is not resolvable", 0,
+              stats.rejected};
+    case detail::Outcome::TooManySubsteps:
+      return {false, "the adaptive integrator needed more than 200000 substeps in one step", 0, stats.rejected};
+  }
   State n = s;
-  n.q = q;
-  n.qd = qd;
-  n.integral = z;
+  n.q = v.q;
+  n.qd = v.qd;
+  n.integral = v.z;
   n.step = s.step + 1;
-  n.t = static_cast<double>(n.step) * h;
+  n.t = static_cast<double>(n.step) * m.dt;
+  if (m.integrator == Integrator::Adaptive) n.hNext = hNext;
   n.tau = torqueAt(m, n);
-  if (!finite2v(n.tau)) return {false, "the controller diverged (non-finite torque)"};
+  if (!finite2v(n.tau)) return {false, "the controller diverged (non-finite torque)", 0, stats.rejected};
   s = n;
-  return {};
+  if (m.integrator == Integrator::Adaptive) {
+    r.substeps = stats.substeps;
+    r.rejected = stats.rejected;
+  }
+  return r;
 }
 
 Outputs observe(const Model& m, const State& s) {
@@ -313,6 +238,7 @@ Outputs observe(const Model& m, const State& s) {
   o.detA = vm.detA;
   o.detB = vm.detB;
   o.branch = branchOf(d, o.pose);
+  computeControlTorque(d, m.dynamics, m.control, s.q, s.qd, s.integral, s.setpoint, &o.control);
   return o;
 }
 

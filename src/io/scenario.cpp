@@ -263,7 +263,8 @@ bool operator==(const Scenario& a, const Scenario& b) {
                      ma.dynamics.friction.B1 == mb.dynamics.friction.B1 &&
                      ma.dynamics.friction.B2 == mb.dynamics.friction.B2 &&
                      ma.dynamics.friction.P == mb.dynamics.friction.P &&
-                     ma.control == mb.control && sameBits(ma.dt, mb.dt);
+                     ma.control == mb.control && sameBits(ma.dt, mb.dt) &&
+                     ma.integrator == mb.integrator && sameBits(ma.tolerance, mb.tolerance);
   const InitialState &ia = a.initial, &ib = b.initial;
   bool initial = ia.kind == ib.kind && sameV(ia.omega, ib.omega);
   if (ia.kind == InitialState::Kind::Angles)
@@ -327,7 +328,7 @@ ScenarioParse parseScenario(const std::string& text) {
   Reader r;
   Scenario s;
   if (!r.object(j, "", {"version", "design", "dynamics", "control", "initial", "events",
-                                    "duration", "output_dt", "dt", "lab"})) {
+                                    "duration", "output_dt", "dt", "integrator", "tolerance", "lab"})) {
     out.message = r.error;
     return out;
   }
@@ -340,6 +341,13 @@ ScenarioParse parseScenario(const std::string& text) {
   if (j.contains("dynamics")) readDynamics(r, j["dynamics"], s.model.dynamics);
   if (j.contains("control")) readControl(r, j["control"], s.model.control);
   if (j.contains("dt")) r.number(j["dt"], "dt", kMinDt, kMaxDt, "s", s.model.dt);
+  if (j.contains("integrator")) {
+    const Json& t = j["integrator"];
+    if (!t.is_string() || !parseIntegrator(t.get<std::string>().c_str(), s.model.integrator))
+      r.fail("integrator", "must be \"adaptive\" or \"fixed\"");
+  }
+  if (j.contains("tolerance"))
+    r.number(j["tolerance"], "tolerance", kMinTolerance, kMaxTolerance, "", s.model.tolerance);
   if (j.contains("initial")) readInitial(r, j["initial"], s.initial);
   if (j.contains("events")) readEvents(r, j["events"], s.events);
   if (j.contains("duration")) r.positive(j["duration"], "duration", kMaxDuration, "s", s.duration);
@@ -401,6 +409,8 @@ std::string serialiseScenario(const Scenario& s) {
                   {"I", arr(m.control.I)}, {"D", arr(m.control.D)},
                   {"torque_limit", arr(m.control.torqueLimit)}};
   j["dt"] = m.dt;
+  j["integrator"] = integratorName(m.integrator);
+  j["tolerance"] = m.tolerance;
   if (s.initial.kind == InitialState::Kind::Angles) {
     j["initial"] = {{"theta", arr(s.initial.theta)}, {"assembly", signText(s.initial.assembly)},
                     {"omega", arr(s.initial.omega)}};

@@ -114,8 +114,9 @@ TEST_CASE("loop-closure residual ≤ 1e-10 m at every output sample of every sce
 }
 
 TEST_CASE("halving the step: RK4 converges with order 4 (θ at t = 2 s)") {
-  const Model pid;  // PI-D to a setpoint across a serial singularity
-  Model passive;
+  Model pid;  // PI-D to a setpoint across a serial singularity, the fixed-step integrator
+  pid.integrator = Integrator::Fixed;
+  Model passive = pid;
   passive.control.type = ControlType::None;
   const Vec2 sp(1.0, 2.8);
   // (8 ms is too stiff for the default PI-D gains: checkModel rejects it, so PI-D starts at 4 ms)
