@@ -19,6 +19,7 @@ option(FIVEBAR_APPS "Build the desktop, headless and web apps (needs third_party
 option(FIVEBAR_TESTS "Build the Catch2 tests" ON)
 option(FIVEBAR_BENCH "Build the benchmark" ON)
 option(FIVEBAR_WERROR "Treat warnings as errors (CI)" OFF)
+option(FIVEBAR_VALIDATION "Build the Simbody model of tests/validation (scripts/validate.sh, bench.sh)" OFF)
 set(FIVEBAR_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
 set(FIVEBAR_IMGUI_DIR "${CMAKE_SOURCE_DIR}/third_party/imgui" CACHE PATH "Dear ImGui 1.86 sources")
 
@@ -75,6 +76,10 @@ if(FIVEBAR_BENCH)
       target_link_options(fivebar_bench PRIVATE -sENVIRONMENT=node -sALLOW_MEMORY_GROWTH=1 -sNODERAWFS=1)
     endif()
   endif()
+endif()
+
+if(FIVEBAR_VALIDATION)
+  add_subdirectory(tests/validation)  # fivebar_simbody (needs libsimbody-dev)
 endif()
 
 if(FIVEBAR_FUZZ)

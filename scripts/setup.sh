@@ -5,6 +5,9 @@
 # Idempotent: a second run installs nothing and takes well under a second.
 #   scripts/setup.sh            everything (native, web, tests)
 #   scripts/setup.sh web        only what building and serving the web app needs
+#   scripts/setup.sh validate   everything, plus Simbody and gnuplot for scripts/validate.sh
+#                               and the Simbody rows of scripts/bench.sh
+# A failed step prints its command's own error output (and setup exits non-zero).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 what=${1:-all}
@@ -12,8 +15,28 @@ what=${1:-all}
 web_pkgs=(emscripten libeigen3-dev nlohmann-json3-dev fonts-dejavu-core cmake ninja-build
           python3 xz-utils gzip fonttools)
 all_pkgs=("${web_pkgs[@]}" g++ clang-14 libclang-rt-14-dev catch2 libosmesa6-dev libglfw3-dev
-          libstb-dev pkg-config chromium xvfb xauth x11-apps netpbm valgrind nodejs npm)
-if [ "$what" = web ]; then pkgs=("${web_pkgs[@]}"); else pkgs=("${all_pkgs[@]}"); fi
+          libstb-dev pkg-config chromium xvfb xauth nodejs npm)
+validate_pkgs=("${all_pkgs[@]}" libsimbody-dev gnuplot-nox)
+case "$what" in
+  web) pkgs=("${web_pkgs[@]}") ;;
+  all) pkgs=("${all_pkgs[@]}") ;;
+  validate) pkgs=("${validate_pkgs[@]}") ;;
+  *) echo "setup: unknown target '$what' (all, web, validate)" >&2; exit 2 ;;
+esac
+
+# Runs a step quietly; on failure prints the step's own output (the reason) and exits.
+run_step() {
+  local what_=$1; shift
+  local log
+  log=$(mktemp)
+  if ! "$@" >"$log" 2>&1; then
+    echo "setup: FAILED: $what_ ($*)" >&2
+    tail -40 "$log" >&2
+    rm -f "$log"
+    exit 1
+  fi
+  rm -f "$log"
+}
 
 as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
 
@@ -44,11 +67,12 @@ fi
 imgui_dir="$here/third_party/imgui"
 if [ ${#missing[@]} -gt 0 ] || { [ ! -f "$imgui_dir/imgui.cpp" ] && [ $need_src_update = 1 ]; }; then
   echo "setup: apt-get update"
-  as_root apt-get update -qq
+  run_step "apt-get update" as_root apt-get update -qq
 fi
 if [ ${#missing[@]} -gt 0 ]; then
   echo "setup: installing ${missing[*]}"
-  as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  run_step "apt-get install" as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
+    --no-install-recommends "${missing[@]}"
 fi
 
 if [ ! -f "$imgui_dir/imgui.cpp" ]; then
@@ -56,8 +80,8 @@ if [ ! -f "$imgui_dir/imgui.cpp" ]; then
   dl="$here/third_party/.download"
   rm -rf "$dl" && mkdir -p "$dl"
   if ! (cd "$dl" && apt-get source --download-only imgui >/dev/null 2>&1); then
-    as_root apt-get update -qq
-    (cd "$dl" && apt-get source --download-only imgui >/dev/null)
+    run_step "apt-get update" as_root apt-get update -qq
+    run_step "apt-get source imgui" bash -c "cd '$dl' && apt-get source --download-only imgui"
   fi
   tarball=$(ls "$dl"/imgui_*.orig.tar.* | head -1)
   rm -rf "$imgui_dir" && mkdir -p "$imgui_dir"
@@ -70,7 +94,7 @@ if [ "$what" != web ]; then
   bdir="$here/tests/browser"
   if [ ! -d "$bdir/node_modules/playwright-core" ]; then
     echo "setup: npm install (playwright-core)"
-    (cd "$bdir" && npm install --no-audit --no-fund --silent >/dev/null)
+    run_step "npm install (playwright-core)" bash -c "cd '$bdir' && npm install --no-audit --no-fund"
   fi
 fi
 echo "setup: ok"

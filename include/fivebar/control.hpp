@@ -3,7 +3,10 @@
 //   computed torque:       θ̈ = v,  v = P (θd − θ) + I ∫(θd − θ) dt − D θ̇   (per actuator)
 //     solved through the DAE: θ̈(τ) = a0 + K τ (a0 at τ = 0 without the unknown external
 //     force, K = ∂θ̈/∂τ = reduced inverse inertia), τ = (KᵀK + μ²I)⁻¹ Kᵀ (v − a0) with
-//     variable damping μ² = max(0, ε² − σmin²), ε = kComputedTorqueThreshold · σmax(K):
+//     variable damping μ² = max(0, ε² − σmin²), ε = kComputedTorqueThreshold · σmax(K),
+//     and below ε a blend τ ← w τ + (1 − w) J∘v into a PD law on the actuated bars' own
+//     inertia J = M(θi, θi), w = σmin²/ε² (0 at the singularity, where the demand is
+//     unbounded; reported as "regularised" in ControlStatus):
 //     the exact inverse K⁻¹ while σmin ≥ ε, damped least squares below. At a parallel
 //     singularity K loses rank (the reduced inertia is infinite in one direction): the
 //     damping keeps τ finite there (≲ |v − a0| / (2ε)), so the controller regularises

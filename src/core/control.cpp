@@ -76,6 +76,19 @@ Vec2 clampTorque(const ControlParams& c, Vec2 tau, ControlStatus* status) {
   return tau;
 }
 
+// Computed torque under limits: scale the whole vector (its direction is what the model
+// inverse asked for; clipping one component alone turned the law into one that pumped
+// energy into the passive joints: hundreds of rad/s and failed steps in the soak).
+Vec2 scaleTorque(const ControlParams& c, const Vec2& tau, ControlStatus* status) {
+  double f = 1.0;
+  for (int i = 0; i < 2; ++i) {
+    const double lim = c.torqueLimit[static_cast<size_t>(i)];
+    if (lim > 0.0 && std::fabs(tau[i]) > lim) f = std::fmin(f, lim / std::fabs(tau[i]));
+  }
+  if (f < 1.0 && status) status->saturated = true;
+  return f < 1.0 ? Vec2(tau * f) : tau;
+}
+
 Vec2 computedTorque(const Design& d, const DynamicsParams& p, const Vec4& q, const Vec4& qd,
                     const Vec2& v, ControlStatus* status) {
   detail::Terms t;
@@ -124,7 +137,17 @@ Vec2 computedTorque(const Design& d, const DynamicsParams& p, const Vec4& q, con
   Mat2 Ninv;
   Ninv << N(1, 1), -N(0, 1), -N(1, 0), N(0, 0);
   const Vec2 rhs = K.transpose() * (v - Vec2(a0[kTheta1], a0[kTheta2]));
-  return (Ninv * rhs) / detN;
+  const Vec2 tauDls = (Ninv * rhs) / detN;
+  if (mu2 == 0.0) return tauDls;
+  // Regularised: blend into a PD law on the actuated bars' own inertia, τ = J∘v with
+  // J = M(θi, θi) = (m1/3 + m2) l1² (leg 2 alike), weight w = σmin²/ε² → 0 at the
+  // singularity. The damped inverse alone keeps τ finite but still cancels the velocity
+  // terms a0 (∝ q̇²) through the near-singular direction: at exact singular setpoints that
+  // pumped energy into the passive joints (thousands of rad/s, failed steps in the soak).
+  // The PD law is passive (D > 0 dissipates), so the motion stays bounded.
+  const double w = smin2 / eps2;
+  const Vec2 tauPd(t.M1(0, 0) * v.x(), t.M2(0, 0) * v.y());
+  return w * tauDls + (1.0 - w) * tauPd;
 }
 
 }  // namespace
@@ -142,7 +165,7 @@ Vec2 computeControlTorque(const Design& d, const DynamicsParams& p, const Contro
     v[i] = c.P[k] * e[i] + c.I[k] * integral[i] - c.D[k] * w[i];
   }
   if (c.type == ControlType::Pid) return clampTorque(c, v, status);
-  return clampTorque(c, computedTorque(d, p, q, qd, v, status), status);
+  return scaleTorque(c, computedTorque(d, p, q, qd, v, status), status);
 }
 
 }  // namespace fivebar

@@ -1,44 +1,126 @@
-// CSV rows of Outputs (see csv.hpp): 17 columns, shortest exact decimal per number.
+// CSV rows of Outputs (see csv.hpp): 18 columns, shortest exact decimal per number.
+//   digits: the shortest decimal that reads back to the same double — std::to_chars
+//           (Ryu-style, exact, one pass) where the standard library has it for double
+//           (libstdc++ ≥ 11); otherwise (emscripten's libc++ 14) the first of %.0e … %.16e
+//           that reads back, which is the same digit string (the correctly rounded one)
+//   layout: as printf's %g: plain for decimal exponents −5 < e < 15, else d.ddde±XX
+// so native and web write the same text, and the CSV is exact and deterministic.
 #include "io/csv.hpp"
 
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 
 namespace fivebar {
 
 const char* const kCsvHeader =
     "t,theta1,theta2,theta1_d,theta2_d,omega1,omega2,x,y,tau1,tau2,fx,fy,detA,detB,energy,"
-    "constraint_error";
+    "constraint_error,control_limited";
 
 namespace {
-int formatNumber(char* buf, std::size_t size, double v) {
+
+constexpr int kPlainMinExp = -5;  // exclusive
+constexpr int kPlainMaxExp = 15;  // exclusive
+
+// Shortest round-trip scientific text of a finite nonzero v into buf ("-1.25e-07" style).
+int shortestScientific(char* buf, std::size_t size, double v) {
+#if defined(__cpp_lib_to_chars)
+  const std::to_chars_result r = std::to_chars(buf, buf + size, v, std::chars_format::scientific);
+  return static_cast<int>(r.ptr - buf);
+#else
   int n = 0;
-  for (int prec = 15; prec <= 17; ++prec) {
-    n = std::snprintf(buf, size, "%.*g", prec, v);
-    if (prec == 17 || std::strtod(buf, nullptr) == v) break;
+  for (int prec = 0; prec <= 16; ++prec) {
+    n = std::snprintf(buf, size, "%.*e", prec, v);
+    if (std::strtod(buf, nullptr) == v) break;
   }
   return n;
+#endif
 }
+
+// Writes v at p (room for 32 chars), returns the end.
+char* writeNumber(char* p, double v) {
+  if (!std::isfinite(v)) {
+    const char* t = std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
+    const std::size_t n = std::strlen(t);
+    std::memcpy(p, t, n);
+    return p + n;
+  }
+  if (v == 0.0) {
+    if (std::signbit(v)) *p++ = '-';
+    *p++ = '0';
+    return p;
+  }
+  char sci[40];
+  const int n = shortestScientific(sci, sizeof sci - 1, v);
+  sci[n] = '\0';  // to_chars does not terminate
+  // parse  [-]d[.ddd]e±XX
+  int i = 0;
+  const bool neg = sci[0] == '-';
+  if (neg) ++i;
+  char digits[24];
+  int nd = 0;
+  for (; i < n && sci[i] != 'e'; ++i)
+    if (sci[i] != '.') digits[nd++] = sci[i];
+  const int exp = std::atoi(sci + i + 1);
+  while (nd > 1 && digits[nd - 1] == '0') --nd;  // (to_chars never pads; %.Ne may)
+  if (neg) *p++ = '-';
+  if (exp > kPlainMinExp && exp < kPlainMaxExp) {
+    if (exp < 0) {  // 0.000ddd
+      *p++ = '0';
+      *p++ = '.';
+      for (int k = -1; k > exp; --k) *p++ = '0';
+      std::memcpy(p, digits, static_cast<std::size_t>(nd));
+      return p + nd;
+    }
+    // ddd[.ddd] or ddd000
+    for (int k = 0; k <= exp; ++k) *p++ = k < nd ? digits[k] : '0';
+    if (nd > exp + 1) {
+      *p++ = '.';
+      std::memcpy(p, digits + exp + 1, static_cast<std::size_t>(nd - exp - 1));
+      p += nd - exp - 1;
+    }
+    return p;
+  }
+  *p++ = digits[0];
+  if (nd > 1) {
+    *p++ = '.';
+    std::memcpy(p, digits + 1, static_cast<std::size_t>(nd - 1));
+    p += nd - 1;
+  }
+  *p++ = 'e';
+  *p++ = exp < 0 ? '-' : '+';
+  const int a = exp < 0 ? -exp : exp;
+  if (a >= 100) *p++ = static_cast<char>('0' + a / 100);
+  *p++ = static_cast<char>('0' + (a / 10) % 10);
+  *p++ = static_cast<char>('0' + a % 10);
+  return p;
+}
+
 }  // namespace
 
 std::string formatCsvNumber(double v) {
   char buf[40];
-  formatNumber(buf, sizeof buf, v);
-  return buf;
+  return std::string(buf, writeNumber(buf, v));
 }
+
+int controlLimitedCode(const ControlStatus& c) { return (c.saturated ? 1 : 0) + (c.regularised ? 2 : 0); }
 
 void appendCsvRow(std::string& out, const Outputs& o) {
   const double v[17] = {o.t,          o.theta.x(),  o.theta.y(),     o.setpoint.x(), o.setpoint.y(),
                         o.omega.x(),  o.omega.y(),  o.pose.p.x(),    o.pose.p.y(),   o.tau.x(),
                         o.tau.y(),    o.force.x(),  o.force.y(),     o.detA,         o.detB,
                         o.energy,     o.constraintError};
-  char buf[40];
+  char buf[17 * 33 + 8];
+  char* p = buf;
   for (int i = 0; i < 17; ++i) {
-    if (i) out.push_back(',');
-    const int n = formatNumber(buf, sizeof buf, v[i]);
-    out.append(buf, static_cast<std::size_t>(n > 0 ? n : 0));
+    p = writeNumber(p, v[i]);
+    *p++ = ',';
   }
-  out.push_back('\n');
+  *p++ = static_cast<char>('0' + controlLimitedCode(o.control));
+  *p++ = '\n';
+  out.append(buf, static_cast<std::size_t>(p - buf));
 }
 
 }  // namespace fivebar

@@ -163,6 +163,11 @@ void App::drawStatusLine() {
   ImGui::Text("t = %.2f s %s", lab_.simTime(), lab_.running() ? "▶ running" : lab_.simulationActive() ? "■ paused" : "");
   ImGui::SameLine();
   ImGui::TextDisabled("%.0f FPS %.2f ms", stats_.fps, stats_.lastFrameCpuMs);
+  if (const ControlStatus cs = lab_.simOutputs().control; lab_.simulationActive() && (cs.saturated || cs.regularised)) {
+    ImGui::SameLine();  // where the law is not delivered exactly (the CSV's control_limited column)
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(pal.warning), "%s",
+                       cs.regularised ? "controller regularised (singular demand)" : "torque limit active");
+  }
   const Message* m = lab_.lastMessage();
   if (m && lab_.wallClock() - m->wallTime < 8.0) {
     ImGui::SameLine();

@@ -10,7 +10,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -186,7 +188,7 @@ TEST_CASE("scenario files over 1 MiB are rejected before parsing") {
 TEST_CASE("CSV: exact header, one row per output_dt from t = 0, numbers read back exactly") {
   const std::string header =
       "t,theta1,theta2,theta1_d,theta2_d,omega1,omega2,x,y,tau1,tau2,fx,fy,detA,detB,energy,"
-      "constraint_error";
+      "constraint_error,control_limited";
   CHECK(std::string(kCsvHeader) == header);
   for (double v : {0.1, 1.0 / 3.0, -2.5e-300, 3.2636421918936573, 1e22, 0.0})
     CHECK(std::strtod(formatCsvNumber(v).c_str(), nullptr) == v);
@@ -206,7 +208,7 @@ TEST_CASE("CSV: exact header, one row per output_dt from t = 0, numbers read bac
     std::stringstream cells(line);
     std::string cell;
     while (std::getline(cells, cell, ',')) row.push_back(std::strtod(cell.c_str(), nullptr));
-    REQUIRE(row.size() == 17);
+    REQUIRE(row.size() == 18);
     rows.push_back(row);
   }
   REQUIRE(rows.size() == 1001);  // duration 1 s, output_dt 1 ms, plus t = 0
@@ -249,4 +251,70 @@ TEST_CASE("simulate command: usage errors exit 2, bad scenarios exit 1 with the 
   std::ostringstream help;
   CHECK(runSimulateCommand({"--help"}, help, err) == 0);
   CHECK(help.str().find("usage") != std::string::npos);
+}
+
+TEST_CASE("CSV numbers: shortest digits that read back (to_chars), in the %g layout") {
+  constexpr int kRandomDoubles = 200000;
+  std::mt19937_64 rng(14);
+  int checked = 0;
+  for (int i = 0; i < kRandomDoubles; ++i) {
+    std::uint64_t bits = rng();
+    double v;
+    std::memcpy(&v, &bits, sizeof v);
+    if (!std::isfinite(v)) continue;
+    if (i % 2) v = std::ldexp(std::frexp(v, &checked), static_cast<int>(rng() % 60) - 30);  // everyday sizes too
+    const std::string t = formatCsvNumber(v);
+    REQUIRE(std::strtod(t.c_str(), nullptr) == v);
+    // shortest: one significant digit fewer does not read back
+    std::string sig;  // significant digits: no sign, point, leading or trailing zeros
+    for (char c : t.substr(0, t.find('e')))
+      if (c >= '0' && c <= '9' && !(sig.empty() && c == '0')) sig.push_back(c);
+    while (sig.size() > 1 && sig.back() == '0') sig.pop_back();
+    const int digits = static_cast<int>(sig.size());
+    if (digits > 1) {
+      char shorter[40];
+      std::snprintf(shorter, sizeof shorter, "%.*e", digits - 2, v);
+      INFO(t << " vs " << shorter);
+      CHECK(std::strtod(shorter, nullptr) != v);
+    }
+  }
+  const struct {
+    double v;
+    const char* text;
+  } layout[] = {{0.0, "0"},           {-0.0, "-0"},           {0.01, "0.01"},       {1e-4, "0.0001"},
+                {1e-5, "1e-05"},      {-2.5e-300, "-2.5e-300"}, {100000.0, "100000"}, {1e14, "100000000000000"},
+                {1e15, "1e+15"},      {1e22, "1e+22"},        {0.1 + 0.2, "0.30000000000000004"},
+                {3.2636421918936573, "3.2636421918936573"},   {-1234.5, "-1234.5"}, {1.0 / 3.0, "0.3333333333333333"}};
+  for (const auto& l : layout) CHECK(formatCsvNumber(l.v) == l.text);
+}
+
+TEST_CASE("CSV control_limited column: 0 exact, 1 torque limit, 2 computed torque regularised") {
+  Outputs o;
+  std::string row;
+  appendCsvRow(row, o);
+  CHECK(row.substr(row.size() - 3) == ",0\n");
+  CHECK(controlLimitedCode(ControlStatus{true, false}) == 1);
+  CHECK(controlLimitedCode(ControlStatus{false, true}) == 2);
+  CHECK(controlLimitedCode(ControlStatus{true, true}) == 3);
+  // computed torque to the exact parallel-singular setpoint of paper_b: regularised there
+  Scenario s = loadScenario("paper_b_parallel.json");
+  s.model.control.type = ControlType::ComputedTorque;
+  s.model.control.P = {100, 100};
+  s.model.control.I = {50, 50};
+  s.model.control.D = {20, 20};
+  s.duration = 5.0;
+  int regularised = 0, exact = 0;
+  REQUIRE(runScenario(s, [&](const Model& m, const State& st) {
+            const Outputs out = observe(m, st);
+            (out.control.regularised ? regularised : exact) += 1;
+          }).ok);
+  CHECK(regularised > 0);
+  CHECK(exact > 0);
+  // a torque limit that bites
+  Scenario lim = loadScenario("default.json");
+  lim.model.control.torqueLimit = {0.05, 0.05};
+  lim.duration = 1.0;
+  int saturated = 0;
+  REQUIRE(runScenario(lim, [&](const Model& m, const State& st) { saturated += observe(m, st).control.saturated; }).ok);
+  CHECK(saturated > 0);
 }
