@@ -2,7 +2,9 @@
 # The benchmark (issue 8): builds what it needs, runs every benchmark once and prints ONE
 # table, each figure beside its target (pass/fail) and a baseline measured in the same run;
 # writes build/bench/bench.json. Not a test: it exits 0 when a target is missed.
-#   native  build/native (Release, reused): fivebar_bench, fivebar-headless render timing
+#   native  build/native (Release, reused): fivebar_bench, fivebar-headless render timing,
+#           the `simulate` command end to end (20 s PI-D at 1 kHz output) against the same run
+#           in Simbody (build/validation/.../fivebar_simbody, as scripts/validate.sh builds it)
 #   wasm    build/web (emsdk.env + the CMake toolchain, as scripts/build-web.sh): the site and
 #           fivebar_bench.js under node
 #   browser headless Chromium on a copy of the site (tests/bench/browser_bench.mjs)
@@ -17,14 +19,24 @@ t_start=$(date +%s)
 step() { echo "bench: $*" >&2; }
 
 step "setup (installs only what is missing)"
-scripts/setup.sh all >"$out/setup.log" 2>&1 || { tail -20 "$out/setup.log"; exit 1; }
+scripts/setup.sh validate >"$out/setup.log" 2>&1 || { tail -20 "$out/setup.log"; exit 1; }
 
 step "native build (build/native, Release)"
 if [ ! -f build/native/build.ninja ]; then
-  cmake -S . -B build/native -G Ninja -DCMAKE_BUILD_TYPE=Release >"$out/native-build.log" 2>&1
+  # the same flags as the README's test command (warnings stay errors for it afterwards)
+  cmake -S . -B build/native -G Ninja -DCMAKE_BUILD_TYPE=Release -DFIVEBAR_WERROR=ON >"$out/native-build.log" 2>&1
 fi
-cmake --build build/native --target fivebar_bench fivebar-headless -j"$jobs" >>"$out/native-build.log" 2>&1 ||
+cmake --build build/native --target fivebar_bench fivebar-headless fivebar_cli -j"$jobs" >>"$out/native-build.log" 2>&1 ||
   { tail -30 "$out/native-build.log"; exit 1; }
+
+step "Simbody model (build/validation, as scripts/validate.sh)"
+if [ ! -f build/validation/build.ninja ]; then
+  cmake -S . -B build/validation -G Ninja -DCMAKE_BUILD_TYPE=Release -DFIVEBAR_WERROR=ON -DFIVEBAR_APPS=OFF \
+    -DFIVEBAR_TESTS=OFF -DFIVEBAR_BENCH=OFF -DFIVEBAR_VALIDATION=ON >"$out/simbody-build.log" 2>&1 ||
+    { tail -30 "$out/simbody-build.log"; exit 1; }
+fi
+cmake --build build/validation --target fivebar_simbody -j"$jobs" >>"$out/simbody-build.log" 2>&1 ||
+  { tail -30 "$out/simbody-build.log"; exit 1; }
 
 step "web build (scripts/build-web.sh, then fivebar_bench.js)"
 scripts/build-web.sh >"$out/web-build.log" 2>&1 || { tail -30 "$out/web-build.log"; exit 1; }
@@ -50,6 +62,26 @@ build/native/fivebar_bench --json "$out/native.json" >"$out/native.txt"
 step "wasm benchmarks (node)"
 # fivebar_bench.js writes --json into emscripten's in-memory file system: read its table.
 $FIVEBAR_NODE build/web/fivebar_bench.js >"$out/wasm.txt"
+step "command line end to end: 20 s PI-D at 1 kHz output, vs Simbody"
+# best wall time of N whole processes (start to last byte written), in ms
+best_ms() {
+  local n=$1 best=""; shift
+  for _ in $(seq "$n"); do
+    local t0 t1 ms
+    t0=$(date +%s%N); "$@" >/dev/null; t1=$(date +%s%N)
+    ms=$(( (t1 - t0) / 1000 ))
+    if [ -z "$best" ] || [ "$ms" -lt "$best" ]; then best=$ms; fi
+  done
+  python3 -c "print($best / 1000.0)"
+}
+cli_scn=tests/bench/pid_20s_1khz.json
+{
+  echo "cli_headless_ms $(best_ms 7 build/native/fivebar-headless simulate --scenario $cli_scn --csv "$out/cli.csv")"
+  echo "cli_nogl_ms $(best_ms 7 build/native/fivebar_cli simulate --scenario $cli_scn --csv "$out/cli.csv")"
+  echo "headless_startup_ms $(best_ms 7 build/native/fivebar-headless lessons)"
+  echo "simbody_ms $(best_ms 3 build/validation/tests/validation/fivebar_simbody --scenario $cli_scn --csv "$out/cli-simbody.csv")"
+  echo "csv_rows $(($(wc -l <"$out/cli.csv") - 1))"
+} >"$out/cli.txt"
 step "headless OSMesa render, 1280x800"
 build/native/fivebar-headless render --png "$out/render.png" --width 1280 --height 800 --frames 120 \
   >"$out/render.txt"

@@ -82,12 +82,20 @@ Projection project(const Model& m, const Terms& base, const Vec4& q0, Vec4& q, V
   const double lsum = d.l1 + d.l2 + d.l3 + d.l4 + d.l5;
   const double tol = kProjectionUlps * std::numeric_limits<double>::epsilon() * lsum;
   Terms t;
+  Vec4 qt = q;           // where t was evaluated
   bool stepped = false;  // q moved after t was evaluated
+  // Later evaluations are offsets from the previous one too (Newton moves q by ~|g|/l, far
+  // below kMaxOffset): no libm sin/cos in the projection.
+  const auto reeval = [&] {
+    Terms prev = t;
+    evalTermsOffset(d, m.dynamics, prev, q, q - qt, t);
+    qt = q;
+  };
   for (int it = 0;; ++it) {
     if (it == 0)
       evalTermsOffset(d, m.dynamics, base, q, q - q0, t);
     else
-      evalTerms(d, m.dynamics, q, t);
+      reeval();
     if (!(std::fabs(t.detS) > kRankTol * t.scaleS)) return Projection::Singular;
     const Vec2 g = closureFromTerms(d, t);
     const double gmax = g.cwiseAbs().maxCoeff();
@@ -109,7 +117,7 @@ Projection project(const Model& m, const Terms& base, const Vec4& q0, Vec4& q, V
   // The velocity projection needs G at the final q (a near-degenerate loop otherwise left
   // |G q̇| above checkState's bound; found by fuzzing).
   if (stepped) {
-    evalTerms(d, m.dynamics, q, t);
+    reeval();
     if (!(std::fabs(t.detS) > kRankTol * t.scaleS)) return Projection::Singular;
   }
   const Vec2 v = t.G1 * Vec2(qd[kTheta1], qd[kAlpha1]) + t.G2 * Vec2(qd[kTheta2], qd[kAlpha2]);

@@ -1,9 +1,12 @@
-// Simulation throughput (issue 4): fixed steps per second under PI-D for the default model,
+// Simulation throughput (issue 4, 14): steps per second under PI-D for the default model
+// (adaptive integrator, and the fixed RK4 as a same-run baseline), energy drift at the
+// default tolerance (fixed RK4 as baseline),
 // the 20 s default scenario at 1 kHz, the real-time factor, and as a baseline in the same
 // run the same step done naively: dynamic-size Eigen, a 6×6 KKT system [M Gᵀ; G 0] solved by
 // LU at every RK4 stage and dynamic-size projections.
 #include "bench.hpp"
 
+#include "fivebar/loci.hpp"
 #include "fivebar/simulation.hpp"
 #include "io/csv.hpp"
 #include "io/scenario.hpp"
@@ -141,6 +144,54 @@ FIVEBAR_BENCH(bench_dynamics) {
     out.push_back({"dyn.naive_vs_fast_diff_rad", (a.q - b.q).cwiseAbs().maxCoeff(), "rad", 1e-9, false, "", 0.0});
   }
   out.push_back({"dyn.step_ns", perStep * 1e9, "ns", 1e9 / kTargetStepsPerSecond, false, "", 0.0});
+  {  // the same motion with the fixed RK4 step (the method of the first versions) as baseline
+    Model fixed = m;
+    fixed.integrator = Integrator::Fixed;
+    State f = s0;
+    const double perFixed = bench::secondsPerCall(
+        [&](long i) {
+          if (i % kSteps == 0) f = s0;
+          step(fixed, f);
+          bench::keep(f.q);
+        },
+        kSteps, 7);
+    out.push_back({"dyn.adaptive_steps_per_s", 1.0 / perStep, "steps/s", kTargetStepsPerSecond, true,
+                   "dyn.fixed_rk4_steps_per_s", 1.0 / perFixed});
+  }
+  // Energy drift at the default tolerance (issue 14), 10 s passive frictionless, max over
+  // every step: the default robot through both singularities (target 1e-10) and a violent
+  // start 0.1 mrad from a parallel singularity (target 1e-9); baseline: the fixed 1 ms RK4.
+  {
+    const auto drift = [](const Model& mm, const Vec2& th, const Vec2& om, long& substeps) {
+      State st;
+      initStateFromAngles(mm, th, Sign::Plus, om, st);
+      const double e0 = kineticEnergy(mm.design, mm.dynamics, st.q, st.qd);
+      double d = 0.0;
+      substeps = 0;
+      for (int i = 0; i < 10000; ++i) {
+        const StepResult r = step(mm, st);
+        if (!r.ok) return 1.0;
+        substeps += r.substeps;
+        d = std::fmax(d, std::fabs(kineticEnergy(mm.design, mm.dynamics, st.q, st.qd) - e0) / e0);
+      }
+      return d;
+    };
+    Model passive;
+    passive.control.type = ControlType::None;
+    passive.dynamics.friction = Friction{0, 0, 0, 0, 0};
+    Model passiveFixed = passive;
+    passiveFixed.integrator = Integrator::Fixed;
+    long sub = 0, subFixed = 0;
+    const Vec2 th(1.2, 2.0), om(1.0, -1.0);
+    out.push_back({"dyn.energy_drift_passive", drift(passive, th, om, sub), "rel", 1e-10, false,
+                   "dyn.energy_drift_passive_fixed", drift(passiveFixed, th, om, subFixed)});
+    SingularSetpoints sp;
+    findSingularTheta2(passive.design, 1.3508, sp);
+    const Vec2 thv(1.3508, sp.item[0].theta2 + 1e-4), omv(2.0, -2.0);
+    out.push_back({"dyn.energy_drift_violent", drift(passive, thv, omv, sub), "rel", 1e-9, false,
+                   "dyn.energy_drift_violent_fixed", drift(passiveFixed, thv, omv, subFixed)});
+    out.push_back({"dyn.violent_substeps_per_step", static_cast<double>(sub) / 10000.0, "x", 0.0, false, "", 0.0});
+  }
   out.push_back({"dyn.realtime_factor", m.dt / perStep, "x", 0.0, true, "", 0.0});
 
   // The 20 s default scenario at 1 kHz: stepping + events (the samples only counted), then

@@ -12,6 +12,8 @@
 //                           fivebar_frame_stats_json) with the simulation running (space) in
 //                           the Control tab ('4'), loci visible; also the default tab idle
 //   web.fps                 frames per second seen meanwhile (swiftshader, informative)
+//   web.frame_cpu_median_20x_ms, web.frame_cpu_p95_20x_ms
+//                           the same with the simulation at 20x speed (opened from a link)
 //   web.wasm_bytes, web.js_bytes, *_gzip_bytes, web.wasm_js_gzip_kb
 import { readFile, writeFile } from 'node:fs/promises';
 import { gzipSync } from 'node:zlib';
@@ -129,6 +131,27 @@ try {
   fig('web.frame_cpu_p95_ms', busy.p95_cpu_ms, 'ms');
   fig('web.fps', fps, 'fps');
   await context.close();
+
+  // ---- CPU per frame with the simulation at 20x speed (issue 14): a link whose lab object
+  // starts the default scenario running at speed 20 in the Control tab (~330 steps a frame)
+  {
+    const scenario = { version: 1, events: [{ t: 0, setpoint: [1.3508, 3.688379128] }], duration: 10000,
+                       lab: { tab: 'Control', running: true, speed: 20 } };
+    const link = Buffer.from(JSON.stringify(scenario)).toString('base64url');
+    const ctx = await browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+    const pg = await ctx.newPage();
+    await pg.goto(`${server.url}#v1=${link}`);
+    await framesAtLeast(pg, 30);
+    const g0 = (await stats(pg)).frames;
+    const st0 = await labState(pg);
+    await framesAtLeast(pg, g0 + 250);
+    const fast = await stats(pg);
+    const st1 = await labState(pg);
+    fig('web.frame_cpu_median_20x_ms', fast.median_cpu_ms, 'ms',
+        { running: !!(st1.simulation && st1.simulation.running), sim_t0: st0.simulation?.t, sim_t1: st1.simulation?.t });
+    fig('web.frame_cpu_p95_20x_ms', fast.p95_cpu_ms, 'ms');
+    await ctx.close();
+  }
 } finally {
   await browser.close();
   await server.close();

@@ -59,6 +59,16 @@ def load_render(path):
             "mean_ms": float(m.group(4)), "min_ms": float(m.group(5))}
 
 
+def load_kv(path):
+    out = {}
+    with open(path) as f:
+        for line in f:
+            parts = line.split()
+            if len(parts) == 2:
+                out[parts[0]] = {"value": float(parts[1])}
+    return out
+
+
 def main():
     d = sys.argv[1] if len(sys.argv) > 1 else "build/bench"
     rows = []
@@ -87,6 +97,7 @@ def main():
     nat = load_native(os.path.join(d, "native.json")) if os.path.exists(os.path.join(d, "native.json")) else {}
     was = load_table(os.path.join(d, "wasm.txt")) if os.path.exists(os.path.join(d, "wasm.txt")) else {}
     web = load_browser(os.path.join(d, "browser.json")) if os.path.exists(os.path.join(d, "browser.json")) else {}
+    cli = load_kv(os.path.join(d, "cli.txt")) if os.path.exists(os.path.join(d, "cli.txt")) else {}
     ren = load_render(os.path.join(d, "render.txt")) if os.path.exists(os.path.join(d, "render.txt")) else {}
 
     # ---- simulation (issue 4)
@@ -106,6 +117,20 @@ def main():
     row("sim", "real-time factor, default scenario, native", 20000.0 / n_scen if n_scen else None, "x", 1000.0, True)
     row("sim", "real-time factor, default scenario, wasm", 20000.0 / w_scen if w_scen else None, "x", 1000.0, True,
         "native", 20000.0 / n_scen if n_scen else None)
+
+    # ---- integrator and command line (issue 14)
+    row("sim", "steps/s native, adaptive DOPRI5 (default)", get(nat, "dyn.adaptive_steps_per_s"), "steps/s", 1e6, True,
+        "fixed RK4, native", get(nat, "dyn.adaptive_steps_per_s", "baseline"))
+    row("sim", "energy drift 10 s passive, default tolerance", get(nat, "dyn.energy_drift_passive"), "rel", 1e-10, False,
+        "fixed 1 ms RK4", get(nat, "dyn.energy_drift_passive", "baseline"))
+    row("sim", "energy drift 10 s violent parallel start", get(nat, "dyn.energy_drift_violent"), "rel", 1e-9, False,
+        "fixed 1 ms RK4", get(nat, "dyn.energy_drift_violent", "baseline"))
+    sb = get(cli, "simbody_ms")
+    row("cli", "simulate 20 s @ 1 kHz end to end, fivebar-headless", get(cli, "cli_headless_ms"), "ms",
+        sb / 50.0 if sb else None, False, "Simbody, same run", sb)
+    row("cli", "simulate 20 s @ 1 kHz end to end, no-GL binary", get(cli, "cli_nogl_ms"), "ms",
+        sb / 50.0 if sb else None, False, "Simbody, same run", sb)
+    row("cli", "fivebar-headless start-up (lessons)", get(cli, "headless_startup_ms"), "ms", None, False)
 
     # ---- kinematics (issue 3)
     n_loci = get(nat, "kin.loci_recompute_ms")
@@ -132,6 +157,8 @@ def main():
         "idle, default tab", get(web, "web.frame_cpu_median_idle_ms"))
     row("web", "CPU per frame p95, sim running + loci", get(web, "web.frame_cpu_p95_ms"), "ms", 4.0, False,
         "idle, default tab", get(web, "web.frame_cpu_p95_idle_ms"))
+    row("web", "CPU per frame median, sim at 20x speed", get(web, "web.frame_cpu_median_20x_ms"), "ms", 4.0, False,
+        "sim running at 1x", get(web, "web.frame_cpu_median_ms"))
     row("web", "frames per second (swiftshader)", get(web, "web.fps"), "fps", None, True)
     row("web", "fivebar.wasm", get(web, "web.wasm_kb"), "KB", None, False)
     row("web", "fivebar.wasm gzip", get(web, "web.wasm_gzip_kb"), "KB", None, False, "raw", get(web, "web.wasm_kb"))
