@@ -388,6 +388,17 @@ bool intersect(const Vec2& c0, double r0, const Vec2& c1, double r1, int sigma, 
   const double tol = 1e-12 * (r0 + r1);
   if (!(D > 0.0) || D > r0 + r1 + tol || D < std::fabs(r0 - r1) - tol) return false;
   e /= D;
+  // Measured from the centre of the SMALLER circle: h² = r² − a² then cancels numbers of
+  // the size of that radius only. From the larger one, near tangency with a tiny r1 (the
+  // folded parallel locus with l2 ≈ l3: r1 = |l2 − l3|), the rounding of r0² − a² gave
+  // h ~ √ε·r0 ≈ 5e-9 m, comparable to r1, and the point left the small circle by that much
+  // (loop closure 1.7e-9 relative; found by fuzz_kinematics). Same point, same root σ.
+  if (r1 < r0) {
+    const double a1 = (r1 * r1 - r0 * r0 + D * D) / (2.0 * D);  // from c1 towards c0
+    const double h2 = r1 * r1 - a1 * a1;
+    x = c1 - a1 * e + (sigma * (h2 > 0.0 ? std::sqrt(h2) : 0.0)) * perp(e);
+    return true;
+  }
   const double a = (r0 * r0 - r1 * r1 + D * D) / (2.0 * D);
   const double h2 = r0 * r0 - a * a;
   x = c0 + a * e + (sigma * (h2 > 0.0 ? std::sqrt(h2) : 0.0)) * perp(e);
@@ -428,7 +439,11 @@ void findSingularTheta2(const Design& d, double theta1, SingularSetpoints& out) 
       // Bars l2, l3 aligned: B2 on circle(A2, l4) ∩ circle(B1, l2 + l3 | |l2 − l3|).
       const double rm = al == 0 ? d.l2 + d.l3 : std::fabs(d.l2 - d.l3);
       if (rm > 1e-12 * (d.l2 + d.l3) && intersect(a2, d.l4, b1, rm, sigma, x)) {
-        const Vec2 ev = (x - b1) / rm;
+        // The unit vector B1→B2 from the point found, not divided by rm: B2 may lie up to
+        // 1e-12·(l4 + rm) off the circle of radius rm (the intersection's tolerance), and
+        // dividing by a small rm = |l2 − l3| amplified that (folded parallel locus, l2 ≈ l3).
+        const double dist = (x - b1).norm();
+        const Vec2 ev = dist > 0.0 ? Vec2((x - b1) / dist) : unit(theta1);
         const bool fwd = al == 0 || d.l2 >= d.l3;
         add(LocusKind::Parallel, 0, A, sigma,
             Pose{Vec2(theta1, angleOf(x - a2)), b1 + (fwd ? d.l2 : -d.l2) * ev, b1, x});

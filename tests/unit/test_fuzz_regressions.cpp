@@ -2,11 +2,13 @@
 #include "fivebar/ellipses.hpp"
 #include "fivebar/kinematics.hpp"
 #include "fivebar/kinetostatics.hpp"
+#include "fivebar/loci.hpp"
 #include "fivebar/statics.hpp"
 #include "io/scenario.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <string>
@@ -82,4 +84,27 @@ TEST_CASE("IK on a tiny inner boundary circle keeps the loop closed") {
     CHECK(ik.working1[static_cast<std::size_t>(k)] == Sign::Zero);
     CHECK(closureError(d, ik.pose[static_cast<std::size_t>(k)]) <= tol);
   }
+}
+
+// fuzz_kinematics (issue 14; corpus kinematics/regression-folded-parallel-setpoint): an exact
+// folded parallel setpoint with l2 ≈ l3 at the tangent edge of θ1's range left the loop by
+// 0.22 m (B1→B2 divided by the tiny rm = l3 − l2), then by 2.7e-9 m (circle intersection
+// measured from the larger circle: h ~ √ε·l4 ≈ rm). Now every bar keeps its length.
+TEST_CASE("exact singular setpoints close the loop also for a folded parallel locus with l2 nearly l3") {
+  constexpr double kClosureRel = 1e-9;  // relative to the sum of the bar lengths (the fuzzer's bound)
+  const Design d{0x1p-1, 0x1.3333333333333p-2, 0x1.333333733fcfcp-2, 0x1.999999598bbb8p-2, 0x1.999999999999ap-4};
+  REQUIRE(checkDesign(d).ok);
+  SingularSetpoints sp;
+  findSingularTheta2(d, 0.0, sp);
+  int parallel = 0;
+  for (int i = 0; i < sp.count; ++i) {
+    const Pose& p = sp.item[static_cast<std::size_t>(i)].pose;
+    const double err = std::fmax(std::fmax(std::fabs(p.b1.norm() - d.l1), std::fabs((p.p - p.b1).norm() - d.l2)),
+                                 std::fmax(std::fabs((p.p - p.b2).norm() - d.l3),
+                                           std::fabs((p.b2 - Vec2(d.l5, 0.0)).norm() - d.l4)));
+    INFO("setpoint " << i << " closure " << err);
+    CHECK(err <= kClosureRel * (d.l1 + d.l2 + d.l3 + d.l4 + d.l5));
+    parallel += sp.item[static_cast<std::size_t>(i)].kind == LocusKind::Parallel;
+  }
+  CHECK(parallel >= 2);
 }
