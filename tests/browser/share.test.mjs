@@ -68,7 +68,7 @@ test('Save downloads a scenario file that the lab loads back to the same state',
   const [csv] = await Promise.all([page.waitForEvent('download'), clickWidget(page, 'file.csv')]);
   const csvText = await (await csv.createReadStream()).toArray().then((b) => Buffer.concat(b).toString('utf8'));
   assert.equal(csvText.split('\n')[0],
-               't,theta1,theta2,theta1_d,theta2_d,omega1,omega2,x,y,tau1,tau2,fx,fy,detA,detB,energy,constraint_error');
+               't,theta1,theta2,theta1_d,theta2_d,omega1,omega2,x,y,tau1,tau2,fx,fy,detA,detB,energy,constraint_error,control_limited');
   const [png] = await Promise.all([page.waitForEvent('download'), clickWidget(page, 'file.png')]);
   assert.match(png.suggestedFilename(), /\.png$/);
   assert.deepEqual(log.errors, []);
