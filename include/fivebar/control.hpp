@@ -51,6 +51,7 @@ inline bool operator!=(const ControlParams& a, const ControlParams& b) { return 
 constexpr double kMaxGain = 1e6;
 constexpr double kMaxTorqueLimit = 1e6;           // N·m
 constexpr double kComputedTorqueThreshold = 1e-2;  // σmin/σmax of K below which damping starts
+constexpr double kComputedTorqueMaxRate = 100.0;   // rad/s: faster bars blend computed torque into PD
 
 // Gains and limits finite in [0, kMaxGain] / [0, kMaxTorqueLimit]; messages name the field
 // ("P[1] = -3: ...").

@@ -138,14 +138,18 @@ Vec2 computedTorque(const Design& d, const DynamicsParams& p, const Vec4& q, con
   Ninv << N(1, 1), -N(0, 1), -N(1, 0), N(0, 0);
   const Vec2 rhs = K.transpose() * (v - Vec2(a0[kTheta1], a0[kTheta2]));
   const Vec2 tauDls = (Ninv * rhs) / detN;
-  if (mu2 == 0.0) return tauDls;
   // Regularised: blend into a PD law on the actuated bars' own inertia, τ = J∘v with
   // J = M(θi, θi) = (m1/3 + m2) l1² (leg 2 alike), weight w = σmin²/ε² → 0 at the
-  // singularity. The damped inverse alone keeps τ finite but still cancels the velocity
-  // terms a0 (∝ q̇²) through the near-singular direction: at exact singular setpoints that
-  // pumped energy into the passive joints (thousands of rad/s, failed steps in the soak).
-  // The PD law is passive (D > 0 dissipates), so the motion stays bounded.
-  const double w = smin2 / eps2;
+  // singularity; and likewise w = (r/|q̇|max)² once a bar turns faster than
+  // r = kComputedTorqueMaxRate. The damped inverse alone keeps τ finite but still cancels
+  // the velocity terms a0 (∝ q̇²): driven through parallel singularities to exact singular
+  // setpoints, that pumped energy into the passive joints (10⁴ rad/s, 10⁷ J, failed steps
+  // in the soak). The PD law is passive (D > 0 dissipates), so the motion stays bounded.
+  double w = mu2 > 0.0 ? smin2 / eps2 : 1.0;
+  const double rate = qd.cwiseAbs().maxCoeff();
+  if (rate > kComputedTorqueMaxRate) w = std::fmin(w, (kComputedTorqueMaxRate / rate) * (kComputedTorqueMaxRate / rate));
+  if (w >= 1.0) return tauDls;
+  if (status) status->regularised = true;
   const Vec2 tauPd(t.M1(0, 0) * v.x(), t.M2(0, 0) * v.y());
   return w * tauDls + (1.0 - w) * tauPd;
 }

@@ -3,7 +3,8 @@
 // exact singular ones of findSingularTheta2 (and passive runs start with random velocities),
 // so the runs cross serial and parallel singularities. Checked at every step: the state is
 // finite and the loop residual |g(q4)| ≤ kSoakClosureTol; every kSignEvery steps also
-// checkState (velocities on the constraints) and the det A / det B signs. The plot/trace ring buffers of the
+// checkState (velocities on the constraints) and the det A / det B signs. A failed step
+// (the adaptive integrator giving up) fails the soak (issue 14: none in the 10M steps). The plot/trace ring buffers of the
 // UI (src/ui/history.hpp) are fed at the plot period. Memory (VmRSS from /proc/self/status)
 // must not grow by more than kMaxRssGrowthKb between the end of the first episode and the end.
 //   fivebar_soak [--steps N] [--seed S] [--verbose]   N default 10000000 (the long form);
@@ -279,7 +280,8 @@ int main(int argc, char** argv) {
     std::printf("soak: step failure x%lld: %s\n", static_cast<long long>(count), reason.c_str());
   if (st.stepFailures && verbose) std::printf("soak: first step failure: %s\n", st.firstFailure.c_str());
   if (st.violations) std::printf("soak: first violation: %s\n", st.firstViolation.c_str());
-  const bool ok = st.violations == 0 && memOk && crossed;
-  std::printf("soak: %s\n", ok ? "ok" : (crossed ? "FAILED" : "FAILED (no singularity crossed)"));
+  const bool ok = st.violations == 0 && st.stepFailures == 0 && memOk && crossed;  // issue 14: no failed step
+  std::printf("soak: %s\n", ok ? "ok" : (!crossed ? "FAILED (no singularity crossed)"
+                                        : st.stepFailures ? "FAILED (failed steps)" : "FAILED"));
   return ok ? 0 : 1;
 }
