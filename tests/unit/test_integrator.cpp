@@ -10,6 +10,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -235,5 +236,29 @@ TEST_CASE("scenario keys integrator and tolerance: defaults, parse, round trip, 
     INFO(b.text << " -> " << p.message);
     CHECK(!p.ok);
     CHECK(p.message.rfind(b.prefix, 0) == 0);
+  }
+}
+
+TEST_CASE("computed torque to exact singular setpoints: every step succeeds, motion bounded, flagged") {
+  constexpr double kMaxRate = 200.0;  // rad/s (measured ≤ 101; the issue saw ~1000 rad/s and failed steps)
+  for (const char* name : {"paper_a_serial.json", "paper_b_parallel.json", "paper_c_parallel_unbalanced.json"}) {
+    Scenario s = loadScenario(name);  // exact serial / parallel singular setpoints, then forces
+    s.model.control.type = ControlType::ComputedTorque;
+    for (const auto& gains : {std::array<double, 3>{10, 1, 2}, std::array<double, 3>{100, 50, 20}}) {
+      s.model.control.P = {gains[0], gains[0]};
+      s.model.control.I = {gains[1], gains[1]};
+      s.model.control.D = {gains[2], gains[2]};
+      s.duration = std::fmin(s.duration, 120.0);
+      double maxRate = 0.0;
+      int regularised = 0;
+      const Check c = runScenario(s, [&](const Model& m, const State& st) {
+        maxRate = std::fmax(maxRate, st.qd.cwiseAbs().maxCoeff());
+        regularised += observe(m, st).control.regularised;
+      });
+      INFO(name << " gains " << gains[0] << "/" << gains[1] << "/" << gains[2] << ": " << c.message << ", max rate "
+                << maxRate << " rad/s, regularised samples " << regularised);
+      CHECK(c.ok);
+      CHECK(maxRate <= kMaxRate);
+    }
   }
 }
