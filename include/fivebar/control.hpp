@@ -3,7 +3,10 @@
 //   computed torque:       θ̈ = v,  v = P (θd − θ) + I ∫(θd − θ) dt − D θ̇   (per actuator)
 //     solved through the DAE: θ̈(τ) = a0 + K τ (a0 at τ = 0 without the unknown external
 //     force, K = ∂θ̈/∂τ = reduced inverse inertia), τ = (KᵀK + μ²I)⁻¹ Kᵀ (v − a0) with
-//     variable damping μ² = max(0, ε² − σmin²), ε = kComputedTorqueThreshold · σmax(K):
+//     variable damping μ² = max(0, ε² − σmin²), ε = kComputedTorqueThreshold · σmax(K),
+//     and below ε a blend τ ← w τ + (1 − w) J∘v into a PD law on the actuated bars' own
+//     inertia J = M(θi, θi), w = σmin²/ε² (0 at the singularity, where the demand is
+//     unbounded; reported as "regularised" in ControlStatus):
 //     the exact inverse K⁻¹ while σmin ≥ ε, damped least squares below. At a parallel
 //     singularity K loses rank (the reduced inertia is infinite in one direction): the
 //     damping keeps τ finite there (≲ |v − a0| / (2ε)), so the controller regularises
@@ -48,14 +51,24 @@ inline bool operator!=(const ControlParams& a, const ControlParams& b) { return 
 constexpr double kMaxGain = 1e6;
 constexpr double kMaxTorqueLimit = 1e6;           // N·m
 constexpr double kComputedTorqueThreshold = 1e-2;  // σmin/σmax of K below which damping starts
+constexpr double kComputedTorqueMaxRate = 100.0;   // rad/s: faster bars blend computed torque into PD
 
 // Gains and limits finite in [0, kMaxGain] / [0, kMaxTorqueLimit]; messages name the field
 // ("P[1] = -3: ...").
 Check checkControl(const ControlParams& c);
 
+// Where the controller does not deliver its law exactly (reported in the status line and
+// the CSV's control_limited column): a torque limit clipped τ, or computed torque damped
+// its inverse near a parallel singularity (σmin(K) < ε, where the demand is unbounded).
+struct ControlStatus {
+  bool saturated = false;    // some |τi| was clipped to torque_limit[i]
+  bool regularised = false;  // computed torque: damped least squares active (μ² > 0)
+};
+
 // The actuator torques (N·m) for a state: q4 rad, qd4 rad/s, integral rad·s, setpoint rad.
+// `status`, if given, receives the flags above.
 Vec2 computeControlTorque(const Design& d, const DynamicsParams& p, const ControlParams& c,
                           const Vec4& q4, const Vec4& qd4, const Vec2& integral,
-                          const Vec2& setpoint);
+                          const Vec2& setpoint, ControlStatus* status = nullptr);
 
 }  // namespace fivebar

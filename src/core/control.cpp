@@ -65,23 +65,41 @@ Check checkControl(const ControlParams& c) {
 
 namespace {
 
-Vec2 clampTorque(const ControlParams& c, Vec2 tau) {
+Vec2 clampTorque(const ControlParams& c, Vec2 tau, ControlStatus* status) {
   for (int i = 0; i < 2; ++i) {
     const double lim = c.torqueLimit[static_cast<size_t>(i)];
-    if (lim > 0.0) tau[i] = std::fmin(std::fmax(tau[i], -lim), lim);
+    if (lim > 0.0) {
+      if (status && std::fabs(tau[i]) > lim) status->saturated = true;
+      tau[i] = std::fmin(std::fmax(tau[i], -lim), lim);
+    }
   }
   return tau;
 }
 
+// Computed torque under limits: scale the whole vector (its direction is what the model
+// inverse asked for; clipping one component alone turned the law into one that pumped
+// energy into the passive joints: hundreds of rad/s and failed steps in the soak).
+Vec2 scaleTorque(const ControlParams& c, const Vec2& tau, ControlStatus* status) {
+  double f = 1.0;
+  for (int i = 0; i < 2; ++i) {
+    const double lim = c.torqueLimit[static_cast<size_t>(i)];
+    if (lim > 0.0 && std::fabs(tau[i]) > lim) f = std::fmin(f, lim / std::fabs(tau[i]));
+  }
+  if (f < 1.0 && status) status->saturated = true;
+  return f < 1.0 ? Vec2(tau * f) : tau;
+}
+
 Vec2 computedTorque(const Design& d, const DynamicsParams& p, const Vec4& q, const Vec4& qd,
-                    const Vec2& v) {
+                    const Vec2& v, ControlStatus* status) {
   detail::Terms t;
   detail::evalTerms(d, p, q, t);
   Vec4 a0;
   Vec2 lambda;
   if (!detail::solveAccelerations(t, detail::forcesMinusBias(d, p, t, qd, Vec2::Zero(), Vec2::Zero()),
-                                  detail::gdotQd(d, t, qd), a0, lambda))
+                                  detail::gdotQd(d, t, qd), a0, lambda)) {
+    if (status) status->regularised = true;
     return Vec2::Zero();
+  }
   // Columns of K: θ̈ per unit τ1, τ2 (the DAE is affine in τ; Ġq̇ does not depend on τ).
   const Mat2 Sinv = [&] {
     Mat2 r;
@@ -108,19 +126,38 @@ Vec2 computedTorque(const Design& d, const DynamicsParams& p, const Vec4& q, con
   const double smax2 = 0.5 * tr + disc, smin2 = std::fmax(0.0, 0.5 * tr - disc);
   const double eps2 = kComputedTorqueThreshold * kComputedTorqueThreshold * smax2;
   const double mu2 = smin2 < eps2 ? eps2 - smin2 : 0.0;
+  if (status && mu2 > 0.0) status->regularised = true;
   N(0, 0) += mu2;
   N(1, 1) += mu2;
   const double detN = N(0, 0) * N(1, 1) - N(0, 1) * N(1, 0);
-  if (!(detN > 0.0)) return Vec2::Zero();
+  if (!(detN > 0.0)) {
+    if (status) status->regularised = true;
+    return Vec2::Zero();
+  }
   const Vec2 rhs = K.transpose() * (v - Vec2(a0[kTheta1], a0[kTheta2]));
-  return (adjugate(N) * rhs) / detN;
+  const Vec2 tauDls = (adjugate(N) * rhs) / detN;
+  // Regularised: blend into a PD law on the actuated bars' own inertia, τ = J∘v with
+  // J = M(θi, θi) = (m1/3 + m2) l1² (leg 2 alike), weight w = σmin²/ε² → 0 at the
+  // singularity; and likewise w = (r/|q̇|max)² once a bar turns faster than
+  // r = kComputedTorqueMaxRate. The damped inverse alone keeps τ finite but still cancels
+  // the velocity terms a0 (∝ q̇²): driven through parallel singularities to exact singular
+  // setpoints, that pumped energy into the passive joints (10⁴ rad/s, 10⁷ J, failed steps
+  // in the soak). The PD law is passive (D > 0 dissipates), so the motion stays bounded.
+  double w = mu2 > 0.0 ? smin2 / eps2 : 1.0;
+  const double rate = qd.cwiseAbs().maxCoeff();
+  if (rate > kComputedTorqueMaxRate) w = std::fmin(w, (kComputedTorqueMaxRate / rate) * (kComputedTorqueMaxRate / rate));
+  if (w >= 1.0) return tauDls;
+  if (status) status->regularised = true;
+  const Vec2 tauPd(t.M1(0, 0) * v.x(), t.M2(0, 0) * v.y());
+  return w * tauDls + (1.0 - w) * tauPd;
 }
 
 }  // namespace
 
 Vec2 computeControlTorque(const Design& d, const DynamicsParams& p, const ControlParams& c,
                           const Vec4& q, const Vec4& qd, const Vec2& integral,
-                          const Vec2& setpoint) {
+                          const Vec2& setpoint, ControlStatus* status) {
+  if (status) *status = ControlStatus{};
   if (c.type == ControlType::None) return Vec2::Zero();
   const Vec2 e(setpoint.x() - q[kTheta1], setpoint.y() - q[kTheta2]);
   const Vec2 w(qd[kTheta1], qd[kTheta2]);
@@ -129,8 +166,8 @@ Vec2 computeControlTorque(const Design& d, const DynamicsParams& p, const Contro
     const size_t k = static_cast<size_t>(i);
     v[i] = c.P[k] * e[i] + c.I[k] * integral[i] - c.D[k] * w[i];
   }
-  if (c.type == ControlType::Pid) return clampTorque(c, v);
-  return clampTorque(c, computedTorque(d, p, q, qd, v));
+  if (c.type == ControlType::Pid) return clampTorque(c, v, status);
+  return scaleTorque(c, computedTorque(d, p, q, qd, v, status), status);
 }
 
 }  // namespace fivebar

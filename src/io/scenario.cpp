@@ -249,8 +249,8 @@ bool readFixed(Reader& r, const Json& j, const std::string& path, double bound, 
 }
 
 void readRun(Reader& r, const Json& j, std::optional<ScenarioRun>& out) {
-  if (!r.object(j, "run", {"step", "t", "q", "qd", "integral", "setpoint", "force", "tau", "next_event"})) return;
-  for (const char* k : {"step", "t", "q", "qd", "integral", "setpoint", "force", "tau", "next_event"})
+  if (!r.object(j, "run", {"step", "t", "q", "qd", "integral", "setpoint", "force", "tau", "h_next", "next_event"})) return;
+  for (const char* k : {"step", "t", "q", "qd", "integral", "setpoint", "force", "tau", "h_next", "next_event"})
     if (!j.contains(k)) { r.fail(std::string("run.") + k, "missing (a run snapshot is written whole)"); return; }
   ScenarioRun run;
   State& st = run.state;
@@ -264,6 +264,9 @@ void readRun(Reader& r, const Json& j, std::optional<ScenarioRun>& out) {
   if (!r.vec2(j["setpoint"], "run.setpoint", -kMaxSetpoint, kMaxSetpoint, "rad", st.setpoint)) return;
   if (!r.vec2(j["force"], "run.force", -kMaxForce, kMaxForce, "N", st.force)) return;
   if (!r.vec2(j["tau"], "run.tau", -kMaxRunIntegral, kMaxRunIntegral, "N·m", st.tau)) return;
+  // The adaptive integrator's proposed substep (0 = start from dt), so a continued run
+  // takes the very substeps the uninterrupted one takes.
+  if (!r.number(j["h_next"], "run.h_next", 0.0, kMaxDt, "s", st.hNext)) return;
   const Json& e = j["next_event"];
   if (!e.is_number_integer() || e.get<long long>() < 0) { r.fail("run.next_event", "must be an integer ≥ 0"); return; }
   run.nextEvent = e.get<std::size_t>();
@@ -376,7 +379,8 @@ bool operator==(const Scenario& a, const Scenario& b) {
                      ma.dynamics.friction.B1 == mb.dynamics.friction.B1 &&
                      ma.dynamics.friction.B2 == mb.dynamics.friction.B2 &&
                      ma.dynamics.friction.P == mb.dynamics.friction.P &&
-                     ma.control == mb.control && sameBits(ma.dt, mb.dt);
+                     ma.control == mb.control && sameBits(ma.dt, mb.dt) &&
+                     ma.integrator == mb.integrator && sameBits(ma.tolerance, mb.tolerance);
   const InitialState &ia = a.initial, &ib = b.initial;
   bool initial = ia.kind == ib.kind && sameV(ia.omega, ib.omega) && ia.assembly == ib.assembly &&
                  ia.working1 == ib.working1 && ia.working2 == ib.working2;
@@ -441,7 +445,7 @@ ScenarioParse parseScenario(const std::string& text) {
   Reader r;
   Scenario s;
   if (!r.object(j, "", {"version", "design", "dynamics", "control", "initial", "events",
-                                    "duration", "output_dt", "dt", "lab", "run"})) {
+                                    "duration", "output_dt", "dt", "integrator", "tolerance", "lab", "run"})) {
     out.message = r.error;
     return out;
   }
@@ -460,6 +464,13 @@ ScenarioParse parseScenario(const std::string& text) {
   if (j.contains("dynamics")) readDynamics(r, j["dynamics"], s.model.dynamics);
   if (j.contains("control")) readControl(r, j["control"], s.model.control);
   if (j.contains("dt")) r.number(j["dt"], "dt", kMinDt, kMaxDt, "s", s.model.dt);
+  if (j.contains("integrator")) {
+    const Json& t = j["integrator"];
+    if (!t.is_string() || !parseIntegrator(t.get<std::string>().c_str(), s.model.integrator))
+      r.fail("integrator", "must be \"adaptive\" or \"fixed\"");
+  }
+  if (j.contains("tolerance"))
+    r.number(j["tolerance"], "tolerance", kMinTolerance, kMaxTolerance, "", s.model.tolerance);
   if (j.contains("initial")) readInitial(r, j["initial"], s.initial);
   if (j.contains("events")) readEvents(r, j["events"], s.events);
   if (j.contains("duration")) r.positive(j["duration"], "duration", kMaxDuration, "s", s.duration);
@@ -524,6 +535,8 @@ std::string serialiseScenario(const Scenario& s) {
                   {"I", arr(m.control.I)}, {"D", arr(m.control.D)},
                   {"torque_limit", arr(m.control.torqueLimit)}};
   j["dt"] = m.dt;
+  j["integrator"] = integratorName(m.integrator);
+  j["tolerance"] = m.tolerance;
   const Json working = Json::array({signText(s.initial.working1), signText(s.initial.working2)});
   if (s.initial.kind == InitialState::Kind::Angles) {
     j["initial"] = {{"theta", arr(s.initial.theta)}, {"assembly", signText(s.initial.assembly)},
@@ -550,7 +563,7 @@ std::string serialiseScenario(const Scenario& s) {
     for (int i = 0; i < 4; ++i) { q.push_back(st.q[i]); qd.push_back(st.qd[i]); }
     j["run"] = {{"step", st.step}, {"t", st.t}, {"q", q}, {"qd", qd}, {"integral", arr(st.integral)},
                 {"setpoint", arr(st.setpoint)}, {"force", arr(st.force)}, {"tau", arr(st.tau)},
-                {"next_event", s.run->nextEvent}};
+                {"h_next", st.hNext}, {"next_event", s.run->nextEvent}};
   }
   // Indented for people; compact when indenting would push an accepted scenario (e.g. one
   // with tens of thousands of events) past kMaxScenarioBytes, so that it still loads back.
