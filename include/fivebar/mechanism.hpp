@@ -1,8 +1,10 @@
 // A general n-DOF parallel mechanism in the input–output form of Section II, eqs. (1)-(8):
 //   C(x, q) = 0 (1),   A ẋ + B q̇ = 0 with A = ∂C/∂x, B = ∂C/∂q (2),
 //   J = −A⁻¹B (3), τ = −Jᵀ f (4), J_inv = −B⁻¹A (7), f = −J_invᵀ τ (8).
-// A robot model (the five-bar now, a 3-RRR later) implements ParallelMechanism<N>; the
-// generic kinetostatics below work for any N with Eigen::JacobiSVD. The five-bar's own
+// Both robots implement ParallelMechanism<N>: the five-bar (N = 2, below) and the planar
+// 3-RRR (N = 3, rrr/mechanism.hpp); the generic kinetostatics below work for any N with
+// Eigen::JacobiSVD, and the fk / ik commands (src/io/kinematics_command.cpp) run both robots
+// through this interface. The five-bar's own
 // functions (kinetostatics.hpp, ellipses.hpp, statics.hpp) are the 2×2 fast path (closed-form
 // SVD) and must agree with these (tests/unit/test_mechanism.cpp checks it).
 // Generic proximities are inverse condition numbers σmin/σmax of A (parallel) and B (serial):
@@ -45,6 +47,10 @@ class ParallelMechanism {
   virtual void velocityMatrices(const Vec& x, const Vec& q, Mat& A, Mat& B) const = 0;  // (2)
   virtual void forwardSolutions(const Vec& q, Solutions& xs) const = 0;  // all x with C = 0
   virtual void inverseSolutions(const Vec& x, Solutions& qs) const = 0;  // all q with C = 0
+  // Working mode of each leg (leg i = input i): the sign of cross(proximal, distal), Zero on
+  // the leg's serial singularity.
+  virtual std::array<Sign, N> workingModes(const Vec& x, const Vec& q) const = 0;
+  virtual const char* robotName() const = 0;  // as in files: "five-bar", "3-RRR"
 };
 
 // The five-bar as a ParallelMechanism<2>: C of eq. (10), x = P, q = (θ1, θ2).
@@ -56,6 +62,8 @@ class FiveBarMechanism final : public ParallelMechanism<2> {
   void velocityMatrices(const Vec& x, const Vec& q, Mat& A, Mat& B) const override;
   void forwardSolutions(const Vec& q, Solutions& xs) const override;
   void inverseSolutions(const Vec& x, Solutions& qs) const override;
+  std::array<Sign, 2> workingModes(const Vec& x, const Vec& q) const override;
+  const char* robotName() const override { return "five-bar"; }
 
  private:
   Design d_;

@@ -33,4 +33,10 @@ void FiveBarMechanism::inverseSolutions(const Vec& x, Solutions& qs) const {
   for (int k = 0; k < ik.count; ++k) qs.v[k] = ik.pose[k].q;
 }
 
+std::array<Sign, 2> FiveBarMechanism::workingModes(const Vec& x, const Vec& q) const {
+  const Pose pose{q, x, jointB1(d_, q.x()), jointB2(d_, q.y())};
+  const Branch b = branchOf(d_, pose);
+  return {b.working1, b.working2};
+}
+
 }  // namespace fivebar
