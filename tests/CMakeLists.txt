@@ -17,3 +17,9 @@ target_link_libraries(fivebar_tests PRIVATE fivebar_catch_main fivebar_core
 target_compile_definitions(fivebar_tests PRIVATE FIVEBAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 catch_discover_tests(fivebar_tests TEST_PREFIX "unit:" PROPERTIES TIMEOUT 600)
 add_subdirectory(soak)  # fivebar_soak and its short form soak:short
+
+# The fk / ik commands of fivebar-headless for both robots (shell check, fails on any check).
+if(TARGET fivebar-headless)
+  add_test(NAME headless:kinematics
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/headless/kinematics.sh $<TARGET_FILE_DIR:fivebar-headless>)
+endif()

@@ -392,7 +392,7 @@ ForwardSolutions solveForward(const Design& d, const Vec3& q) {
       for (int j = i + 1; j < 3; ++j) {
         const double D = (ctx.b[i] - ctx.b[j]).norm();
         const double lim = d.l2[i] + d.l2[j] + (d.platform[i] - d.platform[j]).norm();
-        if (D > lim) {
+        if (D > lim && out.reach.leg == 0) {  // the first pair that cannot close
           out.reach.leg = 10 * (i + 1) + (j + 1);
           out.reach.value = D;
           out.reach.limit = lim;

@@ -6,7 +6,9 @@
 //   simulate --scenario FILE.json | --lesson ID [--csv OUT.csv|-]   runs it, writes the CSV
 //   lessons  lists the built-in lessons: "ID<TAB>title" per line
 //   fuzz     [--frames N] [--seed S]   drives the whole UI with random input (no GL)
+//   fk | ik  --scenario FILE.json   every kinematic solution as JSON (five-bar or 3-RRR)
 // Exit status: 0 ok, 1 runtime failure or invalid input file, 2 bad command line.
+#include "io/kinematics_command.hpp"
 #include "io/lessons.hpp"
 #include "io/scenario.hpp"
 #include "io/simulate_command.hpp"
@@ -28,7 +30,8 @@ void usage(FILE* to) {
                "                               [--scenario FILE.json | --lesson ID] [--time T] [--state OUT.json]\n"
                "       fivebar-headless simulate --scenario FILE.json | --lesson ID [--csv OUT.csv|-]\n"
                "       fivebar-headless lessons\n"
-               "       fivebar-headless fuzz [--frames N] [--seed S] [--check-every K]\n");
+               "       fivebar-headless fuzz [--frames N] [--seed S] [--check-every K]\n"
+               "       fivebar-headless fk --scenario FILE.json | ik --scenario FILE.json\n");
 }
 
 bool parseNumber(const std::string& text, double lo, double hi, double& out) {
@@ -147,6 +150,7 @@ int main(int argc, char** argv) {
     return fivebar::platform::runUiFuzz(fo);
   }
   if (cmd == "simulate") return fivebar::runSimulateCommand(args, std::cout, std::cerr);
+  if (cmd == "fk" || cmd == "ik") return fivebar::runKinematicsCommand(cmd, args, std::cout, std::cerr);
   if (cmd == "lessons" && args.empty()) {
     for (const fivebar::Lesson& l : fivebar::lessons()) std::printf("%s\t%s\n", l.id.c_str(), l.title.c_str());
     return 0;

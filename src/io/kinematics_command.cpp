@@ -1,0 +1,172 @@
+// fk / ik commands (kinematics_command.hpp). The five-bar's file goes through the existing
+// scenario parser (loadScenarioFile), the 3-RRR's through rrr_scenario.hpp; the solutions of
+// both come from the generic interface ParallelMechanism<N> (mechanism.hpp).
+#include "io/kinematics_command.hpp"
+
+#include "fivebar/mechanism.hpp"
+#include "fivebar/rrr/mechanism.hpp"
+#include "io/rrr_scenario.hpp"
+#include "io/scenario.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <sstream>
+
+namespace fivebar {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+const char* const kUsage =
+    "usage: fivebar-headless fk --scenario FILE.json   every assembly mode for initial.theta\n"
+    "       fivebar-headless ik --scenario FILE.json   every working-mode branch for initial.pose (five-bar: initial.P)\n";
+
+double wrapAngle(double a) {  // (−π, π]
+  double r = std::fmod(a, kTwoPi);
+  if (r > kPi) r -= kTwoPi;
+  if (r <= -kPi) r += kTwoPi;
+  return r;
+}
+
+template <int N>
+Json vecJson(const Eigen::Matrix<double, N, 1>& v, int angleFrom) {
+  Json a = Json::array();
+  for (int i = 0; i < N; ++i) a.push_back(i >= angleFrom ? wrapAngle(v(i)) : v(i));
+  return a;
+}
+
+template <int N>
+Json signsJson(const std::array<Sign, N>& s) {
+  Json a = Json::array();
+  for (Sign x : s) a.push_back(std::string(1, signChar(x)));
+  return a;
+}
+
+// One solution's common fields through the interface: working modes, det A, det B.
+template <int N>
+void fillCommon(const ParallelMechanism<N>& m, const Eigen::Matrix<double, N, 1>& x,
+                const Eigen::Matrix<double, N, 1>& q, Json& s) {
+  typename ParallelMechanism<N>::Mat A, B;
+  m.velocityMatrices(x, q, A, B);
+  s["working"] = signsJson<N>(m.workingModes(x, q));
+  s["detA"] = A.determinant();
+  s["detB"] = B.determinant();
+}
+
+// x's angle entries start at index N − 1 for the 3-RRR (φ), none for the five-bar (P).
+template <int N>
+Json forwardJson(const ParallelMechanism<N>& m, const Eigen::Matrix<double, N, 1>& q, int poseAngleFrom,
+                 const std::vector<std::string>& extraAssembly) {
+  typename ParallelMechanism<N>::Solutions xs;
+  m.forwardSolutions(q, xs);
+  Json out = {{"robot", m.robotName()}, {"solutions", Json::array()}};
+  for (int k = 0; k < xs.count; ++k) {
+    Json s;
+    s["pose"] = vecJson<N>(xs.v[k], poseAngleFrom);
+    if (k < static_cast<int>(extraAssembly.size())) s["assembly"] = extraAssembly[static_cast<size_t>(k)];
+    fillCommon<N>(m, xs.v[k], q, s);
+    out["solutions"].push_back(s);
+  }
+  return out;
+}
+
+template <int N>
+Json inverseJson(const ParallelMechanism<N>& m, const Eigen::Matrix<double, N, 1>& x) {
+  typename ParallelMechanism<N>::Solutions qs;
+  m.inverseSolutions(x, qs);
+  Json out = {{"robot", m.robotName()}, {"solutions", Json::array()}};
+  for (int k = 0; k < qs.count; ++k) {
+    Json s;
+    fillCommon<N>(m, x, qs.v[k], s);
+    s["theta"] = vecJson<N>(qs.v[k], 0);
+    Json ordered = {{"working", s["working"]}, {"theta", s["theta"]}, {"detA", s["detA"]}, {"detB", s["detB"]}};
+    out["solutions"].push_back(ordered);
+  }
+  return out;
+}
+
+bool readText(const std::string& path, std::string& text, std::string& error) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) { error = path + ": cannot open"; return false; }
+  std::ostringstream ss;
+  char buf[65536];
+  while (f.read(buf, sizeof buf) || f.gcount() > 0) {
+    ss.write(buf, f.gcount());
+    if (static_cast<std::size_t>(ss.tellp()) > kMaxScenarioBytes) {
+      error = path + ": larger than 1 MiB, not a scenario";
+      return false;
+    }
+  }
+  text = ss.str();
+  return true;
+}
+
+}  // namespace
+
+int runKinematicsCommand(const std::string& command, const std::vector<std::string>& args, std::ostream& out,
+                         std::ostream& err) {
+  const bool forward = command == "fk";
+  if (!forward && command != "ik") { err << kUsage; return 2; }
+  std::string path;
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--help" || args[i] == "-h") { out << kUsage; return 0; }
+    if (args[i] == "--scenario" && i + 1 < args.size() && path.empty()) { path = args[++i]; continue; }
+    err << command << ": unexpected argument '" << args[i] << "'\n" << kUsage;
+    return 2;
+  }
+  if (path.empty()) { err << command << ": --scenario FILE.json is required\n" << kUsage; return 2; }
+  std::string text, error, robot;
+  if (!readText(path, text, error)) { err << command << ": " << error << "\n"; return 1; }
+  if (!scenarioRobot(text, robot, error)) { err << command << ": " << path << ": " << error << "\n"; return 1; }
+  Json result;
+  if (robot == "3-RRR") {
+    const RrrScenarioParse p = parseRrrScenario(text);
+    if (!p.ok) { err << command << ": " << path << ": " << p.message << "\n"; return 1; }
+    const RrrScenario& s = p.scenario;
+    const rrr::RrrMechanism mech(s.design);
+    if (forward && s.initial != RrrScenario::Initial::Theta) {
+      err << command << ": " << path << ": initial.theta: missing (fk solves for the inputs theta)\n";
+      return 1;
+    }
+    if (!forward && s.initial != RrrScenario::Initial::Pose) {
+      err << command << ": " << path << ": initial.pose: missing (ik solves for the pose [x, y, phi])\n";
+      return 1;
+    }
+    result = forward ? forwardJson<3>(mech, s.theta, 2, {}) : inverseJson<3>(mech, s.pose);
+  } else {
+    ScenarioParse p;
+    Json j = Json::parse(text);  // valid: scenarioRobot parsed it
+    if (!j.contains("robot")) {
+      p = loadScenarioFile(path);
+    } else {  // "robot": "five-bar" explicitly: the five-bar parser does not know the key yet
+      j.erase("robot");
+      p = parseScenario(j.dump());
+      if (!p.ok) p.message = path + ": " + p.message;
+    }
+    if (!p.ok) { err << command << ": " << p.message << "\n"; return 1; }
+    const Scenario& s = p.scenario;
+    const FiveBarMechanism mech(s.model.design);
+    if (forward && s.initial.kind != InitialState::Kind::Angles) {
+      err << command << ": " << path << ": initial.theta: missing (fk solves for the inputs theta)\n";
+      return 1;
+    }
+    if (!forward && s.initial.kind != InitialState::Kind::Point) {
+      err << command << ": " << path << ": initial.P: missing (ik solves for the point P)\n";
+      return 1;
+    }
+    if (forward) {
+      const ForwardSolutions fk = solveForward(s.model.design, s.initial.theta);
+      std::vector<std::string> assembly;
+      for (int k = 0; k < fk.count; ++k) assembly.emplace_back(1, signChar(fk.assembly[static_cast<size_t>(k)]));
+      result = forwardJson<2>(mech, s.initial.theta, 2, assembly);
+    } else {
+      result = inverseJson<2>(mech, s.initial.p);
+    }
+  }
+  out << result.dump() << "\n";
+  return 0;
+}
+
+}  // namespace fivebar
