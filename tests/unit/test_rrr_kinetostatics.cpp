@@ -26,7 +26,7 @@ namespace {
 constexpr double kIdentityTol = 1e-9;   // |J J_inv − I|
 constexpr double kFdStep = 1e-6;        // central differences, m or rad
 constexpr double kFdTol = 1e-6;         // relative to the matrix norm
-constexpr double kFdMinProximity = 0.02;  // σmin/σmax of A_h and B for the finite differences
+constexpr double kFdMinProximity = 0.05;  // σmin/σmax of A_h, and each leg's |sin elbow|, for finite differences
 constexpr double kUnitsTol = 1e-12;     // relative: identities exact up to rounding
 constexpr double kMonotoneSlack = 1e-12;
 constexpr double kStaticsTol = 1e-9;    // relative equilibrium residual
