@@ -9,7 +9,8 @@ namespace fivebar::rrr {
 
 namespace {
 
-constexpr int kRefineIterations = 60;  // Illinois steps along one grid edge (stops earlier)
+constexpr int kRefineIterations = 40;  // Illinois steps along one grid edge (stops earlier)
+constexpr double kRefineParamTol = 1e-11;  // of a grid edge: ≈ 1e-12 rad or m, far below drawing
 
 // A grid of nu × nv cells over [u0, u0 + nu du) × [v0, v0 + nv dv); periodic grids have
 // nu × nv nodes (the last row wraps to the first), others (nu + 1) × (nv + 1).
@@ -19,7 +20,13 @@ struct Grid {
   bool periodic = false;
   int NU() const { return periodic ? nu : nu + 1; }
   int NV() const { return periodic ? nv : nv + 1; }
-  int node(int i, int j) const { return (i % NU()) + NU() * (j % NV()); }
+  // i in [−1, NU], j in [−1, NV]: wraps without a division (this is the inner loop).
+  int node(int i, int j) const {
+    const int nu1 = NU(), nv1 = NV();
+    i = i >= nu1 ? i - nu1 : (i < 0 ? i + nu1 : i);
+    j = j >= nv1 ? j - nv1 : (j < 0 ? j + nv1 : j);
+    return i + nu1 * j;
+  }
   double u(int i) const { return u0 + i * du; }
   double v(int j) const { return v0 + j * dv; }
 };
@@ -29,7 +36,7 @@ struct Grid {
 // Emits polylines of mapped points through emit(points, closed).
 template <class Eval, class Emit>
 void march(const Grid& g, const std::vector<double>& val, const std::vector<std::uint8_t>& def, int stride,
-           int off, std::uint8_t defMask, Eval&& eval, SliceSet& ws, Emit&& emit) {
+           int off, std::uint8_t defMask, std::uint8_t ownMask, Eval&& eval, SliceSet& ws, Emit&& emit) {
   const int NU = g.NU(), NV = g.NV();
   const int nh = g.nu * NV, nvEdges = NU * g.nv;
   ws.edgeCross.assign(static_cast<size_t>(nh + nvEdges), -1);
@@ -51,7 +58,7 @@ void march(const Grid& g, const std::vector<double>& val, const std::vector<std:
       }
       any = true;
       mapped = m;
-      if (f == 0.0 || tb - ta < 1e-14) break;
+      if (f == 0.0 || tb - ta < kRefineParamTol) break;
       if ((f > 0.0) == (fb > 0.0)) {
         tb = t;
         fb = f;
@@ -66,21 +73,43 @@ void march(const Grid& g, const std::vector<double>& val, const std::vector<std:
     }
     return true;
   };
-  auto edgeCrossing = [&](int e, int na, int nb, double ua, double va, double ub, double vb) {
-    if (!ok(na) || !ok(nb)) return;
-    const double fa = value(na), fb = value(nb);
-    if ((fa > 0.0) == (fb > 0.0)) return;
+  // With an ownership mask, only edges of owned cells are refined (the others belong to
+  // another chart family).
+  auto cellOwned = [&](int i, int j) {
+    if (!ownMask) return true;
+    if (!g.periodic && (i < 0 || j < 0 || i >= g.nu || j >= g.nv)) return false;
+    return ((def[static_cast<size_t>(g.node(i, j))] | def[static_cast<size_t>(g.node(i + 1, j))] |
+             def[static_cast<size_t>(g.node(i + 1, j + 1))] | def[static_cast<size_t>(g.node(i, j + 1))]) &
+            ownMask) != 0;
+  };
+  // Cheap tests first (defined, sign change), ownership only for the few crossing edges.
+  // Signs of the field at the nodes: +1, −1, or 0 where undefined. The loops below look
+  // only at these and refine the few edges where the sign changes.
+  const size_t nodes = static_cast<size_t>(NU) * static_cast<size_t>(NV);
+  ws.signs.resize(nodes);
+  for (size_t n = 0; n < nodes; ++n)
+    ws.signs[n] = static_cast<std::int8_t>(ok(static_cast<int>(n)) ? (value(static_cast<int>(n)) > 0.0 ? 1 : -1) : 0);
+  const std::int8_t* sg = ws.signs.data();
+  auto edgeCrossing = [&](int e, int na, int nb, double ua, double va, double ub, double vb, int ci, int cj, int di,
+                          int dj) {
+    if (!cellOwned(ci, cj) && !cellOwned(ci - di, cj - dj)) return;
     Vec2 m;
-    if (!refine(ua, va, ub, vb, fa, fb, m)) return;
+    if (!refine(ua, va, ub, vb, value(na), value(nb), m)) return;
     ws.edgeCross[static_cast<size_t>(e)] = static_cast<int>(ws.crossMapped.size());
     ws.crossMapped.push_back(m);
   };
   for (int j = 0; j < NV; ++j)
-    for (int i = 0; i < g.nu; ++i)
-      edgeCrossing(i + g.nu * j, g.node(i, j), g.node(i + 1, j), g.u(i), g.v(j), g.u(i + 1), g.v(j));
+    for (int i = 0; i < g.nu; ++i) {
+      const int na = i + NU * j, nb = (i + 1 == NU ? 0 : i + 1) + NU * j;
+      if (sg[na] == 0 || sg[nb] == 0 || sg[na] == sg[nb]) continue;
+      edgeCrossing(i + g.nu * j, na, nb, g.u(i), g.v(j), g.u(i + 1), g.v(j), i, j, 0, 1);
+    }
   for (int j = 0; j < g.nv; ++j)
-    for (int i = 0; i < NU; ++i)
-      edgeCrossing(nh + i + NU * j, g.node(i, j), g.node(i, j + 1), g.u(i), g.v(j), g.u(i), g.v(j + 1));
+    for (int i = 0; i < NU; ++i) {
+      const int na = i + NU * j, nb = i + NU * (j + 1 == NV ? 0 : j + 1);
+      if (sg[na] == 0 || sg[nb] == 0 || sg[na] == sg[nb]) continue;
+      edgeCrossing(nh + i + NU * j, na, nb, g.u(i), g.v(j), g.u(i), g.v(j + 1), i, j, 1, 0);
+    }
   const int nc = static_cast<int>(ws.crossMapped.size());
   ws.adjacency.assign(static_cast<size_t>(2 * nc), -1);
   auto link = [&](int a, int b) {
@@ -92,11 +121,15 @@ void march(const Grid& g, const std::vector<double>& val, const std::vector<std:
   };
   for (int j = 0; j < g.nv; ++j)
     for (int i = 0; i < g.nu; ++i) {
-      const int n00 = g.node(i, j), n10 = g.node(i + 1, j), n11 = g.node(i + 1, j + 1), n01 = g.node(i, j + 1);
-      if (!ok(n00) || !ok(n10) || !ok(n11) || !ok(n01)) continue;
+      const int i1 = i + 1 == NU ? 0 : i + 1, j1 = j + 1 == NV ? 0 : j + 1;
+      const int n00 = i + NU * j, n10 = i1 + NU * j, n11 = i1 + NU * j1, n01 = i + NU * j1;
+      const int s00 = sg[n00], s10 = sg[n10], s11 = sg[n11], s01 = sg[n01];
+      if (s00 == 0 || s10 == 0 || s11 == 0 || s01 == 0) continue;
+      if (s00 == s10 && s00 == s11 && s00 == s01) continue;
+      if (!cellOwned(i, j)) continue;  // another chart family traces this cell
       const int e[4] = {ws.edgeCross[static_cast<size_t>(i + g.nu * j)],
-                        ws.edgeCross[static_cast<size_t>(nh + ((i + 1) % NU) + NU * j)],
-                        ws.edgeCross[static_cast<size_t>(i + g.nu * ((j + 1) % NV))],
+                        ws.edgeCross[static_cast<size_t>(nh + i1 + NU * j)],
+                        ws.edgeCross[static_cast<size_t>(i + g.nu * j1)],
                         ws.edgeCross[static_cast<size_t>(nh + i + NU * j)]};  // bottom, right, top, left
       int c[4], n = 0;
       for (int k = 0; k < 4; ++k)
@@ -106,9 +139,9 @@ void march(const Grid& g, const std::vector<double>& val, const std::vector<std:
       } else if (n == 4) {
         double fc = 0.0;
         Vec2 m;
-        const bool s00 = value(n00) > 0.0;
-        const bool centre = eval(g.u(i) + 0.5 * g.du, g.v(j) + 0.5 * g.dv, fc, m) ? (fc > 0.0) : s00;
-        if (centre == s00) {
+        const bool p00 = s00 > 0;
+        const bool centre = eval(g.u(i) + 0.5 * g.du, g.v(j) + 0.5 * g.dv, fc, m) ? (fc > 0.0) : p00;
+        if (centre == p00) {
           link(e[0], e[1]);  // cut off n10
           link(e[2], e[3]);  // cut off n01
         } else {
@@ -342,7 +375,7 @@ void computeWorkspaceSlice(const Design& d, double phi, SliceSet& out, const Sli
       m = Vec2(u, v);
       return workspaceDetA(d, m, phi, wm, f);
     };
-    march(g, out.values, out.defined, 8, w, 1, eval, out,
+    march(g, out.values, out.defined, 8, w, 1, 0, eval, out,
           [&](const std::vector<Vec2>& pts, bool closed) { appendCurve(out, pts, closed, proto, 0.0); });
   }
 }
@@ -382,33 +415,50 @@ bool jointChartPose(const Design& d, double theta3, double theta1, double psi, i
 
 namespace {
 
-// Everything the joint slice needs at one chart point (θ1, ψ), σ = ±.
+// Everything the joint slice needs at one chart point (θ1, ψ) of family f, root σ = ±.
+// Family 0 pivots on leg 1 (ψ = angle of B1C1, C3 from circle(C1, |c1c3|) ∩ circle(B3, l2_3)),
+// family 1 on leg 3 (ψ = angle of B3C3, C1 from circle(C3, |c1c3|) ∩ circle(B1, l2_1)).
+// A family's chart degenerates where its circle intersection is tangent, i.e. where
+// sin ∠(platform side C1C3, the other leg's distal bar) = 0; each point belongs to the family
+// whose sine is larger there (`own`), so every curve is traced away from chart edges.
 struct ChartSample {
   bool ok[2] = {false, false};       // σ chart defined
   bool reach2[2] = {false, false};   // leg 2 reaches (τ charts defined)
+  bool own[2] = {false, false};      // this family owns the point
   double disc2[2] = {0, 0};          // leg 2: h² (m²), zero on its serial curve
   double cross3[2] = {0, 0};         // leg 3: cross(B3 − A3, C3 − B3)
-  double cross1 = 0;                 // leg 1: cross(B1 − A1, C1 − B1)
+  double cross1[2] = {0, 0};         // leg 1: cross(B1 − A1, C1 − B1)
   double detA[2][2] = {{0, 0}, {0, 0}};
   double theta2[2][2] = {{0, 0}, {0, 0}};  // [σ][τ]; at disc2 < 0 the foot point's angle
 };
 
-ChartSample chartSample(const Design& d, const Vec2& b3, double theta1, double psi) {
+double absSin(const Vec2& a, const Vec2& b) {
+  const double n = a.norm() * b.norm();
+  return n > 0.0 ? std::fabs(cross(a, b)) / n : 0.0;
+}
+
+// b1 = B1(θ1), upsi = u(ψ); `only` ≥ 0 computes that root only; `angles` the θ2 values
+// (needed for the mapped vertices, not for the grid's signs).
+ChartSample chartSampleAt(const Design& d, int family, const Vec2& b1, const Vec2& b3, const Vec2& upsi, int only,
+                          bool angles) {
   ChartSample cs;
-  const Vec2 b1 = d.base[0] + d.l1[0] * unit(theta1), u1 = unit(psi);
-  const Vec2 c1 = b1 + d.l2[0] * u1;
-  cs.cross1 = cross(b1 - d.base[0], c1 - b1);
   const Vec2 e13 = d.platform[2] - d.platform[0];
-  const double r13sq = e13.squaredNorm(), r3 = d.l2[2];
-  const Vec2 dv = b3 - c1;
+  const double r13sq = e13.squaredNorm();
+  // pivot joint (C1 or C3), known; the other one on circle(pivot, r13) ∩ circle(B_other, l2_other)
+  const Vec2 pivot = family == 0 ? Vec2(b1 + d.l2[0] * upsi) : Vec2(b3 + d.l2[2] * upsi);
+  const Vec2 bo = family == 0 ? b3 : b1;
+  const double ro = family == 0 ? d.l2[2] : d.l2[0];
+  const Vec2 dv = bo - pivot;
   const double D = dv.norm();
   if (D == 0.0) return cs;
-  const double a = (r13sq - r3 * r3 + D * D) / (2.0 * D), h2 = r13sq - a * a;
+  const double a = (r13sq - ro * ro + D * D) / (2.0 * D), h2 = r13sq - a * a;
   if (h2 < 0.0) return cs;
   const Vec2 e = dv / D, n = perp(e);
   const double h = std::sqrt(h2);
   for (int s = 0; s < 2; ++s) {
-    const Vec2 c3 = c1 + a * e + (s == 0 ? h : -h) * n;
+    if (only >= 0 && s != only) continue;
+    const Vec2 other = pivot + a * e + (s == 0 ? h : -h) * n;
+    const Vec2 c1 = family == 0 ? pivot : other, c3 = family == 0 ? other : pivot;
     const Vec2 f = c3 - c1;
     const double cphi = e13.dot(f) / r13sq, sphi = cross(e13, f) / r13sq;
     Mat2 R;
@@ -416,6 +466,8 @@ ChartSample chartSample(const Design& d, const Vec2& b3, double theta1, double p
     const Vec2 pos = c1 - R * d.platform[0];
     const Vec2 c2 = pos + R * d.platform[1];
     cs.ok[s] = true;
+    cs.own[s] = family == 0 ? absSin(f, b3 - c3) >= absSin(f, b1 - c1) : absSin(f, b1 - c1) > absSin(f, b3 - c3);
+    cs.cross1[s] = cross(b1 - d.base[0], c1 - b1);
     cs.cross3[s] = cross(b3 - d.base[2], c3 - b3);
     // Leg 2.
     const Vec2 d2 = c2 - d.base[1];
@@ -429,15 +481,21 @@ ChartSample chartSample(const Design& d, const Vec2& b3, double theta1, double p
     const Vec3 row3(c3.x() - b3.x(), c3.y() - b3.y(), cross(c3 - pos, c3 - b3));
     for (int t = 0; t < 2; ++t) {
       const Vec2 b2 = d.base[1] + a2 * e2 + (t == 0 ? -h2l : h2l) * perp(e2);  // τ = + is w2 = +
-      const Vec2 u = b2 - d.base[1];
-      cs.theta2[s][t] = std::atan2(u.y(), u.x());
-      const Vec3 row2(c2.x() - b2.x(), c2.y() - b2.y(), cross(c2 - pos, c2 - b2));
+      if (angles) {
+        const Vec2 u = b2 - d.base[1];
+        cs.theta2[s][t] = std::atan2(u.y(), u.x());
+      }
+      const Vec2 row2v = c2 - b2;
+      const Vec3 row2(row2v.x(), row2v.y(), cross(c2 - pos, row2v));
       cs.detA[s][t] = 8.0 * det3(row1, row2, row3);
     }
   }
   return cs;
 }
 
+ChartSample chartSample(const Design& d, int family, const Vec2& b3, double theta1, double psi, int only) {
+  return chartSampleAt(d, family, d.base[0] + d.l1[0] * unit(theta1), b3, unit(psi), only, true);
+}
 
 }  // namespace
 
@@ -457,60 +515,70 @@ void computeJointSlice(const Design& d, double theta3, SliceSet& out, const Slic
   const size_t nodes = static_cast<size_t>(g.nu) * static_cast<size_t>(g.nv);
   // Fields per node: [σ][field], field 0 detA τ+, 1 detA τ−, 2 cross1, 3 cross3, 4 disc2.
   constexpr int kFields = 5, kStride = 2 * kFields;
-  out.values.assign(nodes * kStride, 0.0);
-  out.defined.assign(nodes, 0);
-  for (int j = 0; j < g.nv; ++j)
-    for (int i = 0; i < g.nu; ++i) {
-      const ChartSample cs = chartSample(d, b3, g.u(i), g.v(j));
-      const size_t n = static_cast<size_t>(g.node(i, j));
-      std::uint8_t mask = 0;
-      for (int sg = 0; sg < 2; ++sg) {
-        if (!cs.ok[sg]) continue;
-        mask |= static_cast<std::uint8_t>(1u << sg);  // bit σ: chart defined
-        if (cs.reach2[sg]) mask |= static_cast<std::uint8_t>(4u << sg);  // bit 2+σ: leg 2 reaches
-        double* v = &out.values[n * kStride + static_cast<size_t>(sg * kFields)];
-        v[0] = cs.detA[sg][0];
-        v[1] = cs.detA[sg][1];
-        v[2] = cs.cross1;
-        v[3] = cs.cross3[sg];
-        v[4] = cs.disc2[sg];
+  // u(θ1) and u(ψ) of the grid lines, once.
+  out.chain.resize(static_cast<size_t>(g.nu + g.nv));
+  for (int i = 0; i < g.nu; ++i) out.chain[static_cast<size_t>(i)] = d.base[0] + d.l1[0] * unit(g.u(i));
+  for (int j = 0; j < g.nv; ++j) out.chain[static_cast<size_t>(g.nu + j)] = unit(g.v(j));
+  const std::vector<Vec2> lines = out.chain;
+  for (int family = 0; family < 2; ++family) {
+    out.values.assign(nodes * kStride, 0.0);
+    out.defined.assign(nodes, 0);
+    for (int j = 0; j < g.nv; ++j)
+      for (int i = 0; i < g.nu; ++i) {
+        const ChartSample cs = chartSampleAt(d, family, lines[static_cast<size_t>(i)], b3,
+                                             lines[static_cast<size_t>(g.nu + j)], -1, false);
+        const size_t n = static_cast<size_t>(g.node(i, j));
+        std::uint8_t mask = 0;
+        for (int sg = 0; sg < 2; ++sg) {
+          if (!cs.ok[sg]) continue;
+          mask |= static_cast<std::uint8_t>(1u << sg);                      // bit σ: chart defined
+          if (cs.reach2[sg]) mask |= static_cast<std::uint8_t>(4u << sg);   // bit 2+σ: leg 2 reaches
+          if (cs.own[sg]) mask |= static_cast<std::uint8_t>(16u << sg);     // bit 4+σ: owned
+          double* v = &out.values[n * kStride + static_cast<size_t>(sg * kFields)];
+          v[0] = cs.detA[sg][0];
+          v[1] = cs.detA[sg][1];
+          v[2] = cs.cross1[sg];
+          v[3] = cs.cross3[sg];
+          v[4] = cs.disc2[sg];
+        }
+        out.defined[n] = mask;
       }
-      out.defined[n] = mask;
-    }
-  for (int sg = 0; sg < 2; ++sg) {
-    const std::uint8_t chart = static_cast<std::uint8_t>(1u << sg);
-    const std::uint8_t both = static_cast<std::uint8_t>(chart | (4u << sg));
-    for (int t = 0; t < 2; ++t) {
-      // Parallel, serial leg 1, serial leg 3 on chart (σ, τ).
-      const int fields[3] = {t, 2, 3};
-      for (int f = 0; f < 3; ++f) {
-        SliceCurve proto;
-        proto.kind = f == 0 ? LocusKind::Parallel : LocusKind::Serial;
-        proto.leg = f == 0 ? 0 : (f == 1 ? 1 : 3);
-        auto eval = [&](double u, double v, double& val, Vec2& m) {
-          const ChartSample cs = chartSample(d, b3, u, v);
-          if (!cs.ok[sg] || !cs.reach2[sg]) return false;
-          val = f == 0 ? cs.detA[sg][t] : (f == 1 ? cs.cross1 : cs.cross3[sg]);
-          m = Vec2(wrapPi(u), wrapPi(cs.theta2[sg][t]));
-          return true;
-        };
-        march(g, out.values, out.defined, kStride, sg * kFields + fields[f], both, eval, out,
-              [&](const std::vector<Vec2>& pts, bool closed) { appendCurve(out, pts, closed, proto, kPi); });
+    for (int sg = 0; sg < 2; ++sg) {
+      const std::uint8_t chart = static_cast<std::uint8_t>(1u << sg);
+      const std::uint8_t both = static_cast<std::uint8_t>(chart | (4u << sg));
+      const std::uint8_t own = static_cast<std::uint8_t>(16u << sg);
+      for (int t = 0; t < 2; ++t) {
+        // Parallel, serial leg 1, serial leg 3 on chart (σ, τ).
+        const int fields[3] = {t, 2, 3};
+        for (int f = 0; f < 3; ++f) {
+          SliceCurve proto;
+          proto.kind = f == 0 ? LocusKind::Parallel : LocusKind::Serial;
+          proto.leg = f == 0 ? 0 : (f == 1 ? 1 : 3);
+          auto eval = [&](double u, double v, double& val, Vec2& m) {
+            const ChartSample cs = chartSample(d, family, b3, u, v, sg);
+            if (!cs.ok[sg] || !cs.reach2[sg]) return false;
+            val = f == 0 ? cs.detA[sg][t] : (f == 1 ? cs.cross1[sg] : cs.cross3[sg]);
+            m = Vec2(wrapPi(u), wrapPi(cs.theta2[sg][t]));
+            return true;
+          };
+          march(g, out.values, out.defined, kStride, sg * kFields + fields[f], both, own, eval, out,
+                [&](const std::vector<Vec2>& pts, bool closed) { appendCurve(out, pts, closed, proto, kPi); });
+        }
       }
+      // Serial leg 2: its discriminant on chart σ (both τ meet there).
+      SliceCurve proto;
+      proto.kind = LocusKind::Serial;
+      proto.leg = 2;
+      auto eval = [&](double u, double v, double& val, Vec2& m) {
+        const ChartSample cs = chartSample(d, family, b3, u, v, sg);
+        if (!cs.ok[sg]) return false;
+        val = cs.disc2[sg];
+        m = Vec2(wrapPi(u), wrapPi(cs.theta2[sg][0]));
+        return true;
+      };
+      march(g, out.values, out.defined, kStride, sg * kFields + 4, chart, own, eval, out,
+            [&](const std::vector<Vec2>& pts, bool closed) { appendCurve(out, pts, closed, proto, kPi); });
     }
-    // Serial leg 2: its discriminant on chart σ (both τ meet there).
-    SliceCurve proto;
-    proto.kind = LocusKind::Serial;
-    proto.leg = 2;
-    auto eval = [&](double u, double v, double& val, Vec2& m) {
-      const ChartSample cs = chartSample(d, b3, u, v);
-      if (!cs.ok[sg]) return false;
-      val = cs.disc2[sg];
-      m = Vec2(wrapPi(u), wrapPi(cs.theta2[sg][0]));
-      return true;
-    };
-    march(g, out.values, out.defined, kStride, sg * kFields + 4, chart, eval, out,
-          [&](const std::vector<Vec2>& pts, bool closed) { appendCurve(out, pts, closed, proto, kPi); });
   }
 }
 

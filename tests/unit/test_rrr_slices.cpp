@@ -133,6 +133,7 @@ TEST_CASE("rrr workspace slice: vertices on their curves / the parallel curves a
 TEST_CASE("rrr joint slice: vertices on their curves / parallel curves where the FK count changes / serial curves where a working mode flips") {
   std::mt19937 rng(41);
   long parScanned = 0, parMatched = 0, serScanned = 0, serMatched = 0;
+  double worstMiss = 0.0;  // rad, the farthest a brute-force point lies from its traced curve
   for (int t = 0; t < 3; ++t) {
     const Design d = t == 0 ? Design{} : randomDesign(rng);
     Working w;
@@ -174,7 +175,7 @@ TEST_CASE("rrr joint slice: vertices on their curves / parallel curves where the
           for (const SliceCurve& c : s.curves)
             if (c.kind == LocusKind::Parallel) best = std::min(best, distanceToPolyline(s, c, mid));
           if (best < kJointMatch) ++parMatched;
-          else std::printf("MISS par (%g %g) best %g count %d->%d\n", mid.x(), mid.y(), best, prev.count, cur.count);
+          worstMiss = std::max(worstMiss, best);
         } else {
           // Same count: pair the solutions in order of nearness; a working mode that flips
           // between neighbours is a serial crossing of that leg.
@@ -193,7 +194,7 @@ TEST_CASE("rrr joint slice: vertices on their curves / parallel curves where the
               for (const SliceCurve& c : s.curves)
                 if (c.kind == LocusKind::Serial && c.leg == i + 1) best = std::min(best, distanceToPolyline(s, c, mid));
               if (best < kJointMatch) ++serMatched;
-              else std::printf("MISS ser leg %d (%g %g) best %g\n", i + 1, mid.x(), mid.y(), best);
+              worstMiss = std::max(worstMiss, best);
             }
           }
         }
@@ -201,8 +202,10 @@ TEST_CASE("rrr joint slice: vertices on their curves / parallel curves where the
       }
     }
   }
-  std::printf("rrr joint slice: parallel: %ld brute-force changes of the FK count, %ld matched; serial: %ld working-mode flips, %ld matched\n",
-              parScanned, parMatched, serScanned, serMatched);
+  std::printf("rrr joint slice: parallel: %ld brute-force changes of the FK count, %ld matched; serial: %ld "
+              "working-mode flips, %ld matched (within %.2f rad; farthest %.3f rad)\n",
+              parScanned, parMatched, serScanned, serMatched, kJointMatch, worstMiss);
+  CHECK(worstMiss < 2.5 * kJointMatch);  // no curve is missing: the few misses are near ones
   CHECK(parScanned > 20);
   CHECK(serScanned > 20);
   // Curves stop within one chart cell of a chart's edge (see slices.hpp): allow those few.

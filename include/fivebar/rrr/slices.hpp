@@ -12,15 +12,20 @@
 // (Illinois regula falsi), segments joined into polylines.
 //
 // Joint slice at θ3: (θ1, θ2). FK is many-valued, so the configuration surface {θ3 fixed} is
-// charted by (θ1, ψ), ψ the angle of bar B1C1: C1 = B1 + l2_1 u(ψ); C3 ∈ circle(C1, |c3 − c1|)
-// ∩ circle(B3, l2_3) (root σ = ±) fixes φ; then C2 and leg 2's two roots τ = ± give θ2.
-// On each of the four charts (σ, τ), periodic in θ1 and ψ, marching squares traces
+// charted by (θ1, ψ) in two families: family 0 with ψ the angle of bar B1C1 (C1 = B1 +
+// l2_1 u(ψ), C3 ∈ circle(C1, |c3 − c1|) ∩ circle(B3, l2_3), root σ = ±), family 1 with ψ the
+// angle of bar B3C3 (C3 known, C1 ∈ circle(C3, |c3 − c1|) ∩ circle(B1, l2_1)). The root fixes
+// φ; then C2 and leg 2's two roots τ = ± give θ2. A family's chart degenerates where its
+// circles are tangent (the platform side C1C3 aligned with the other leg's distal bar, not a
+// singularity of the robot); each point is traced by the family whose chart is farther from
+// that (a larger |sin| of the angle), so no curve stops at a chart edge. On each chart
+// (σ, τ), periodic in θ1 and ψ, marching squares traces
 //   parallel:  det A = 0
 //   serial leg 1: cross(B1 − A1, C1 − B1) = 0,  leg 3: cross(B3 − A3, C3 − B3) = 0,
 //   serial leg 2: the discriminant of leg 2's circle intersection = 0 (τ = + meets τ = −),
 // each vertex refined onto its zero and mapped to (θ1, θ2) ∈ (−π, π]²; polylines are cut
-// where they cross the border of that square. Curves stop within one grid cell of a chart's
-// edge (σ roots merging), which is not a singularity of the robot.
+// where they cross the border of that square. Where the two families hand over, their
+// polylines overlap by up to one grid cell.
 #pragma once
 
 #include "fivebar/loci.hpp"
@@ -54,6 +59,7 @@ struct SliceSet {
   // scratch (not part of the result)
   std::vector<double> values;
   std::vector<std::uint8_t> defined;
+  std::vector<std::int8_t> signs;
   std::vector<int> edgeCross;
   std::vector<Vec2> crossMapped;
   std::vector<int> adjacency;
@@ -68,7 +74,7 @@ void computeJointSlice(const Design& d, double theta3, SliceSet& out, const Slic
 // det A of working mode w at (p, φ), and whether every leg reaches (the workspace slice's
 // function, for tests and drawing).
 bool workspaceDetA(const Design& d, const Vec2& p, double phi, const Working& w, double& detA);
-// The joint-slice chart: the configuration at (θ1, ψ) on chart (σ, τ) with θ3 given.
+// The joint-slice chart of family 0: the configuration at (θ1, ψ) on chart (σ, τ), θ3 given.
 bool jointChartPose(const Design& d, double theta3, double theta1, double psi, int sigma, int tau, Pose& pose);
 
 }  // namespace fivebar::rrr
