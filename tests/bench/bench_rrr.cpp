@@ -8,6 +8,7 @@
 #include "fivebar/loci.hpp"
 #include "fivebar/rrr/slices.hpp"
 
+#include <chrono>
 #include <ctime>
 
 using fivebar::bench::Figure;
@@ -18,7 +19,8 @@ constexpr double kSliceTargetMs = 4.0;  // native, per change (issue 15)
 
 double cpuSeconds() {
   timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t) != 0)  // no thread clock: wall time
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
