@@ -18,6 +18,7 @@ using fivebar::StaticsCase;
 using fivebar::EllipsoidsN;
 using fivebar::Mat2;
 using fivebar::Vec2;
+using fivebar::rrr::Vec3;
 using fivebar::cross;
 using namespace fivebar::rrr;
 using namespace fivebar::rrr::testing;
@@ -237,5 +238,34 @@ TEST_CASE("rrr at a parallel singularity: det A = 0 whatever L / E_xdot is unbou
     CHECK(e.f.lengths(2) == 0.0);  // E_f flat: the wrenches it cannot produce
     const PlaneView v = viewInPlane(e.xdot, 0, 1);
     CHECK((v.projection.major.unbounded || v.normalUnbounded));
+  }
+}
+
+TEST_CASE("rrr FK near a tangency: at a parallel singularity the merged mode is found / just beside it both modes are") {
+  const Design d;
+  Working w;
+  const Pose p = parallelPose(d, w);
+  const double r = platformCircumradius(d);
+  const ForwardSolutions at = solveForward(d, p.q);
+  double best = 1e9;
+  for (int m = 0; m < at.count; ++m) best = std::min(best, poseGap(at.pose[m].x, p.x, r));
+  CHECK(best < 1e-6);  // a double root: found to about √ε
+  for (double eps : {1e-3, 1e-5, 1e-7, 1e-9}) {
+    int bestPair = 0;
+    for (int k = 0; k < 3; ++k)
+      for (double sgn : {-1.0, 1.0}) {
+        Vec3 q = p.q;
+        q(k) += sgn * eps;
+        const ForwardSolutions fk = solveForward(d, q);
+        int near = 0, pos = 0;
+        for (int m = 0; m < fk.count; ++m)
+          if (poseGap(fk.pose[m].x, p.x, r) < 1e-2) {
+            ++near;
+            pos += fk.detA[m] > 0.0 ? 1 : 0;
+          }
+        if (near == 2 && pos == 1) bestPair = 2;  // the two modes about to merge, det A of both signs
+      }
+    INFO("eps = " << eps);
+    CHECK(bestPair == 2);
   }
 }
