@@ -2,6 +2,8 @@
 // workspace slice, marching squares with refined vertices for everything else.
 #include "fivebar/rrr/slices.hpp"
 
+#include <Eigen/LU>
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -43,6 +45,8 @@ void march(const Grid& g, const std::vector<double>& val, const std::vector<std:
   const int nh = g.nu * NV, nvEdges = NU * g.nv;
   ws.edgeCross.assign(static_cast<size_t>(nh + nvEdges), -1);
   ws.crossMapped.clear();
+  ws.crossChart.clear();
+  Vec2 lastChart = Vec2::Zero();  // (u, v) of refine's last vertex
   auto value = [&](int n) { return val[static_cast<size_t>(n) * stride + off]; };
   auto ok = [&](int n) { return (def[static_cast<size_t>(n)] & defMask) == defMask; };
   auto refine = [&](double ua, double va, double ub, double vb, double fa, double fb, Vec2& mapped) {
@@ -60,6 +64,7 @@ void march(const Grid& g, const std::vector<double>& val, const std::vector<std:
       }
       any = true;
       mapped = m;
+      lastChart = Vec2(ua + t * (ub - ua), va + t * (vb - va));
       if (f == 0.0 || tb - ta < kRefineParamTol) break;
       if ((f > 0.0) == (fb > 0.0)) {
         tb = t;
@@ -99,6 +104,7 @@ void march(const Grid& g, const std::vector<double>& val, const std::vector<std:
     if (!refine(ua, va, ub, vb, value(na), value(nb), m)) return;
     ws.edgeCross[static_cast<size_t>(e)] = static_cast<int>(ws.crossMapped.size());
     ws.crossMapped.push_back(m);
+    ws.crossChart.push_back(lastChart);
   };
   for (int j = 0; j < NV; ++j)
     for (int i = 0; i < g.nu; ++i) {
@@ -155,11 +161,13 @@ void march(const Grid& g, const std::vector<double>& val, const std::vector<std:
   ws.visited.assign(static_cast<size_t>(nc), 0);
   auto walk = [&](int start) {
     ws.chain.clear();
+    ws.chartChain.clear();
     int prev = -1, cur = start;
     bool closed = false;
     while (cur >= 0) {
       ws.visited[static_cast<size_t>(cur)] = 1;
       ws.chain.push_back(ws.crossMapped[static_cast<size_t>(cur)]);
+      ws.chartChain.push_back(ws.crossChart[static_cast<size_t>(cur)]);
       int next = -1;
       for (int s = 0; s < 2; ++s) {
         const int a = ws.adjacency[static_cast<size_t>(2 * cur + s)];
@@ -169,8 +177,11 @@ void march(const Grid& g, const std::vector<double>& val, const std::vector<std:
       prev = cur;
       cur = next;
     }
-    if (closed) ws.chain.push_back(ws.chain.front());
-    emit(ws.chain, closed);
+    if (closed) {
+      ws.chain.push_back(ws.chain.front());
+      ws.chartChain.push_back(ws.chartChain.front());
+    }
+    emit(ws.chain, closed);  // ws.chartChain holds the same vertices in chart coordinates
   };
   for (int k = 0; k < nc; ++k) {
     const bool end = ws.adjacency[static_cast<size_t>(2 * k)] < 0 || ws.adjacency[static_cast<size_t>(2 * k + 1)] < 0;
@@ -499,6 +510,61 @@ ChartSample chartSample(const Design& d, int family, const Vec2& b3, double thet
   return chartSampleAt(d, family, d.base[0] + d.l1[0] * unit(theta1), b3, unit(psi), only, true);
 }
 
+// Joins open ends of the charts τ = + and τ = − that face each other across leg 2's fold
+// (see computeJointSlice) with a 3-vertex polyline through the exact crossing point.
+void bridgeFold(const Design& d, int family, int sg, int field, const Vec2& b3, double cell, const SliceCurve& proto,
+                SliceSet& out) {
+  auto fields = [&](const Vec2& z, Vec2& gval, Vec2& mapped) {
+    const ChartSample cs = chartSample(d, family, b3, z.x(), z.y(), sg);
+    if (!cs.ok[sg]) return false;
+    gval = Vec2(cs.disc2[sg], field == 0 ? cs.detA[sg][0] : (field == 1 ? cs.cross1[sg] : cs.cross3[sg]));
+    mapped = Vec2(wrapPi(z.x()), wrapPi(cs.theta2[sg][0]));
+    return true;
+  };
+  std::vector<SliceSet::OpenEnd>& ends = out.ends;
+  std::vector<std::uint8_t> used(ends.size(), 0);
+  std::vector<Vec2> pts(3);
+  for (size_t a = 0; a < ends.size(); ++a) {
+    if (used[a] || ends[a].tau != 0) continue;
+    size_t best = ends.size();
+    double bestD = 3.0 * cell;  // each side stops within a cell of the fold, at any angle
+    Vec2 bz = Vec2::Zero();
+    for (size_t b = 0; b < ends.size(); ++b) {
+      if (used[b] || ends[b].tau != 1) continue;
+      const Vec2 z(unwrapNear(ends[b].chart.x(), ends[a].chart.x()), unwrapNear(ends[b].chart.y(), ends[a].chart.y()));
+      const double dist = (z - ends[a].chart).norm();
+      if (dist < bestD) { bestD = dist; best = b; bz = z; }
+    }
+    if (best == ends.size()) continue;
+    // Newton on (disc2, field) = 0 from the midpoint, finite-difference Jacobian.
+    const Vec2 z0 = 0.5 * (ends[a].chart + bz);
+    Vec2 z = z0, gz = Vec2::Zero(), mapped = Vec2::Zero();
+    bool converged = false;
+    for (int it = 0; it < 20 && fields(z, gz, mapped); ++it) {
+      Mat2 Jm = Mat2::Zero();
+      bool okJ = true;
+      for (int k = 0; k < 2 && okJ; ++k) {
+        Vec2 dz = Vec2::Zero(), gp = Vec2::Zero(), gm = Vec2::Zero(), mm = Vec2::Zero();
+        dz(k) = 1e-7;
+        okJ = fields(z + dz, gp, mm) && fields(z - dz, gm, mm);
+        Jm.col(k) = (gp - gm) / 2e-7;
+      }
+      const double det = Jm.determinant();
+      if (!okJ || !(std::fabs(det) > 0.0)) break;
+      const Vec2 step = Jm.inverse() * gz;
+      z -= step;
+      if (!((z - z0).norm() < 3.0 * cell)) break;
+      if (step.norm() < 1e-13) { converged = fields(z, gz, mapped); break; }
+    }
+    if (!converged) continue;
+    used[a] = used[best] = 1;
+    pts[0] = ends[a].mapped;
+    pts[1] = mapped;
+    pts[2] = ends[best].mapped;
+    appendCurve(out, pts, false, proto, kPi);
+  }
+}
+
 }  // namespace
 
 void computeJointSlice(const Design& d, double theta3, SliceSet& out, const SliceSettings& s) {
@@ -549,13 +615,17 @@ void computeJointSlice(const Design& d, double theta3, SliceSet& out, const Slic
       const std::uint8_t chart = static_cast<std::uint8_t>(1u << sg);
       const std::uint8_t both = static_cast<std::uint8_t>(chart | (4u << sg));
       const std::uint8_t own = static_cast<std::uint8_t>(16u << sg);
-      for (int t = 0; t < 2; ++t) {
-        // Parallel, serial leg 1, serial leg 3 on chart (σ, τ).
-        const int fields[3] = {t, 2, 3};
-        for (int f = 0; f < 3; ++f) {
-          SliceCurve proto;
-          proto.kind = f == 0 ? LocusKind::Parallel : LocusKind::Serial;
-          proto.leg = f == 0 ? 0 : (f == 1 ? 1 : 3);
+      // Parallel, serial leg 1, serial leg 3 on the charts (σ, τ = ±). A curve that crosses
+      // leg 2's serial curve (the fold where τ = + meets τ = −) leaves one chart for the other;
+      // marching stops each side within a cell of the fold, so the two open ends are bridged
+      // through the exact crossing point (disc2 = 0 and the field = 0, Newton in (θ1, ψ)).
+      for (int f = 0; f < 3; ++f) {
+        SliceCurve proto;
+        proto.kind = f == 0 ? LocusKind::Parallel : LocusKind::Serial;
+        proto.leg = f == 0 ? 0 : (f == 1 ? 1 : 3);
+        out.ends.clear();
+        for (int t = 0; t < 2; ++t) {
+          const int fields[3] = {t, 2, 3};
           auto eval = [&](double u, double v, double& val, Vec2& m) {
             const ChartSample cs = chartSample(d, family, b3, u, v, sg);
             if (!cs.ok[sg] || !cs.reach2[sg]) return false;
@@ -564,8 +634,14 @@ void computeJointSlice(const Design& d, double theta3, SliceSet& out, const Slic
             return true;
           };
           march(g, out.values, out.defined, kStride, sg * kFields + fields[f], both, own, eval, out,
-                [&](const std::vector<Vec2>& pts, bool closed) { appendCurve(out, pts, closed, proto, kPi); });
+                [&](const std::vector<Vec2>& pts, bool closed) {
+                  appendCurve(out, pts, closed, proto, kPi);
+                  if (closed || pts.empty()) return;
+                  out.ends.push_back({out.chartChain.front(), pts.front(), t});
+                  out.ends.push_back({out.chartChain.back(), pts.back(), t});
+                });
         }
+        bridgeFold(d, family, sg, f, b3, g.du, proto, out);
       }
       // Serial leg 2: its discriminant on chart σ (both τ meet there).
       SliceCurve proto;

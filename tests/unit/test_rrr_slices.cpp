@@ -144,7 +144,7 @@ TEST_CASE("rrr joint slice: vertices on their curves / parallel curves where the
     REQUIRE_FALSE(s.curves.empty());
     // Every vertex: some FK solution of (θ1, θ2, θ3) is singular of the curve's kind.
     for (const SliceCurve& c : s.curves)
-      for (std::uint32_t k = 0; k < c.count; k += 3) {
+      for (std::uint32_t k = 0; k < c.count; ++k) {
         const Vec2 q = s.points[c.begin + k];
         const ForwardSolutions fk = solveForward(d, Vec3(q.x(), q.y(), theta3));
         double best = 1e300;

@@ -25,7 +25,10 @@
 //   serial leg 2: the discriminant of leg 2's circle intersection = 0 (τ = + meets τ = −),
 // each vertex refined onto its zero and mapped to (θ1, θ2) ∈ (−π, π]²; polylines are cut
 // where they cross the border of that square. Where the two families hand over, their
-// polylines overlap by up to one grid cell.
+// polylines overlap by up to one grid cell. A curve crossing leg 2's serial curve passes from
+// chart τ = + to τ = −; the two open ends are bridged through the exact crossing point.
+// Known limit: near a cusp of a parallel curve in the (θ1, θ2) plane a traced curve can stop
+// short of the tip (by up to ≈ 0.2 rad at the default grid).
 #pragma once
 
 #include "fivebar/loci.hpp"
@@ -64,7 +67,12 @@ struct SliceSet {
   std::vector<Vec2> crossMapped;
   std::vector<int> adjacency;
   std::vector<std::uint8_t> visited;
-  std::vector<Vec2> chain;
+  std::vector<Vec2> chain, chartChain, crossChart;
+  struct OpenEnd {
+    Vec2 chart, mapped;
+    int tau = 0;
+  };
+  std::vector<OpenEnd> ends;
 };
 
 // `d` should pass checkDesign (not re-checked here: it costs more than the slice).
