@@ -75,7 +75,13 @@ TEST_CASE("rrr workspace slice: vertices on their curves / the parallel curves a
       (c.kind == LocusKind::Serial ? serial : parallel)++;
     }
     CHECK(serial >= 3);
-    if (t == 0) CHECK(parallel >= 8);  // the default design at φ = 0 shows both kinds
+    if (t == 0) {  // the default design at φ = 0 shows both kinds, parallel curves in every working mode
+      for (int w = 0; w < 8; ++w) {
+        int n = 0;
+        for (const SliceCurve& c : s.curves) n += c.kind == LocusKind::Parallel && c.working == workingOfIndex(w) ? 1 : 0;
+        CHECK(n >= 1);
+      }
+    }
     // Brute force: sign changes of det A_w between neighbours of a fine grid.
     const Vec2 lo = s.lo, hi = s.hi;
     const double cell = std::max(hi.x() - lo.x(), hi.y() - lo.y()) / set.grid;
