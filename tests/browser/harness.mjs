@@ -211,8 +211,11 @@ export async function typeKey(page, key) {
 }
 
 // Every number in a JSON value is finite (NaN and ±inf would appear as null).
+// Keys whose value is null by contract (no lesson loaded); any other null is a NaN written as null.
+const kNullable = new Set(['$.lesson']);
+
 export function allFinite(v, path = '$') {
-  if (v === null) return [path];
+  if (v === null) return kNullable.has(path) ? [] : [path];
   if (typeof v === 'number') return Number.isFinite(v) ? [] : [path];
   if (Array.isArray(v)) return v.flatMap((x, i) => allFinite(x, `${path}[${i}]`));
   if (typeof v === 'object') return Object.entries(v).flatMap(([k, x]) => allFinite(x, `${path}.${k}`));
