@@ -128,7 +128,7 @@ void App::drawFileSection() {
   ImGui::EndDisabled();
   mark("edit.redo");
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("Redo (Ctrl+Shift+Z or Ctrl+Y)");
-  ImGui::SameLine();
+  // The file row below on a line of its own: it already fills a narrow panel.
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 9);
   ImGui::InputText("##path", filePath_, sizeof filePath_);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("File name (in the browser) or path (desktop) for Save, Load and exports");

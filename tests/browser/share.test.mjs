@@ -117,6 +117,8 @@ test('a link made at t ≈ 30 s of Fig. 6 continues in a new page: the force fir
   await clickWidget(page, 'lesson.start');
   await page.waitForFunction(() => JSON.parse(Module.ccall('fivebar_state_json', 'string', [], [])).time > 30,
                              null, { timeout: 60000 });
+  await typeKey(page, ' ');  // pause at t ≈ 30 s (at 10× a slow machine would run past 60 s while clicking)
+  assert.equal((await state(page)).simulation.running, false);
   await clickWidget(page, 'file.link');
   const url = await page.evaluate(() => location.href);
   assert.match(url, /#v2=/);
@@ -132,10 +134,11 @@ test('a link made at t ≈ 30 s of Fig. 6 continues in a new page: the force fir
   let s = await state(other.page);
   assert.equal(s.lesson.id, 'fig6-serial-force');
   assert.equal(s.lesson.attached, true);
-  assert.ok(s.time >= linked.run.t, `t = ${s.time} continues from ${linked.run.t}`);
+  assert.equal(s.time, linked.run.t, 'the same t');
   assert.deepEqual(s.setpoint, linked.run.setpoint);
-  if (s.time < 60) assert.deepEqual(s.force, [0, 0]);
-  assert.match(s.link, /^#v2=/);
+  assert.deepEqual(s.force, [0, 0], 'the force is still to come');
+  assert.equal(s.link, url.slice(url.indexOf('#')), 'the link of the opened page is the one it was opened with');
+  await typeKey(other.page, ' ');  // go on
   await other.page.waitForFunction(() => {
     const j = JSON.parse(Module.ccall('fivebar_state_json', 'string', [], []));
     return j.time > 75 && j.lesson && j.lesson.holds;
