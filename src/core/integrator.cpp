@@ -65,12 +65,6 @@ Vec2 closureFromTerms(const Design& d, const Terms& t) {
                   d.l3 * t.s[kAlpha2]);
 }
 
-Mat2 inv2(const Mat2& a, double det) {
-  Mat2 r;
-  r << a(1, 1), -a(0, 1), -a(1, 0), a(0, 0);
-  return r / det;
-}
-
 enum class Projection { Ok, Singular, NotConverged };
 
 // Projects q onto g = 0 and q̇ onto G q̇ = 0 (mass-weighted). Singular if S is singular,
@@ -104,7 +98,7 @@ Projection project(const Model& m, const Terms& base, const Vec4& q0, Vec4& q, V
       if (!(gmax <= kMaxProjectedResidual * lsum)) return Projection::NotConverged;
       break;
     }
-    const Vec2 mu = inv2(t.S, t.detS) * g;
+    const Vec2 mu = inverse2(t.S, t.detS) * g;
     const Vec2 d1 = t.W1 * mu, d2 = t.W2 * mu;
     q[kTheta1] -= d1.x();
     q[kAlpha1] -= d1.y();
@@ -121,7 +115,7 @@ Projection project(const Model& m, const Terms& base, const Vec4& q0, Vec4& q, V
     if (!(std::fabs(t.detS) > kRankTol * t.scaleS)) return Projection::Singular;
   }
   const Vec2 v = t.G1 * Vec2(qd[kTheta1], qd[kAlpha1]) + t.G2 * Vec2(qd[kTheta2], qd[kAlpha2]);
-  const Vec2 mu = inv2(t.S, t.detS) * v;
+  const Vec2 mu = inverse2(t.S, t.detS) * v;
   const Vec2 d1 = t.W1 * mu, d2 = t.W2 * mu;
   qd[kTheta1] -= d1.x();
   qd[kAlpha1] -= d1.y();

@@ -19,7 +19,6 @@ namespace fivebar {
 namespace {
 
 bool finite4(const Vec4& v) { return v.allFinite(); }
-bool finite2v(const Vec2& v) { return v.allFinite(); }
 
 Vec2 torqueAt(const Model& m, const State& s) {
   return computeControlTorque(m.design, m.dynamics, m.control, s.q, s.qd, s.integral, s.setpoint);
@@ -36,7 +35,7 @@ bool sameBitsV(const Eigen::Matrix<double, N, 1>& a, const Eigen::Matrix<double,
 }
 
 Check checkOmega(const Vec2& omega) {
-  if (!finite2v(omega) || std::fabs(omega.x()) > kMaxOmega || std::fabs(omega.y()) > kMaxOmega)
+  if (!omega.allFinite() || std::fabs(omega.x()) > kMaxOmega || std::fabs(omega.y()) > kMaxOmega)
     return {false, "omega: must be finite numbers with |ω| ≤ 1000 rad/s"};
   return {};
 }
@@ -135,7 +134,7 @@ Check initStateFromAngles(const Model& m, const Vec2& theta, Sign assembly, cons
                           State& out) {
   const Check mc = checkModel(m);
   if (!mc.ok) return mc;
-  if (!finite2v(theta) || std::fabs(theta.x()) > kMaxSetpoint || std::fabs(theta.y()) > kMaxSetpoint)
+  if (!theta.allFinite() || std::fabs(theta.x()) > kMaxSetpoint || std::fabs(theta.y()) > kMaxSetpoint)
     return {false, "theta: must be finite numbers with |θ| ≤ 1000 rad"};
   const Check oc = checkOmega(omega);
   if (!oc.ok) return oc;
@@ -154,7 +153,7 @@ Check initStateFromPoint(const Model& m, const Vec2& p, Sign working1, Sign work
                          const Vec2& omega, State& out) {
   const Check mc = checkModel(m);
   if (!mc.ok) return mc;
-  if (!finite2v(p)) return {false, "P: must be finite numbers"};
+  if (!p.allFinite()) return {false, "P: must be finite numbers"};
   const Check oc = checkOmega(omega);
   if (!oc.ok) return oc;
   const InverseSolutions ik = solveInverse(m.design, p);
@@ -169,8 +168,8 @@ Check initStateFromPoint(const Model& m, const Vec2& p, Sign working1, Sign work
 }
 
 Check checkState(const Model& m, const State& s) {
-  if (!finite4(s.q) || !finite4(s.qd) || !finite2v(s.integral) || !finite2v(s.setpoint) ||
-      !finite2v(s.force) || !finite2v(s.tau) || !std::isfinite(s.t))
+  if (!finite4(s.q) || !finite4(s.qd) || !s.integral.allFinite() || !s.setpoint.allFinite() ||
+      !s.force.allFinite() || !s.tau.allFinite() || !std::isfinite(s.t))
     return {false, "state: a field is not a finite number"};
   if (s.step < 0) return {false, "state: negative step count"};
   if (loopClosure(m.design, s.q).norm() > kStateClosureTol)
@@ -211,7 +210,7 @@ StepResult step(const Model& m, State& s) {
   n.t = static_cast<double>(n.step) * m.dt;
   if (m.integrator == Integrator::Adaptive) n.hNext = hNext;
   n.tau = torqueAt(m, n);
-  if (!finite2v(n.tau)) return {false, "the controller diverged (non-finite torque)", 0, stats.rejected};
+  if (!n.tau.allFinite()) return {false, "the controller diverged (non-finite torque)", 0, stats.rejected};
   s = n;
   if (m.integrator == Integrator::Adaptive) {
     r.substeps = stats.substeps;
@@ -243,7 +242,7 @@ Outputs observe(const Model& m, const State& s) {
 }
 
 Check setSetpoint(const Model& m, State& s, const Vec2& sp) {
-  if (!finite2v(sp) || std::fabs(sp.x()) > kMaxSetpoint || std::fabs(sp.y()) > kMaxSetpoint)
+  if (!sp.allFinite() || std::fabs(sp.x()) > kMaxSetpoint || std::fabs(sp.y()) > kMaxSetpoint)
     return {false, "setpoint: must be finite numbers with |θd| ≤ 1000 rad"};
   const ForwardSolutions fk = solveForward(m.design, sp);
   if (fk.count == 0) return {false, prefixed("setpoint: ", describe(fk.reach, true))};
@@ -253,7 +252,7 @@ Check setSetpoint(const Model& m, State& s, const Vec2& sp) {
 }
 
 Check setForce(const Model& m, State& s, const Vec2& f) {
-  if (!finite2v(f) || std::fabs(f.x()) > kMaxForce || std::fabs(f.y()) > kMaxForce)
+  if (!f.allFinite() || std::fabs(f.x()) > kMaxForce || std::fabs(f.y()) > kMaxForce)
     return {false, "force: must be finite numbers with |f| ≤ 1000 N per component"};
   s.force = f;
   s.tau = torqueAt(m, s);

@@ -142,8 +142,9 @@ RrrScenarioParse parseRrrScenario(const std::string& text) {
   Reader r;
   RrrScenario s;
   r.object(j, "", {"version", "robot", "design", "initial", "lab"});
-  if (j.contains("version") && (!j["version"].is_number_integer() || j["version"].get<long long>() != kScenarioVersion))
-    r.fail("version", "must be " + std::to_string(kScenarioVersion));
+  if (j.contains("version") && (!j["version"].is_number_integer() || j["version"].get<long long>() < 1 ||
+                                 j["version"].get<long long>() > kScenarioVersion))
+    r.fail("version", "must be 1 or " + std::to_string(kScenarioVersion));
   if (!j.contains("robot") || !j["robot"].is_string() || j["robot"].get<std::string>() != "3-RRR")
     r.fail("robot", "must be \"3-RRR\" for this reader");
   if (j.contains("lab") && !j["lab"].is_object()) r.fail("lab", "must be an object");

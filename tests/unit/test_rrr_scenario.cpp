@@ -53,7 +53,7 @@ TEST_CASE("rrr scenario: every bad input names its key path") {
   CHECK(messageOf(R"({"robot": "3-RRR", "initial": {"pose": [0, 0, 0], "working": ["+", "+"]}})").rfind("initial.working: must be an array of 3 signs", 0) == 0);
   CHECK(messageOf(R"({"robot": "3-RRR", "initial": {"theta": [0, 0, 0], "working": ["+", "+", "+"]}})").rfind("initial.working: goes with", 0) == 0);
   CHECK(messageOf(R"({"robot": "3-RRR", "initial": {"pose": [0.5, 0, 0], "working": ["+", "+", "+"]}})").rfind("initial.pose: unreachable", 0) == 0);
-  CHECK(messageOf(R"({"robot": "3-RRR", "version": 2})").rfind("version: must be 1", 0) == 0);
+  CHECK(messageOf(R"({"robot": "3-RRR", "version": 3})").rfind("version: must be 1 or 2", 0) == 0);
   CHECK(messageOf(R"({"robot": "five-bar"})").rfind("robot: must be \"3-RRR\"", 0) == 0);
   CHECK(messageOf(R"({"robot": "3-RRR", "dynamics": {}})").rfind("dynamics: unknown key", 0) == 0);
   CHECK(messageOf(R"({"robot": "3-RRR", "design": {"l1": [0.1, 0.1, 0.1], "l1": [0.1, 0.1, 0.1]}})") == "duplicate key \"l1\"");
