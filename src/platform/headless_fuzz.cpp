@@ -25,7 +25,7 @@ constexpr double kClosureTol = 1e-9;  // m: the drawn robot never "breaks"
 bool allFinite(const nlohmann::json& j, std::string& where, const std::string& path) {
   if (j.is_number_float()) {
     if (!std::isfinite(j.get<double>())) { where = path; return false; }
-  } else if (j.is_null()) {
+  } else if (j.is_null() && path != "$.lesson") {  // "lesson": null means no lesson, by contract
     where = path + " (null: a NaN or infinity was exported)";
     return false;
   } else if (j.is_array()) {

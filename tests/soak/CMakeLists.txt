@@ -3,5 +3,6 @@
 add_executable(fivebar_soak soak.cpp)
 target_link_libraries(fivebar_soak PRIVATE fivebar_core fivebar_flags)
 target_include_directories(fivebar_soak PRIVATE "${CMAKE_SOURCE_DIR}/src")
-add_test(NAME soak:short COMMAND fivebar_soak --steps 1000000)
+# 200k steps: adaptive stepping under ASan (the sanitizer suite runs ctest too) fits the timeout.
+add_test(NAME soak:short COMMAND fivebar_soak --steps 200000)
 set_tests_properties(soak:short PROPERTIES TIMEOUT 300)
