@@ -26,7 +26,7 @@ if [ ! -f build/native/build.ninja ]; then
   # the same flags as the README's test command (warnings stay errors for it afterwards)
   cmake -S . -B build/native -G Ninja -DCMAKE_BUILD_TYPE=Release -DFIVEBAR_WERROR=ON >"$out/native-build.log" 2>&1
 fi
-cmake --build build/native --target fivebar_bench fivebar-headless fivebar_cli -j"$jobs" >>"$out/native-build.log" 2>&1 ||
+cmake --build build/native --target fivebar_bench fivebar-headless -j"$jobs" >>"$out/native-build.log" 2>&1 ||
   { tail -30 "$out/native-build.log"; exit 1; }
 
 step "Simbody model (build/validation, as scripts/validate.sh)"
@@ -77,8 +77,8 @@ best_ms() {
 cli_scn=tests/bench/pid_20s_1khz.json
 {
   echo "cli_headless_ms $(best_ms 7 build/native/fivebar-headless simulate --scenario $cli_scn --csv "$out/cli.csv")"
-  echo "cli_nogl_ms $(best_ms 7 build/native/fivebar_cli simulate --scenario $cli_scn --csv "$out/cli.csv")"
   echo "headless_startup_ms $(best_ms 7 build/native/fivebar-headless lessons)"
+  echo "gl_startup_ms $(best_ms 7 build/native/fivebar-headless-gl --help)"
   echo "simbody_ms $(best_ms 3 build/validation/tests/validation/fivebar_simbody --scenario $cli_scn --csv "$out/cli-simbody.csv")"
   echo "csv_rows $(($(wc -l <"$out/cli.csv") - 1))"
 } >"$out/cli.txt"

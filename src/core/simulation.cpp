@@ -223,16 +223,25 @@ Outputs observe(const Model& m, const State& s) {
   Outputs o;
   const Design& d = m.design;
   o.t = s.t;
-  o.pose = poseOf(d, s.q);
+  // One evaluation of sin/cos and M serves the pose, P's velocity, the energy and the loop
+  // residual (the same values poseOf, kineticEnergy and loopClosure compute one by one).
+  detail::Terms t;
+  detail::evalTerms(d, m.dynamics, s.q, t);
+  const auto u = [&t](int i) { return Vec2(t.c[i], t.s[i]); };
+  o.pose.q = Vec2(s.q[kTheta1], s.q[kTheta2]);
+  o.pose.b1 = d.l1 * u(kTheta1);
+  o.pose.b2 = Vec2(d.l5, 0.0) + d.l4 * u(kTheta2);
+  o.pose.p = o.pose.b1 + d.l2 * u(kAlpha1);
   o.theta = o.pose.q;
   o.omega = Vec2(s.qd[kTheta1], s.qd[kTheta2]);
-  o.pVelocity = d.l1 * perp(unit(s.q[kTheta1])) * s.qd[kTheta1] +
-                d.l2 * perp(unit(s.q[kAlpha1])) * s.qd[kAlpha1];
+  o.pVelocity = d.l1 * perp(u(kTheta1)) * s.qd[kTheta1] + d.l2 * perp(u(kAlpha1)) * s.qd[kAlpha1];
   o.setpoint = s.setpoint;
   o.tau = s.tau;
   o.force = s.force;
-  o.energy = kineticEnergy(d, m.dynamics, s.q, s.qd);
-  o.constraintError = loopClosure(d, s.q).norm();
+  const Vec2 v1(s.qd[kTheta1], s.qd[kAlpha1]), v2(s.qd[kTheta2], s.qd[kAlpha2]);
+  o.energy = 0.5 * (v1.dot(t.M1 * v1) + v2.dot(t.M2 * v2));
+  o.constraintError = (d.l1 * u(kTheta1) + d.l2 * u(kAlpha1) - Vec2(d.l5, 0.0) - d.l4 * u(kTheta2) -
+                       d.l3 * u(kAlpha2)).norm();
   const VelocityMatrices vm = computeVelocityMatrices(d, o.pose);
   o.detA = vm.detA;
   o.detB = vm.detB;

@@ -10,6 +10,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 
@@ -63,7 +64,11 @@ char* writeNumber(char* p, double v) {
   int nd = 0;
   for (; i < n && sci[i] != 'e'; ++i)
     if (sci[i] != '.') digits[nd++] = sci[i];
-  const int exp = std::atoi(sci + i + 1);
+  // e±XX: two or three digits (atoi would cost a strtol call per number)
+  int exp = 0;
+  const bool negExp = sci[i + 1] == '-';
+  for (int j = i + 2; j < n; ++j) exp = 10 * exp + (sci[j] - '0');
+  if (negExp) exp = -exp;
   while (nd > 1 && digits[nd - 1] == '0') --nd;  // (to_chars never pads; %.Ne may)
   if (neg) *p++ = '-';
   if (exp > kPlainMinExp && exp < kPlainMaxExp) {
@@ -107,20 +112,32 @@ std::string formatCsvNumber(double v) {
 
 int controlLimitedCode(const ControlStatus& c) { return (c.saturated ? 1 : 0) + (c.regularised ? 2 : 0); }
 
-void appendCsvRow(std::string& out, const Outputs& o) {
-  const double v[17] = {o.t,          o.theta.x(),  o.theta.y(),     o.setpoint.x(), o.setpoint.y(),
-                        o.omega.x(),  o.omega.y(),  o.pose.p.x(),    o.pose.p.y(),   o.tau.x(),
-                        o.tau.y(),    o.force.x(),  o.force.y(),     o.detA,         o.detB,
-                        o.energy,     o.constraintError};
-  char buf[17 * 33 + 8];
+void CsvRowWriter::append(std::string& out, const Outputs& o) {
+  const double v[kColumns] = {o.t,          o.theta.x(),  o.theta.y(),     o.setpoint.x(), o.setpoint.y(),
+                              o.omega.x(),  o.omega.y(),  o.pose.p.x(),    o.pose.p.y(),   o.tau.x(),
+                              o.tau.y(),    o.force.x(),  o.force.y(),     o.detA,         o.detB,
+                              o.energy,     o.constraintError};
+  char buf[kColumns * 33 + 8];
   char* p = buf;
-  for (int i = 0; i < 17; ++i) {
-    p = writeNumber(p, v[i]);
+  for (int i = 0; i < kColumns; ++i) {
+    Cell& c = cells_[i];
+    // Setpoints and forces hold for long stretches: their text is reused (bitwise equal
+    // value, so the same digits), which saves about a third of the formatting.
+    std::uint64_t bits;
+    std::memcpy(&bits, &v[i], sizeof bits);
+    if (c.len == 0 || bits != c.bits) {
+      c.bits = bits;
+      c.len = static_cast<int>(writeNumber(c.text, v[i]) - c.text);
+    }
+    std::memcpy(p, c.text, static_cast<std::size_t>(c.len));
+    p += c.len;
     *p++ = ',';
   }
   *p++ = static_cast<char>('0' + controlLimitedCode(o.control));
   *p++ = '\n';
   out.append(buf, static_cast<std::size_t>(p - buf));
 }
+
+void appendCsvRow(std::string& out, const Outputs& o) { CsvRowWriter().append(out, o); }
 
 }  // namespace fivebar

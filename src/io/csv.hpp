@@ -8,6 +8,7 @@
 
 #include "fivebar/simulation.hpp"
 
+#include <cstdint>
 #include <string>
 
 namespace fivebar {
@@ -22,7 +23,23 @@ std::string formatCsvNumber(double v);
 // clipped τ, +2 = computed torque regularised near a parallel singularity (control.hpp).
 int controlLimitedCode(const ControlStatus& c);
 
-// Appends one row (with '\n') for the outputs of a state.
+// Writes the rows of one CSV: appends one row (with '\n') for the outputs of a state. It
+// remembers each column's last value and text, so a repeated value is not formatted again.
+class CsvRowWriter {
+ public:
+  void append(std::string& out, const Outputs& o);
+
+ private:
+  static constexpr int kColumns = 17;  // the numeric ones; control_limited is a digit
+  struct Cell {
+    std::uint64_t bits = 0;
+    int len = 0;  // 0: nothing cached yet
+    char text[36];
+  };
+  Cell cells_[kColumns];
+};
+
+// One row on its own (no cache).
 void appendCsvRow(std::string& out, const Outputs& o);
 
 }  // namespace fivebar

@@ -118,9 +118,10 @@ int runSimulateCommand(const std::vector<std::string>& args, std::ostream& out, 
   LessonWatch watch = lesson ? LessonWatch(*lesson) : LessonWatch();
   LessonCheck check;
   ScenarioRun finalRun;
+  CsvRowWriter rows;
   const Check run = runScenario(sc, [&](const Model& m, const State& s) {
     if (lesson) check = watch.update(m, s);
-    appendCsvRow(buf, observe(m, s));
+    rows.append(buf, observe(m, s));
     if (buf.size() >= kFlushBytes) {
       sink->write(buf.data(), static_cast<std::streamsize>(buf.size()));
       buf.clear();

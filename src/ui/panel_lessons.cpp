@@ -67,7 +67,8 @@ std::string App::csvText() const {
   std::string out = kCsvHeader;
   out += '\n';
   const Ring<Outputs>& r = lab_.samples();
-  for (std::size_t i = 0; i < r.size(); ++i) appendCsvRow(out, r[i]);
+  CsvRowWriter rows;
+  for (std::size_t i = 0; i < r.size(); ++i) rows.append(out, r[i]);
   return out;
 }
 

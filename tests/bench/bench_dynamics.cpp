@@ -23,7 +23,10 @@ using fivebar::bench::Figure;
 
 namespace {
 
-constexpr double kTargetStepsPerSecond = 1e6;  // issue 4
+constexpr double kTargetStepsPerSecond = 1e6;  // issue 4 (the fixed RK4 step)
+// The default error-controlled step: 7 stages against RK4's 4 at one substep per 1 ms step on
+// smooth motion (the same floor issue 16 sets for the 3-RRR).
+constexpr double kTargetAdaptiveStepsPerSecond = 5e5;
 constexpr double kTargetScenarioMs = 20.0;     // 20 s at 1 kHz
 
 const char* const kDefaultScenario = R"({
@@ -115,17 +118,26 @@ FIVEBAR_BENCH(bench_dynamics) {
   std::vector<Figure> out;
   const Model m;  // paper defaults, PI-D, dt = 1 ms
 
-  // Steps per second, from the same start each batch (20 000 steps = 20 s of motion).
+  // Steps per second, from the same start each batch (20 000 steps = 20 s of motion): the
+  // fixed RK4 step (issue 4's target, against a naive dynamic-size KKT RK4) and the default
+  // adaptive DOPRI5 step (issue 14, against the fixed step of the same motion).
   constexpr long kSteps = 20000;
-  State s = startState(m);
-  const State s0 = s;
-  const double perStep = bench::secondsPerCall(
-      [&](long i) {
-        if (i % kSteps == 0) s = s0;
-        step(m, s);
-        bench::keep(s.q);
-      },
-      kSteps, 7);
+  const State s0 = startState(m);
+  const auto stepsPerSecond = [&](const Model& mm) {
+    State s = s0;
+    const double per = bench::secondsPerCall(
+        [&](long i) {
+          if (i % kSteps == 0) s = s0;
+          step(mm, s);
+          bench::keep(s.q);
+        },
+        kSteps, 7);
+    return 1.0 / per;
+  };
+  Model fixed = m;
+  fixed.integrator = Integrator::Fixed;
+  const double fixedPerSecond = stepsPerSecond(fixed);
+  const double adaptivePerSecond = stepsPerSecond(m);
   State n = s0;
   const double perNaive = bench::secondsPerCall(
       [&](long i) {
@@ -134,31 +146,19 @@ FIVEBAR_BENCH(bench_dynamics) {
         bench::keep(n.q);
       },
       2000, 3);
-  out.push_back({"dyn.steps_per_s", 1.0 / perStep, "steps/s", kTargetStepsPerSecond, true,
+  out.push_back({"dyn.steps_per_s", fixedPerSecond, "steps/s", kTargetStepsPerSecond, true,
                  "dyn.naive_kkt_steps_per_s", 1.0 / perNaive});
   {  // the baseline computes the same motion (guards against benchmarking a wrong step)
     State a = s0, b = s0;
     for (int i = 0; i < 1000; ++i) {
-      step(m, a);
+      step(fixed, a);
       naiveStep(m, b);
     }
     out.push_back({"dyn.naive_vs_fast_diff_rad", (a.q - b.q).cwiseAbs().maxCoeff(), "rad", 1e-9, false, "", 0.0});
   }
-  out.push_back({"dyn.step_ns", perStep * 1e9, "ns", 1e9 / kTargetStepsPerSecond, false, "", 0.0});
-  {  // the same motion with the fixed RK4 step (the method of the first versions) as baseline
-    Model fixed = m;
-    fixed.integrator = Integrator::Fixed;
-    State f = s0;
-    const double perFixed = bench::secondsPerCall(
-        [&](long i) {
-          if (i % kSteps == 0) f = s0;
-          step(fixed, f);
-          bench::keep(f.q);
-        },
-        kSteps, 7);
-    out.push_back({"dyn.adaptive_steps_per_s", 1.0 / perStep, "steps/s", kTargetStepsPerSecond, true,
-                   "dyn.fixed_rk4_steps_per_s", 1.0 / perFixed});
-  }
+  out.push_back({"dyn.step_ns", 1e9 / adaptivePerSecond, "ns", 1e9 / kTargetAdaptiveStepsPerSecond, false, "", 0.0});
+  out.push_back({"dyn.adaptive_steps_per_s", adaptivePerSecond, "steps/s", kTargetAdaptiveStepsPerSecond, true,
+                 "dyn.fixed_rk4_steps_per_s", fixedPerSecond});
   // Energy drift at the default tolerance (issue 14), 10 s passive frictionless, max over
   // every step: the default robot through both singularities (target 1e-10) and a violent
   // start 0.1 mrad from a parallel singularity (target 1e-9); baseline: the fixed 1 ms RK4.
@@ -193,7 +193,7 @@ FIVEBAR_BENCH(bench_dynamics) {
                    "dyn.energy_drift_violent_fixed", drift(passiveFixed, thv, omv, subFixed)});
     out.push_back({"dyn.violent_substeps_per_step", static_cast<double>(sub) / 10000.0, "x", 0.0, false, "", 0.0});
   }
-  out.push_back({"dyn.realtime_factor", m.dt / perStep, "x", 0.0, true, "", 0.0});
+  out.push_back({"dyn.realtime_factor", m.dt * adaptivePerSecond, "x", 0.0, true, "", 0.0});
 
   // The 20 s default scenario at 1 kHz: stepping + events (the samples only counted), then
   // with the derived outputs of every 10 ms row, then with the CSV text.

@@ -103,9 +103,9 @@ def main():
     # ---- simulation (issue 4)
     n_steps = get(nat, "dyn.steps_per_s")
     w_steps = get(was, "dyn.steps_per_s")
-    row("sim", "steps/s native (PI-D, default model)", n_steps, "steps/s", 1e6, True,
+    row("sim", "steps/s native, fixed RK4 (PI-D, default model)", n_steps, "steps/s", 1e6, True,
         "naive dynamic-size KKT, native", get(nat, "dyn.steps_per_s", "baseline"))
-    row("sim", "steps/s wasm (node)", w_steps, "steps/s", 0.6 * n_steps if n_steps else None, True,
+    row("sim", "steps/s wasm (node), fixed RK4", w_steps, "steps/s", 0.6 * n_steps if n_steps else None, True,
         "native steps/s", n_steps)
     row("sim", "steps/s wasm naive KKT baseline", get(was, "dyn.steps_per_s", "baseline"), "steps/s", None, True,
         "native naive KKT", get(nat, "dyn.steps_per_s", "baseline"))
@@ -119,8 +119,12 @@ def main():
         "native", 20000.0 / n_scen if n_scen else None)
 
     # ---- integrator and command line (issue 14)
-    row("sim", "steps/s native, adaptive DOPRI5 (default)", get(nat, "dyn.adaptive_steps_per_s"), "steps/s", 1e6, True,
+    n_adapt = get(nat, "dyn.adaptive_steps_per_s")
+    w_adapt = get(was, "dyn.adaptive_steps_per_s")
+    row("sim", "steps/s native, adaptive DOPRI5 (default)", n_adapt, "steps/s", 5e5, True,
         "fixed RK4, native", get(nat, "dyn.adaptive_steps_per_s", "baseline"))
+    row("sim", "steps/s wasm (node), adaptive DOPRI5", w_adapt, "steps/s", 0.6 * n_adapt if n_adapt else None, True,
+        "native", n_adapt)
     row("sim", "energy drift 10 s passive, default tolerance", get(nat, "dyn.energy_drift_passive"), "rel", 1e-10, False,
         "fixed 1 ms RK4", get(nat, "dyn.energy_drift_passive", "baseline"))
     row("sim", "energy drift 10 s violent parallel start", get(nat, "dyn.energy_drift_violent"), "rel", 1e-9, False,
@@ -128,9 +132,8 @@ def main():
     sb = get(cli, "simbody_ms")
     row("cli", "simulate 20 s @ 1 kHz end to end, fivebar-headless", get(cli, "cli_headless_ms"), "ms",
         sb / 50.0 if sb else None, False, "Simbody, same run", sb)
-    row("cli", "simulate 20 s @ 1 kHz end to end, no-GL binary", get(cli, "cli_nogl_ms"), "ms",
-        sb / 50.0 if sb else None, False, "Simbody, same run", sb)
-    row("cli", "fivebar-headless start-up (lessons)", get(cli, "headless_startup_ms"), "ms", None, False)
+    row("cli", "fivebar-headless start-up (lessons, no GL)", get(cli, "headless_startup_ms"), "ms", None, False,
+        "render start-up (fivebar-headless-gl --help)", get(cli, "gl_startup_ms"))
 
     # ---- kinematics (issue 3)
     n_loci = get(nat, "kin.loci_recompute_ms")

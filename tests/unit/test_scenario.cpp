@@ -288,6 +288,26 @@ TEST_CASE("CSV numbers: shortest digits that read back (to_chars), in the %g lay
   for (const auto& l : layout) CHECK(formatCsvNumber(l.v) == l.text);
 }
 
+TEST_CASE("CSV row writer: reusing a repeated column's text gives the same rows as formatting each") {
+  // A PI-D run with a force event: setpoints and forces repeat, every other column changes.
+  Scenario s = loadScenario("paper_b_parallel.json");
+  s.duration = 2.0;
+  s.outputDt = s.model.dt;
+  std::string cached, fresh;
+  CsvRowWriter rows;
+  long n = 0;
+  REQUIRE(runScenario(s, [&](const Model& m, const State& st) {
+            Outputs o = observe(m, st);
+            if (n % 7 == 3) o.force = Vec2(-0.0, 0.0);  // -0 and 0: bitwise different, texts "-0", "0"
+            rows.append(cached, o);
+            appendCsvRow(fresh, o);
+            ++n;
+          }).ok);
+  REQUIRE(n > 1000);
+  CHECK(cached == fresh);
+  CHECK(cached.find("-0,0,") != std::string::npos);
+}
+
 TEST_CASE("CSV control_limited column: 0 exact, 1 torque limit, 2 computed torque regularised") {
   Outputs o;
   std::string row;

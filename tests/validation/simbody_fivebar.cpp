@@ -20,6 +20,7 @@
 // of SimTK::CacheEntryInfo depends on it (a client with -DNDEBUG segfaults in realizeTopology).
 #include "fivebar/simulation.hpp"
 #include "io/scenario.hpp"
+#include "io/timeline.hpp"
 
 #include <Simbody.h>
 
@@ -129,7 +130,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   fivebar::ScenarioRun run;  // only for the initial configuration (closed-form kinematics)
-  const fivebar::Check c = fivebar::startScenario(sc, run);
+  const fivebar::Check c = fivebar::startFromInitial(sc, run);
   if (!c.ok) {
     std::fprintf(stderr, "fivebar_simbody: %s\n", c.message.c_str());
     return 1;
