@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # libFuzzer run of every tests/fuzz/fuzz_<name>.cpp target (clang++-14, ASan + UBSan).
-#   scripts/fuzz.sh [SECONDS_PER_TARGET]     default 60
+#   scripts/fuzz.sh [SECONDS_PER_TARGET]     default 60 (targets run one per core at a time)
 # Builds build/fuzz (FIVEBAR_FUZZ=ON, FIVEBAR_APPS=OFF, cmake/FivebarFuzz.cmake), runs each
 # target (libFuzzer seed FUZZ_SEED, default 1: the test command is reproducible; pass another
 # seed, or run longer, to explore) on a copy of its seed corpus tests/fuzz/corpus/<name>/ (the repo corpus is never
@@ -31,16 +31,17 @@ fi
 
 export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-failed=0
-for bin in "$bdir"/fuzz_*; do
-  [ -x "$bin" ] && [ -f "$bin" ] || continue
+# One target per core at a time (libFuzzer is single-threaded without -jobs); each writes
+# its summary line to run/<name>/summary, printed in target order at the end.
+run_target() {  # run_target BIN
+  local bin=$1 target name run rc execs status cov ft crashes units
   target=$(basename "$bin")
   name=${target#fuzz_}
   run="$bdir/run/$name"
   rm -rf "$run" && mkdir -p "$run/corpus"
   [ -d "tests/fuzz/corpus/$name" ] && cp tests/fuzz/corpus/"$name"/* "$run/corpus/" 2>/dev/null
-  opts=(-seed="${FUZZ_SEED:-1}" -max_total_time="$secs" -rss_limit_mb="$rss_mb" -timeout="$timeout_s" -print_final_stats=1
-        -artifact_prefix="$run/")
+  local opts=(-seed="${FUZZ_SEED:-1}" -max_total_time="$secs" -rss_limit_mb="$rss_mb" -timeout="$timeout_s"
+              -print_final_stats=1 -artifact_prefix="$run/")
   [ -f "tests/fuzz/$name.dict" ] && opts+=(-dict="tests/fuzz/$name.dict")
   case $name in scenario|permalink) opts+=(-max_len=8192) ;; esac
   "$bin" "${opts[@]}" "$run/corpus" >"$run/log" 2>&1
@@ -51,10 +52,37 @@ for bin in "$bdir"/fuzz_*; do
   ft=$(sed -nE 's/.* ft: ([0-9]+).*/\1/p' <<<"$status")
   crashes=$(find "$run" -maxdepth 1 \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' \) | wc -l)
   units=$(find "$run/corpus" -type f | wc -l)
-  echo "$target: ${execs:-?} execs, cov: ${cov:-?} ft: ${ft:-?}, corpus $units, crashes $crashes (${secs} s)"
-  if [ $rc != 0 ] || [ "$crashes" != 0 ]; then
-    failed=1
-    grep -E "ERROR|SUMMARY|invariant|runtime error" "$run/log" | head -5
+  {
+    echo "$target: ${execs:-?} execs, cov: ${cov:-?} ft: ${ft:-?}, corpus $units, crashes $crashes (${secs} s)"
+    if [ $rc != 0 ] || [ "$crashes" != 0 ]; then
+      grep -E "ERROR|SUMMARY|invariant|runtime error" "$run/log" | head -5
+    fi
+  } >"$run.summary"
+  [ $rc = 0 ] && [ "$crashes" = 0 ]
+}
+
+parallel=$(nproc)
+targets=()
+for bin in "$bdir"/fuzz_*; do
+  [ -x "$bin" ] && [ -f "$bin" ] && targets+=("$bin")
+done
+mkdir -p "$bdir/run"
+failed=0
+running=0
+for bin in "${targets[@]}"; do
+  if [ $running -ge "$parallel" ]; then
+    wait -n || failed=1
+    running=$((running - 1))
   fi
+  run_target "$bin" &
+  running=$((running + 1))
+done
+while [ $running -gt 0 ]; do
+  wait -n || failed=1
+  running=$((running - 1))
+done
+for bin in "${targets[@]}"; do
+  name=$(basename "$bin"); name=${name#fuzz_}
+  cat "$bdir/run/$name.summary" 2>/dev/null || { echo "fuzz_$name: no summary"; failed=1; }
 done
 [ $failed = 0 ]

@@ -96,13 +96,18 @@ record sanitizers $rc "$(grep -m1 '^sanitizers:' "$logdir/sanitizers.log" | sed 
 [ $rc = 0 ] || tail -20 "$logdir/sanitizers.log"
 
 # ---- ui-fuzz: the whole UI under random input for 100,000 frames, ASan + UBSan ----
+# Two processes of 50,000 frames with different seeds, one per core (the fuzzer is single-
+# threaded): the same number of frames in half the wall time.
 t=$(date +%s)
 if [ -x build/asan/fivebar-headless ]; then
-  ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-    build/asan/fivebar-headless fuzz --frames 100000 --seed 1 >"$logdir/ui-fuzz.log" 2>&1
-  rc=$?
-  record ui-fuzz $rc "$(grep -m1 -oE '^fuzz: [0-9]+ frames.*failures' "$logdir/ui-fuzz.log" | sed 's/^fuzz: //') under ASan+UBSan ($(elapsed "$t"))"
-  [ $rc = 0 ] || tail -10 "$logdir/ui-fuzz.log"
+  for seed in 1 2; do
+    ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+      build/asan/fivebar-headless fuzz --frames 50000 --seed $seed >"$logdir/ui-fuzz-$seed.log" 2>&1 &
+  done
+  rc=0
+  for _ in 1 2; do wait -n || rc=1; done
+  record ui-fuzz $rc "$(for seed in 1 2; do grep -m1 -oE '^fuzz: [0-9]+ frames.*failures' "$logdir/ui-fuzz-$seed.log" | sed "s/^fuzz: /seed $seed: /"; done | paste -sd';') under ASan+UBSan ($(elapsed "$t"))"
+  [ $rc = 0 ] || tail -10 "$logdir"/ui-fuzz-*.log
 else
   record ui-fuzz 1 "build/asan/fivebar-headless missing (the sanitizer build failed?)"
 fi

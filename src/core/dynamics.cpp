@@ -141,12 +141,7 @@ void evalTermsOffset(const Design& d, const DynamicsParams& p, const Terms& base
       t.c[i] = std::cos(q[i]);
       continue;
     }
-    // Taylor to x⁹ / x⁸: truncation < 3e-17 for |x| ≤ 0.1 (well below one ulp of 1).
-    const double x2 = x * x;
-    const double sx = x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0 * (1.0 - x2 / 72.0))));
-    const double cx = 1.0 - x2 / 2.0 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0 * (1.0 - x2 / 56.0)));
-    t.s[i] = base.s[i] * cx + base.c[i] * sx;
-    t.c[i] = base.c[i] * cx - base.s[i] * sx;
+    sinCosOffset(base.s[i], base.c[i], x, t.s[i], t.c[i]);
   }
   finishTerms(d, p, t);
 }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "fivebar/dynamics.hpp"
+#include "trig_offset.hpp"
 
 namespace fivebar::detail {
 
@@ -28,7 +29,6 @@ void evalTerms(const Design& d, const DynamicsParams& p, const Vec4& q4, Terms& 
 // and short Taylor series of the increments (|delta_i| ≤ kMaxOffset; larger ones use libm).
 // The RK4 stages and the projection lie within a step of the stage-1 point, so this saves
 // most trigonometric calls of a step (they dominate its cost).
-constexpr double kMaxOffset = 0.1;  // rad
 void evalTermsOffset(const Design& d, const DynamicsParams& p, const Terms& base, const Vec4& q4,
                      const Vec4& delta, Terms& t);
 // M, G, W, S from t.s, t.c.

@@ -16,6 +16,8 @@
 // reuse: the projection moves x₁ slightly and events change θd, f between macro steps).
 #include "integrator.hpp"
 
+#include "dopri5.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -33,13 +35,14 @@ constexpr double kOneNewtonResidual = 1e-11;
 // ones leave ~1e-16) has not converged — the step moved too far for Newton to come back.
 constexpr double kMaxProjectedResidual = 1e-12;
 
-// Adaptive step control.
-constexpr double kSafety = 0.9;
-constexpr double kMaxGrowth = 5.0;
-constexpr double kMaxShrink = 0.2;
-constexpr double kStretch = 1.01;            // a substep within 1 % of the end takes it all
-constexpr int kMaxSubsteps = 200000;         // per macro step (accepted + rejected)
-constexpr double kMinSubstepFraction = 1e-10;  // of dt: below this the step fails
+// The tableau, the error norm and the step-size controller: dopri5.hpp (shared with the 3-RRR).
+using dopri5::kA;
+using dopri5::kE;
+using dopri5::kMaxShrink;
+using dopri5::kMaxSubsteps;
+using dopri5::kMinSubstepFraction;
+using dopri5::kStretch;
+using dopri5::scaled;
 
 struct Deriv {
   Vec4 dq, dqd;
@@ -152,23 +155,6 @@ bool stage(const Model& m, const State& s, const Terms& t1, const Vars& x0, cons
   return evalDeriv(m, t, x, s, k);
 }
 
-// Dormand–Prince 5(4).
-constexpr double kA[7][6] = {
-    {0, 0, 0, 0, 0, 0},
-    {1.0 / 5.0, 0, 0, 0, 0, 0},
-    {3.0 / 40.0, 9.0 / 40.0, 0, 0, 0, 0},
-    {44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0, 0, 0},
-    {19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0, 0},
-    {9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0},
-    {35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0}};
-// e = b − b̂ (b is the last row of kA, b̂ the 4th-order weights).
-constexpr double kE[7] = {71.0 / 57600.0,    0.0,         -71.0 / 16695.0, 71.0 / 1920.0,
-                          -17253.0 / 339200.0, 22.0 / 525.0, -1.0 / 40.0};
-
-double scaled(double e, double a, double b, double tol) {
-  return std::fabs(e) / (tol * std::fmax(1.0, std::fmax(std::fabs(a), std::fabs(b))));
-}
-
 // One DOPRI5 trial of size h from x0 (terms t1, derivative k[0] at x0). Fills x1 (not
 // projected) and err; false if a stage failed (locked loop).
 bool trialDopri(const Model& m, const State& s, const Terms& t1, const Vars& x0, double h, Deriv* k,
@@ -245,8 +231,7 @@ Outcome integrateAdaptive(const Model& m, const State& s, Vars& v, double& hNext
     double err = 0.0;
     if (!trialDopri(m, s, t1, x, hs, k, x1, err)) return Outcome::Locked;
     // 0.9 · err^(−1/5), bounded; err = 0 gives the largest growth.
-    const double fac = err > 0.0 ? std::fmin(kMaxGrowth, std::fmax(kMaxShrink, kSafety * std::pow(err, -0.2)))
-                                 : kMaxGrowth;
+    const double fac = dopri5::growth(err);
     if (err <= 1.0) {
       Outcome o = projected(m, t1, x.q, x1);
       if (o == Outcome::LeftLoop || o == Outcome::Diverged) {  // too far for Newton: shrink

@@ -6,7 +6,9 @@
 #include "bench.hpp"
 
 #include "fivebar/loci.hpp"
+#include "fivebar/rrr/simulation.hpp"
 #include "fivebar/rrr/slices.hpp"
+#include "fivebar/simulation.hpp"
 
 #include <chrono>
 #include <ctime>
@@ -95,4 +97,63 @@ FIVEBAR_BENCH(bench_rrr_fk) {
   f.value = us;
   f.unit = "us";
   return {f};
+}
+
+// Steps per second of the 3-RRR's default (adaptive) integrator under PI-D from rest to a
+// setpoint (issue 16: ≥ 5e5 native), thread CPU time; baseline: the five-bar's same-run
+// adaptive steps per second on its default PI-D motion.
+FIVEBAR_BENCH(bench_rrr_dynamics) {
+  namespace r = fivebar::rrr;
+  constexpr long kSteps = 20000;
+  const r::Model m;
+  r::State s0;
+  r::initStateFromPose(m, r::Vec3(0.01, -0.005, 0.05), {fivebar::Sign::Plus, fivebar::Sign::Plus, fivebar::Sign::Plus},
+                       r::Vec3::Zero(), s0);
+  r::setSetpoint(m, s0, s0.setpoint + r::Vec3(0.06, -0.05, 0.04));
+  r::State s = s0;
+  const double per = cpuSecondsPerCall(
+      [&](long i) {
+        if (i % kSteps == 0) s = s0;
+        r::step(m, s);
+        fivebar::bench::keep(s.q);
+      },
+      kSteps);
+  const fivebar::Model fm;
+  fivebar::State f0;
+  fivebar::initStateFromAngles(fm, fivebar::Vec2(1.2, 2.0), fivebar::Sign::Plus, fivebar::Vec2::Zero(), f0);
+  fivebar::setSetpoint(fm, f0, fivebar::Vec2(1.3508, 3.688379128));
+  fivebar::State f = f0;
+  const double perFive = cpuSecondsPerCall(
+      [&](long i) {
+        if (i % kSteps == 0) f = f0;
+        fivebar::step(fm, f);
+        fivebar::bench::keep(f.q);
+      },
+      kSteps);
+  r::Model fixedModel = m;
+  fixedModel.integrator = fivebar::Integrator::Fixed;
+  s = s0;
+  const double perFixed = cpuSecondsPerCall(
+      [&](long i) {
+        if (i % kSteps == 0) s = s0;
+        r::step(fixedModel, s);
+        fivebar::bench::keep(s.q);
+      },
+      kSteps);
+  Figure fixedFig;
+  fixedFig.name = "rrr.fixed_rk4_steps_per_s";
+  fixedFig.value = 1.0 / perFixed;
+  fixedFig.unit = "steps/s";
+  fixedFig.higherIsBetter = true;
+  fixedFig.baselineName = "rrr.steps_per_s (adaptive)";
+  fixedFig.baseline = 1.0 / per;
+  Figure fig;
+  fig.name = "rrr.steps_per_s";
+  fig.value = 1.0 / per;
+  fig.unit = "steps/s";
+  fig.target = 5e5;
+  fig.higherIsBetter = true;
+  fig.baselineName = "five-bar adaptive steps/s (cpu)";
+  fig.baseline = 1.0 / perFive;
+  return {fig, fixedFig};
 }

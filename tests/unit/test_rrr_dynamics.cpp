@@ -1,0 +1,280 @@
+// 3-RRR dynamics and simulation (rrr/dynamics.hpp, rrr/simulation.hpp): the mass matrix
+// against the bodies' energies by finite differences, G against finite differences of the
+// loop, energy conservation of passive frictionless motion through both kinds of
+// singularity (several designs), the loop residual at every step, step halving, the error
+// control against a 1000× tighter run, the power balance with friction, control and a
+// wrench, and bitwise save/restore.
+#include "fivebar/rrr/dynamics.hpp"
+#include "fivebar/rrr/simulation.hpp"
+#include "rrr_fixtures.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+using fivebar::ControlType;
+using fivebar::Integrator;
+using fivebar::kPi;
+using fivebar::Mat2;
+using fivebar::Sign;
+using fivebar::StepResult;
+using fivebar::Vec2;
+using namespace fivebar::rrr;
+using namespace fivebar::rrr::testing;
+
+namespace {
+
+constexpr double kFdStep = 1e-6;               // finite-difference step (rad, m)
+constexpr double kEnergyFdTol = 1e-8;          // relative: M against the bodies' energies
+constexpr double kJacobianFdTol = 1e-8;        // m/rad: G against central differences
+constexpr double kDriftTol = 1e-10;            // relative energy drift, 10 s passive (issue 16)
+constexpr double kResidualTol = 1e-10;         // m, loop residual at every step
+constexpr double kTightTrajectoryTol = 1e-8;   // rad: default vs 1000× tighter tolerance
+constexpr double kMinHalvingRatio = 8.0;       // RK4: successive changes shrink ≥ 2⁴/2
+constexpr double kPowerBalanceTol = 1e-7;      // relative to the work done
+constexpr double kPassiveSeconds = 10.0;
+
+Model passiveModel(const Design& d) {
+  Model m;
+  m.design = d;
+  m.control.type = ControlType::None;
+  m.dynamics.friction = Friction{{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  return m;
+}
+
+// The bodies' kinetic energy from centre velocities by central differences along q̇.
+double bodiesEnergy(const Design& d, const DynamicsParams& p, const Vec9& q, const Vec9& qd) {
+  const auto centres = [&](const Vec9& x, Vec2* rod1, Vec2* rod2, Vec2& plate) {
+    for (int i = 0; i < 3; ++i) {
+      const Vec2 b = d.base[i] + d.l1[i] * Vec2(std::cos(x[kTheta0 + i]), std::sin(x[kTheta0 + i]));
+      rod1[i] = d.base[i] + 0.5 * d.l1[i] * Vec2(std::cos(x[kTheta0 + i]), std::sin(x[kTheta0 + i]));
+      rod2[i] = b + 0.5 * d.l2[i] * Vec2(std::cos(x[kBeta0 + i]), std::sin(x[kBeta0 + i]));
+    }
+    plate = Vec2(x[kX], x[kY]) + rotation(x[kPhi]) * platformCentroid(d);
+  };
+  Vec2 r1p[3], r2p[3], pp, r1m[3], r2m[3], pm;
+  centres(q + kFdStep * qd, r1p, r2p, pp);
+  centres(q - kFdStep * qd, r1m, r2m, pm);
+  double e = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const Vec2 v1 = (r1p[i] - r1m[i]) / (2 * kFdStep), v2 = (r2p[i] - r2m[i]) / (2 * kFdStep);
+    e += 0.5 * p.l1Mass[i] * v1.squaredNorm() + 0.5 * p.l1Mass[i] * d.l1[i] * d.l1[i] / 12.0 * qd[kTheta0 + i] * qd[kTheta0 + i];
+    e += 0.5 * p.l2Mass[i] * v2.squaredNorm() + 0.5 * p.l2Mass[i] * d.l2[i] * d.l2[i] / 12.0 * qd[kBeta0 + i] * qd[kBeta0 + i];
+  }
+  const Vec2 vp = (pp - pm) / (2 * kFdStep);
+  e += 0.5 * p.platformMass * vp.squaredNorm() + 0.5 * platformInertia(d, p) * qd[kPhi] * qd[kPhi];
+  return e;
+}
+
+struct Run {
+  double drift = 0.0;        // max |E − E0| / E0
+  double residual = 0.0;     // max loop residual, m
+  double minAbsDetA = 1e300, minAbsDetB = 1e300;
+  bool crossedA = false, crossedB = false;  // sign changes of det A, det B along the run
+  long substeps = 0;
+  State end;
+};
+
+Run simulate(const Model& m, State s, double seconds) {
+  Run r;
+  const Outputs o0 = observe(m, s);
+  const double e0 = o0.energy;
+  double lastA = o0.detA, lastB = o0.detB;
+  const long n = std::lround(seconds / m.dt);
+  for (long i = 0; i < n; ++i) {
+    const StepResult sr = step(m, s);
+    REQUIRE(sr.ok);
+    r.substeps += sr.substeps;
+    const Outputs o = observe(m, s);
+    r.drift = std::fmax(r.drift, std::fabs(o.energy - e0) / e0);
+    r.residual = std::fmax(r.residual, o.constraintError);
+    r.minAbsDetA = std::fmin(r.minAbsDetA, std::fabs(o.detA));
+    r.minAbsDetB = std::fmin(r.minAbsDetB, std::fabs(o.detB));
+    if (o.detA * lastA < 0) r.crossedA = true;
+    if (o.detB * lastB < 0) r.crossedB = true;
+    lastA = o.detA;
+    lastB = o.detB;
+  }
+  r.end = s;
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("3-RRR mass matrix: the kinetic energy of the rods and the plate by finite differences") {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Design d = trial == 0 ? Design{} : randomDesign(rng);
+    DynamicsParams p;
+    for (int i = 0; i < 3; ++i) {
+      p.l1Mass[i] = 0.1 + 0.5 * (u(rng) + 1);
+      p.l2Mass[i] = 0.1 + 0.5 * (u(rng) + 1);
+    }
+    p.platformMass = 0.2 + 0.4 * (u(rng) + 1);
+    const Pose pose = randomPose(d, rng);
+    const Vec9 q = jointAnglesOf(d, pose);
+    Vec9 qd;
+    for (int i = 0; i < 9; ++i) qd[i] = u(rng);
+    const double e = kineticEnergy(d, p, q, qd), ref = bodiesEnergy(d, p, q, qd);
+    INFO("trial " << trial << ": " << e << " vs " << ref);
+    CHECK(std::fabs(e - ref) <= kEnergyFdTol * ref);
+    const Mat9 M = massMatrix(d, p, q);
+    CHECK((M - M.transpose()).cwiseAbs().maxCoeff() == 0.0);
+    CHECK(0.5 * qd.dot(M * qd) == Approx(e).epsilon(1e-14));
+  }
+}
+
+TEST_CASE("3-RRR constraint Jacobian G against central differences of the loop residual") {
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Design d = randomDesign(rng);
+    const Vec9 q = jointAnglesOf(d, randomPose(d, rng));
+    CHECK(loopClosure(d, q).cwiseAbs().maxCoeff() < 1e-12);
+    const Mat69 G = constraintJacobian(d, q);
+    for (int j = 0; j < 9; ++j) {
+      Vec9 e = Vec9::Zero();
+      e[j] = kFdStep;
+      const Vec6 fd = (loopClosure(d, q + e) - loopClosure(d, q - e)) / (2 * kFdStep);
+      CHECK((G.col(j) - fd).cwiseAbs().maxCoeff() < kJacobianFdTol);
+    }
+  }
+}
+
+TEST_CASE("3-RRR passive frictionless motion keeps its energy through both kinds of singularity") {
+  // Three designs, each started fast enough to sweep the workspace: the runs must cross
+  // det A = 0 and det B = 0 (sign changes) and keep the energy within kDriftTol over 10 s.
+  std::mt19937 rng(3);
+  const Design designs[3] = {Design{}, randomDesign(rng), randomDesign(rng)};
+  int crossedBoth = 0;
+  for (int k = 0; k < 3; ++k) {
+    const Model m = passiveModel(designs[k]);
+    const Pose pose = randomPose(designs[k], rng);
+    State s;
+    REQUIRE(initStateFromAngles(m, pose.q, pose.x, Vec3(4.0, -3.0, 2.5), s).ok);
+    const Run r = simulate(m, s, kPassiveSeconds);
+    INFO("design " << k << ": drift " << r.drift << ", residual " << r.residual << ", crossed det A "
+                   << r.crossedA << " det B " << r.crossedB << ", substeps/step " << r.substeps / 10000.0);
+    CHECK(r.drift <= kDriftTol);
+    CHECK(r.residual <= kResidualTol);
+    if (r.crossedA && r.crossedB) ++crossedBoth;
+  }
+  CHECK(crossedBoth >= 2);
+}
+
+TEST_CASE("3-RRR fixed RK4: halving the step divides the change by about 16") {
+  Model m = passiveModel(Design{});
+  m.integrator = Integrator::Fixed;
+  m.dynamics.friction.B = {0.0005, 0.0005, 0.0005};
+  std::mt19937 rng(5);
+  const Pose pose = randomPose(m.design, rng);
+  const auto thetaAfter = [&](double dt) {
+    Model mm = m;
+    mm.dt = dt;
+    State s;
+    REQUIRE(initStateFromAngles(mm, pose.q, pose.x, Vec3(1.0, -0.5, 0.8), s).ok);
+    const long n = std::lround(0.5 / dt);
+    for (long i = 0; i < n; ++i) REQUIRE(step(mm, s).ok);
+    return Vec3(s.q.head<3>());
+  };
+  const Vec3 a = thetaAfter(4e-3), b = thetaAfter(2e-3), c = thetaAfter(1e-3);
+  const double d1 = (a - b).cwiseAbs().maxCoeff(), d2 = (b - c).cwiseAbs().maxCoeff();
+  INFO("changes " << d1 << " then " << d2 << ", ratio " << d1 / d2);
+  CHECK(d1 / d2 >= kMinHalvingRatio);
+  CHECK(d2 > 0.0);
+}
+
+TEST_CASE("3-RRR error control: the default tolerance within 1e-8 rad of a 1000x tighter run") {
+  Model m = passiveModel(Design{});
+  std::mt19937 rng(9);
+  const Pose pose = randomPose(m.design, rng);
+  State s;
+  REQUIRE(initStateFromAngles(m, pose.q, pose.x, Vec3(3.0, -2.0, 1.5), s).ok);
+  Model tight = m;
+  tight.tolerance = m.tolerance / 1000.0;
+  State a = s, b = s;
+  double worst = 0.0;
+  for (int i = 0; i < 3000; ++i) {
+    REQUIRE(step(m, a).ok);
+    REQUIRE(step(tight, b).ok);
+    worst = std::fmax(worst, (a.q.head<6>() - b.q.head<6>()).cwiseAbs().maxCoeff());
+  }
+  INFO("worst |Δθ, Δβ| over 3 s: " << worst);
+  CHECK(worst <= kTightTrajectoryTol);
+}
+
+TEST_CASE("3-RRR power balance: the energy change equals the work of torques and wrench minus friction") {
+  Model m;  // default friction at B and C, PI-D
+  m.dynamics.friction.A = {0.001, 0.002, 0.0015};
+  // The PI-D's fastest mode on an input bar alone is D/J ≈ 1000 1/s: sample the power at
+  // 0.1 ms so that Simpson's rule resolves it (the check is on the physics, not the quadrature).
+  m.dt = 1e-4;
+  State s;
+  REQUIRE(initStateFromPose(m, Vec3(0.01, -0.005, 0.05), Working{Sign::Plus, Sign::Plus, Sign::Plus}, Vec3::Zero(), s).ok);
+  const fivebar::Check sp = setSetpoint(m, s, s.setpoint + Vec3(0.06, -0.05, 0.04));
+  INFO(sp.message);
+  REQUIRE(sp.ok);
+  REQUIRE(setWrench(m, s, Vec3(0.5, -0.3, 0.02)).ok);
+  const auto power = [&](const State& st) {
+    return st.tau.dot(st.qd.head<3>()) + st.wrench.dot(st.qd.tail<3>()) - frictionPower(m.dynamics, st.qd);
+  };
+  const double e0 = observe(m, s).energy;
+  // Simpson over pairs of 1 ms steps (the integrand is smooth: τ from the smooth state).
+  double work = 0.0, workAbs = 0.0;
+  for (int i = 0; i < 10000; ++i) {
+    const double p0 = power(s);
+    REQUIRE(step(m, s).ok);
+    const double p1 = power(s);
+    REQUIRE(step(m, s).ok);
+    const double p2 = power(s);
+    const double w = 2 * m.dt / 6.0 * (p0 + 4 * p1 + p2);
+    work += w;
+    workAbs += std::fabs(w);
+  }
+  const double de = observe(m, s).energy - e0;
+  INFO("ΔE " << de << " J, work " << work << " J (|work| summed " << workAbs << ")");
+  CHECK(workAbs > 1e-3);
+  CHECK(std::fabs(de - work) <= kPowerBalanceTol * workAbs);
+}
+
+TEST_CASE("3-RRR PI-D reaches its setpoint and a state copy re-steps bit for bit") {
+  Model m;
+  std::mt19937 rng(17);
+  const Pose pose = randomPose(m.design, rng);
+  State s;
+  REQUIRE(initStateFromAngles(m, pose.q, pose.x, Vec3::Zero(), s).ok);
+  const Vec3 target = pose.q + Vec3(0.1, 0.05, -0.08);
+  REQUIRE(setSetpoint(m, s, target).ok);
+  for (int i = 0; i < 5000; ++i) REQUIRE(step(m, s).ok);
+  State copy = s;
+  for (int i = 0; i < 200000; ++i) REQUIRE(step(m, s).ok);  // 205 s: the slow integral pole
+  INFO("error " << (s.q.head<3>() - target).transpose());
+  CHECK((s.q.head<3>() - target).cwiseAbs().maxCoeff() < 1e-3);
+  for (int i = 0; i < 200000; ++i) REQUIRE(step(m, copy).ok);
+  CHECK(copy == s);
+}
+
+TEST_CASE("3-RRR bad input changes nothing: start states, setpoints, wrenches, models") {
+  Model m;
+  State s;
+  REQUIRE(initStateFromPose(m, Vec3(0, 0, 0), Working{Sign::Plus, Sign::Plus, Sign::Plus}, Vec3::Zero(), s).ok);
+  const State before = s;
+  CHECK_FALSE(setSetpoint(m, s, Vec3(NAN, 0, 0)).ok);
+  CHECK_FALSE(setSetpoint(m, s, Vec3(1e4, 0, 0)).ok);
+  CHECK_FALSE(setWrench(m, s, Vec3(0, 2e3, 0)).ok);
+  CHECK(s == before);
+  Model bad = m;
+  bad.dynamics.l2Mass[1] = -1.0;
+  const fivebar::Check c = checkModel(bad);
+  CHECK_FALSE(c.ok);
+  CHECK(c.message.find("l2_mass[1]") != std::string::npos);
+  bad = m;
+  bad.dynamics.platformInertia = 0.0;
+  CHECK_FALSE(checkModel(bad).ok);
+  bad = m;
+  bad.control.P[2] = 1e9;
+  CHECK_FALSE(checkModel(bad).ok);
+  State t;
+  CHECK_FALSE(initStateFromPose(m, Vec3(5.0, 0, 0), Working{Sign::Plus, Sign::Plus, Sign::Plus}, Vec3::Zero(), t).ok);
+}
