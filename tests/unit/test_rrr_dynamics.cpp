@@ -278,3 +278,47 @@ TEST_CASE("3-RRR bad input changes nothing: start states, setpoints, wrenches, m
   State t;
   CHECK_FALSE(initStateFromPose(m, Vec3(5.0, 0, 0), Working{Sign::Plus, Sign::Plus, Sign::Plus}, Vec3::Zero(), t).ok);
 }
+
+TEST_CASE("3-RRR computed torque tracks its setpoint with the gains as accelerations") {
+  Model m;
+  m.control.type = ControlType::ComputedTorque;
+  m.control.P = {100, 100, 100};
+  m.control.I = {50, 50, 50};
+  m.control.D = {20, 20, 20};
+  State s;
+  REQUIRE(initStateFromPose(m, Vec3(0.01, -0.005, 0.05), Working{Sign::Plus, Sign::Plus, Sign::Plus}, Vec3::Zero(), s).ok);
+  const Vec3 target = s.setpoint + Vec3(0.06, -0.05, 0.04);
+  REQUIRE(setSetpoint(m, s, target).ok);
+  // e⃛ + D ë + P ė + I e = 0 per joint, independent of the robot's inertia: after 3 s the
+  // error is what the decoupled third-order law gives, the same for each joint relative to its step.
+  for (int i = 0; i < 3000; ++i) REQUIRE(step(m, s).ok);
+  const fivebar::ControlStatus status = observe(m, s).control;
+  CHECK_FALSE(status.regularised);
+  const Vec3 err = target - s.q.head<3>();
+  const Vec3 rel(err[0] / 0.06, err[1] / -0.05, err[2] / 0.04);
+  INFO("relative errors " << rel.transpose());
+  // The error law integrated on its own (RK4, h = 10 µs): y = (e, z, ė), ż = e,
+  // ë = −θ̈ = −(P e + I z + D ė), from e = 1 (the step), z = 0, ė = 0.
+  double y[3] = {1.0, 0.0, 0.0};
+  const auto f = [&](const double* x, double* dx) {
+    dx[0] = x[2];
+    dx[1] = x[0];
+    dx[2] = -(100.0 * x[0] + 50.0 * x[1] + 20.0 * x[2]);
+  };
+  constexpr double h = 1e-5;
+  for (int i = 0; i < 300000; ++i) {
+    double k1[3], k2[3], k3[3], k4[3], t[3];
+    f(y, k1);
+    for (int j = 0; j < 3; ++j) t[j] = y[j] + 0.5 * h * k1[j];
+    f(t, k2);
+    for (int j = 0; j < 3; ++j) t[j] = y[j] + 0.5 * h * k2[j];
+    f(t, k3);
+    for (int j = 0; j < 3; ++j) t[j] = y[j] + h * k3[j];
+    f(t, k4);
+    for (int j = 0; j < 3; ++j) y[j] += h / 6.0 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
+  }
+  INFO("linear error law: " << y[0]);
+  CHECK(std::fabs(rel[0] - y[0]) < 1e-6);
+  CHECK(std::fabs(rel[0] - rel[1]) < 1e-6);  // decoupled: the same normalised response
+  CHECK(std::fabs(rel[0] - rel[2]) < 1e-6);
+}
