@@ -240,6 +240,7 @@ TEST_CASE("3-RRR power balance: the energy change equals the work of torques and
 
 TEST_CASE("3-RRR PI-D reaches its setpoint and a state copy re-steps bit for bit") {
   Model m;
+  m.control.I = {5.0, 5.0, 5.0};  // the integral pole near −I/P = −0.5 1/s: settled in 40 s
   std::mt19937 rng(17);
   const Pose pose = randomPose(m.design, rng);
   State s;
@@ -248,10 +249,10 @@ TEST_CASE("3-RRR PI-D reaches its setpoint and a state copy re-steps bit for bit
   REQUIRE(setSetpoint(m, s, target).ok);
   for (int i = 0; i < 5000; ++i) REQUIRE(step(m, s).ok);
   State copy = s;
-  for (int i = 0; i < 200000; ++i) REQUIRE(step(m, s).ok);  // 205 s: the slow integral pole
+  for (int i = 0; i < 35000; ++i) REQUIRE(step(m, s).ok);
   INFO("error " << (s.q.head<3>() - target).transpose());
-  CHECK((s.q.head<3>() - target).cwiseAbs().maxCoeff() < 1e-3);
-  for (int i = 0; i < 200000; ++i) REQUIRE(step(m, copy).ok);
+  CHECK((s.q.head<3>() - target).cwiseAbs().maxCoeff() < 1e-8);
+  for (int i = 0; i < 35000; ++i) REQUIRE(step(m, copy).ok);
   CHECK(copy == s);
 }
 
