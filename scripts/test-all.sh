@@ -84,7 +84,7 @@ if [ $native_ok = 0 ]; then
   t=$(date +%s)
   build/native/tests/soak/fivebar_soak --steps 10000000 >"$logdir/soak.log" 2>&1
   rc=$?
-  record soak $rc "$(grep -m1 -oE '^soak: [0-9]+ steps' "$logdir/soak.log" | cut -d' ' -f2) steps, $(grep -oE 'max residual [^ ]+ m' "$logdir/soak.log"), $(grep -oE 'growth [0-9]+ kB' "$logdir/soak.log") RSS ($(elapsed "$t"))"
+  record soak $rc "$(grep -m1 -oE '^soak: [0-9]+ steps' "$logdir/soak.log" | cut -d' ' -f2) steps + $(grep -m1 -oE '3-RRR [0-9]+ steps' "$logdir/soak.log" | cut -d' ' -f2) 3-RRR steps, $(grep -oE 'max residual [^ ]+ m' "$logdir/soak.log"), $(grep -oE 'growth [0-9]+ kB' "$logdir/soak.log") RSS ($(elapsed "$t"))"
   [ $rc = 0 ] || tail -8 "$logdir/soak.log"
 fi
 

@@ -7,11 +7,13 @@
 // (the adaptive integrator giving up) fails the soak (issue 14: none in the 10M steps). The plot/trace ring buffers of the
 // UI (src/ui/history.hpp) are fed at the plot period. Memory (VmRSS from /proc/self/status)
 // must not grow by more than kMaxRssGrowthKb between the end of the first episode and the end.
-//   fivebar_soak [--steps N] [--seed S] [--verbose]   N default 10000000 (the long form);
+//   fivebar_soak [--steps N] [--rrr-steps M] [--seed S] [--verbose]   N default 10000000 (the
+//   long form), M default N/10: the 3-RRR's part (rrr_soak.hpp), run after the five-bar's;
 //   --verbose prints the model and state (hex floats) of the first failed step.
 // Exit 0 when every check held; prints one summary line (and the figures) either way.
 #include "fivebar/loci.hpp"
 #include "fivebar/simulation.hpp"
+#include "rrr_soak.hpp"
 #include "ui/history.hpp"
 
 #include <chrono>
@@ -227,25 +229,30 @@ class Soak {
 int main(int argc, char** argv) {
   std::int64_t steps = kDefaultSteps;
   std::uint64_t seed = 20190910;
+  std::int64_t rrrSteps = -1;  // default: steps / 10
   bool verbose = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--verbose") {
       verbose = true;
-    } else if ((a == "--steps" || a == "--seed") && i + 1 < argc) {
+    } else if ((a == "--steps" || a == "--seed" || a == "--rrr-steps") && i + 1 < argc) {
       char* end = nullptr;
       const long long v = std::strtoll(argv[++i], &end, 10);
-      if (*end != '\0' || v <= 0) {
+      if (*end != '\0' || v < 0 || (v == 0 && a != "--rrr-steps")) {
         std::fprintf(stderr, "soak: %s needs a positive integer\n", a.c_str());
         return 2;
       }
-      if (a == "--steps") steps = v; else seed = static_cast<std::uint64_t>(v);
+      if (a == "--steps") steps = v;
+      else if (a == "--rrr-steps") rrrSteps = v;
+      else seed = static_cast<std::uint64_t>(v);
     } else {
-      std::fprintf(stderr, "usage: fivebar_soak [--steps N] [--seed S] [--verbose]   (N default %lld)\n",
+      std::fprintf(stderr,
+                   "usage: fivebar_soak [--steps N] [--rrr-steps M] [--seed S] [--verbose]   (N default %lld, M N/10)\n",
                    static_cast<long long>(kDefaultSteps));
       return 2;
     }
   }
+  if (rrrSteps < 0) rrrSteps = steps / 10;
   const auto t0 = std::chrono::steady_clock::now();
   const long rssStart = statusKb("VmRSS:");
   ui::Ring<ui::PlotSample> plots(ui::kPlotCapacity);
@@ -257,8 +264,12 @@ int main(int argc, char** argv) {
     soak.episode(steps - st.steps, st, plots, trace);
     if (rssWarm < 0) rssWarm = statusKb("VmRSS:");  // after the first episode: buffers allocated
   }
+  const auto tRrr = std::chrono::steady_clock::now();
+  const double secs = std::chrono::duration<double>(tRrr - t0).count();
+  fivebar::soak::RrrStats rs;
+  fivebar::soak::RrrSoak(seed + 1).run(rrrSteps, rs);
+  const double rrrSecs = std::chrono::duration<double>(std::chrono::steady_clock::now() - tRrr).count();
   const long rssEnd = statusKb("VmRSS:"), hwm = statusKb("VmHWM:");
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const long growth = rssEnd - rssWarm;
   const bool memOk = rssStart < 0 || growth < kMaxRssGrowthKb;
   const bool crossed = st.parallelCrossings > 0 && st.serialCrossings > 0;
@@ -280,8 +291,22 @@ int main(int argc, char** argv) {
     std::printf("soak: step failure x%lld: %s\n", static_cast<long long>(count), reason.c_str());
   if (st.stepFailures && verbose) std::printf("soak: first step failure: %s\n", st.firstFailure.c_str());
   if (st.violations) std::printf("soak: first violation: %s\n", st.firstViolation.c_str());
-  const bool ok = st.violations == 0 && st.stepFailures == 0 && memOk && crossed;  // issue 14: no failed step
+  std::printf("soak: 3-RRR %lld steps in %.1f s, %lld episodes, %lld events (%lld rejected); crossings parallel "
+              "%lld serial %lld; step failures %lld; max residual %.3g m; violations %lld\n",
+              static_cast<long long>(rs.steps), rrrSecs, static_cast<long long>(rs.episodes),
+              static_cast<long long>(rs.events), static_cast<long long>(rs.rejectedEvents),
+              static_cast<long long>(rs.parallelCrossings), static_cast<long long>(rs.serialCrossings),
+              static_cast<long long>(rs.stepFailures), rs.maxResidual, static_cast<long long>(rs.violations));
+  for (const auto& [reason, count] : rs.failureReasons)
+    std::printf("soak: 3-RRR step failure x%lld: %s\n", static_cast<long long>(count), reason.c_str());
+  if (!rs.firstProblem.empty()) std::printf("soak: 3-RRR first problem: %s\n", rs.firstProblem.c_str());
+  // Crossings are required once the 3-RRR part is long enough to hold passive episodes.
+  constexpr std::int64_t kRrrCrossingSteps = 200000;
+  const bool rrrOk = rs.steps >= rrrSteps && rs.violations == 0 && rs.stepFailures == 0 &&
+                     (rrrSteps < kRrrCrossingSteps || (rs.parallelCrossings > 0 && rs.serialCrossings > 0));
+  const bool ok = st.violations == 0 && st.stepFailures == 0 && memOk && crossed && rrrOk;  // issue 14: no failed step
   std::printf("soak: %s\n", ok ? "ok" : (!crossed ? "FAILED (no singularity crossed)"
-                                        : st.stepFailures ? "FAILED (failed steps)" : "FAILED"));
+                                        : st.stepFailures ? "FAILED (failed steps)"
+                                        : !rrrOk ? "FAILED (3-RRR part)" : "FAILED"));
   return ok ? 0 : 1;
 }
