@@ -112,6 +112,22 @@ std::string formatCsvNumber(double v) {
 
 int controlLimitedCode(const ControlStatus& c) { return (c.saturated ? 1 : 0) + (c.regularised ? 2 : 0); }
 
+namespace {
+
+// Appends v's text at p from the column's cache (formatting it only when v changed bitwise).
+char* writeCell(CsvCell& c, char* p, double v) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  if (c.len == 0 || bits != c.bits) {
+    c.bits = bits;
+    c.len = static_cast<int>(writeNumber(c.text, v) - c.text);
+  }
+  std::memcpy(p, c.text, static_cast<std::size_t>(c.len));
+  return p + c.len;
+}
+
+}  // namespace
+
 void CsvRowWriter::append(std::string& out, const Outputs& o) {
   const double v[kColumns] = {o.t,          o.theta.x(),  o.theta.y(),     o.setpoint.x(), o.setpoint.y(),
                               o.omega.x(),  o.omega.y(),  o.pose.p.x(),    o.pose.p.y(),   o.tau.x(),
@@ -120,21 +136,29 @@ void CsvRowWriter::append(std::string& out, const Outputs& o) {
   char buf[kColumns * 33 + 8];
   char* p = buf;
   for (int i = 0; i < kColumns; ++i) {
-    Cell& c = cells_[i];
-    // Setpoints and forces hold for long stretches: their text is reused (bitwise equal
-    // value, so the same digits), which saves about a third of the formatting.
-    std::uint64_t bits;
-    std::memcpy(&bits, &v[i], sizeof bits);
-    if (c.len == 0 || bits != c.bits) {
-      c.bits = bits;
-      c.len = static_cast<int>(writeNumber(c.text, v[i]) - c.text);
-    }
-    std::memcpy(p, c.text, static_cast<std::size_t>(c.len));
-    p += c.len;
+    p = writeCell(cells_[i], p, v[i]);
     *p++ = ',';
   }
   *p++ = static_cast<char>('0' + controlLimitedCode(o.control));
   *p++ = '\n';
+  out.append(buf, static_cast<std::size_t>(p - buf));
+}
+
+const char* const kRrrCsvHeader =
+    "t,theta1,theta2,theta3,theta1_d,theta2_d,theta3_d,omega1,omega2,omega3,x,y,phi,tau1,tau2,tau3,fx,fy,mz,"
+    "detA,detB,energy,constraint_error";
+
+void RrrCsvRowWriter::append(std::string& out, const rrr::Outputs& o) {
+  const double v[kColumns] = {o.t,        o.theta[0],    o.theta[1],    o.theta[2],    o.setpoint[0], o.setpoint[1],
+                              o.setpoint[2], o.omega[0], o.omega[1],    o.omega[2],    o.pose[0],     o.pose[1],
+                              o.pose[2],  o.tau[0],      o.tau[1],      o.tau[2],      o.wrench[0],   o.wrench[1],
+                              o.wrench[2], o.detA,       o.detB,        o.energy,      o.constraintError};
+  char buf[kColumns * 33 + 8];
+  char* p = buf;
+  for (int i = 0; i < kColumns; ++i) {
+    p = writeCell(cells_[i], p, v[i]);
+    *p++ = i + 1 < kColumns ? ',' : '\n';
+  }
   out.append(buf, static_cast<std::size_t>(p - buf));
 }
 

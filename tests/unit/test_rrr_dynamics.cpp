@@ -6,7 +6,11 @@
 // wrench, and bitwise save/restore.
 #include "fivebar/rrr/dynamics.hpp"
 #include "fivebar/rrr/simulation.hpp"
+#include "io/csv.hpp"
 #include "rrr_fixtures.hpp"
+
+#include <algorithm>
+#include <string>
 
 #include <catch2/catch.hpp>
 
@@ -322,4 +326,33 @@ TEST_CASE("3-RRR computed torque tracks its setpoint with the gains as accelerat
   CHECK(std::fabs(rel[0] - y[0]) < 1e-6);
   CHECK(std::fabs(rel[0] - rel[1]) < 1e-6);  // decoupled: the same normalised response
   CHECK(std::fabs(rel[0] - rel[2]) < 1e-6);
+}
+
+TEST_CASE("3-RRR CSV: the header of issue 16 and one exact row per sample") {
+  CHECK(std::string(fivebar::kRrrCsvHeader) ==
+        "t,theta1,theta2,theta3,theta1_d,theta2_d,theta3_d,omega1,omega2,omega3,x,y,phi,tau1,tau2,tau3,fx,fy,mz,"
+        "detA,detB,energy,constraint_error");
+  Model m;
+  State s;
+  REQUIRE(initStateFromPose(m, Vec3(0.01, -0.005, 0.05), Working{Sign::Plus, Sign::Plus, Sign::Plus}, Vec3::Zero(), s).ok);
+  REQUIRE(setWrench(m, s, Vec3(0.5, -0.25, 0.125)).ok);
+  fivebar::RrrCsvRowWriter rows;
+  std::string csv;
+  for (int i = 0; i < 3; ++i) {
+    rows.append(csv, observe(m, s));
+    REQUIRE(step(m, s).ok);
+  }
+  // 3 rows of 23 numbers; each reads back exactly (shortest round-trip digits)
+  int lines = 0;
+  std::size_t start = 0;
+  while (start < csv.size()) {
+    const std::size_t end = csv.find('\n', start);
+    REQUIRE(end != std::string::npos);
+    const std::string line = csv.substr(start, end - start);
+    CHECK(std::count(line.begin(), line.end(), ',') == 22);
+    CHECK(line.find(",0.5,-0.25,0.125,") != std::string::npos);  // the wrench columns
+    ++lines;
+    start = end + 1;
+  }
+  CHECK(lines == 3);
 }
