@@ -5,7 +5,9 @@
 // control against a 1000× tighter run, the power balance with friction, control and a
 // wrench, and bitwise save/restore.
 #include "fivebar/rrr/dynamics.hpp"
+#include "fivebar/rrr/kinetostatics.hpp"
 #include "fivebar/rrr/simulation.hpp"
+#include "fivebar/rrr/slices.hpp"
 #include "io/csv.hpp"
 #include "rrr_fixtures.hpp"
 
@@ -355,4 +357,131 @@ TEST_CASE("3-RRR CSV: the header of issue 16 and one exact row per sample") {
     start = end + 1;
   }
   CHECK(lines == 3);
+}
+
+// ---- the physics of the carried-over lessons (issue 16, 3a–3c) ----
+namespace {
+
+// A pose of the default robot exactly on its parallel singularity: det A of a working mode
+// at φ = 0 changes sign along a horizontal line of the workspace; bisected to round-off.
+Pose parallelSingularPose(const Design& d) {
+  constexpr double kStep = 0.0005;
+  for (int wi = 0; wi < 8; ++wi) {
+    const Working w{wi & 1 ? Sign::Minus : Sign::Plus, wi & 2 ? Sign::Minus : Sign::Plus,
+                    wi & 4 ? Sign::Minus : Sign::Plus};
+    for (int row = 0; row <= 40; ++row) {
+      const double y = -0.1 + 0.005 * row;
+      double prev = 0.0;
+      bool havePrev = false;
+      for (int i = 0; i <= 400; ++i) {
+        const double x = -0.1 + kStep * i;
+        double detA;
+        if (!workspaceDetA(d, Vec2(x, y), 0.0, w, detA)) {
+          havePrev = false;
+          continue;
+        }
+        if (havePrev && (detA > 0) != (prev > 0)) {
+          double lo = x - kStep, hi = x, a0 = prev;
+          for (int it = 0; it < 80; ++it) {
+            const double mid = 0.5 * (lo + hi);
+            double dm;
+            if (!workspaceDetA(d, Vec2(mid, y), 0.0, w, dm)) break;
+            if ((dm > 0) == (a0 > 0)) lo = mid; else hi = mid;
+          }
+          const InverseSolutions ik = solveInverse(d, Vec3(0.5 * (lo + hi), y, 0.0));
+          for (int k = 0; k < ik.count; ++k)
+            if (ik.working[k] == w) return ik.pose[k];
+        }
+        prev = detA;
+        havePrev = true;
+      }
+    }
+  }
+  FAIL("no parallel singularity found at φ = 0");
+  return Pose{};
+}
+
+// The wrench at the platform origin p of a force F whose line passes through point c.
+Vec3 wrenchOfForce(const Vec3& pose, const Vec2& c, const Vec2& F) {
+  const Vec2 r = c - pose.head<2>();
+  return Vec3(F.x(), F.y(), r.x() * F.y() - r.y() * F.x());
+}
+
+}  // namespace
+
+TEST_CASE("3-RRR lesson physics (a): a stretched leg resists a force along it with zero torques") {
+  Model m;
+  const Design& d = m.design;
+  // leg 1 stretched: C1 at l1 + l2 from A1 towards the centre, φ = 0
+  const Vec2 dir = (Vec2::Zero() - d.base[0]).normalized();
+  const Vec2 c1 = d.base[0] + (d.l1[0] + d.l2[0]) * dir;
+  const Vec3 x(c1.x() - d.platform[0].x(), c1.y() - d.platform[0].y(), 0.0);
+  const InverseSolutions ik = solveInverse(d, x);
+  REQUIRE(ik.count > 0);
+  CHECK(ik.working[0][0] == Sign::Zero);  // leg 1 on its serial singularity
+  State s;
+  REQUIRE(initStateFromAngles(m, ik.pose[0].q, x, Vec3::Zero(), s).ok);
+  const Outputs o0 = observe(m, s);
+  INFO("det B at the start " << o0.detB);
+  CHECK(std::fabs(o0.detB) < 1e-12);
+  // 5 N along the leg (compression), through C1
+  REQUIRE(setWrench(m, s, wrenchOfForce(x, c1, -5.0 * dir)).ok);
+  for (int i = 0; i < 60000; ++i) REQUIRE(step(m, s).ok);
+  const Outputs o = observe(m, s);
+  INFO("after 60 s: tau = " << o.tau.transpose() << ", moved " << (o.pose - x).transpose());
+  CHECK(o.tau.cwiseAbs().maxCoeff() < 1e-6);
+  CHECK((o.theta - ik.pose[0].q).cwiseAbs().maxCoeff() < 1e-6);
+}
+
+TEST_CASE("3-RRR lesson physics (b, c): at a parallel singularity a wrench through the bars' meeting point is held, one across it is not") {
+  Model m;
+  const Pose sp = parallelSingularPose(m.design);
+  Kinetostatics ks;
+  computeKinetostatics(m.design, sp, platformCircumradius(m.design), ks);
+  Statics probe;
+  solveStatics(ks, Vec3(1.0, 0.0, 0.0), probe);
+  REQUIRE(probe.parallel);
+  REQUIRE(probe.concurrent);
+  const Vec2 O = probe.centre;
+  INFO("singular pose " << sp.x.transpose() << ", det A " << ks.m.detA << ", bars meet at " << O.transpose());
+  const Vec2 F(0.0, 2.0);
+  // (b) through O: resisted, the torques settle on the line of eq. (16) generalised
+  const Vec3 held = wrenchOfForce(sp.x, O, F);
+  Statics st;
+  solveStatics(ks, held, st);
+  CHECK(st.s.result != fivebar::StaticsCase::NotResistible);
+  State s;
+  REQUIRE(initStateFromAngles(m, sp.q, sp.x, Vec3::Zero(), s).ok);
+  REQUIRE(setWrench(m, s, held).ok);
+  Vec3 tauAt100 = Vec3::Zero();
+  for (int i = 1; i <= 200000; ++i) {
+    REQUIRE(step(m, s).ok);
+    if (i == 100000) tauAt100 = s.tau;
+  }
+  // distance of τ from the torque line τ0 + s·d, relative to |τ|
+  const Vec3 tau0 = st.s.tau, dline = st.s.basis.col(0).normalized();
+  const Vec3 off = (s.tau - tau0) - dline * dline.dot(s.tau - tau0);
+  INFO("(b) tau(100 s) " << tauAt100.transpose() << ", tau(200 s) " << s.tau.transpose() << ", off the line "
+                         << off.norm());
+  CHECK((s.tau - tauAt100).norm() < 1e-3 * (1.0 + s.tau.norm()));
+  CHECK(off.norm() < 1e-2 * (1.0 + s.tau.norm()));
+  // (c) the same force 3 cm beside O: it works on the uncontrolled twist; |τ| keeps growing
+  const Vec2 beside = O + 0.03 * Vec2(1.0, 0.0);
+  State c;
+  REQUIRE(initStateFromAngles(m, sp.q, sp.x, Vec3::Zero(), c).ok);
+  REQUIRE(setWrench(m, c, wrenchOfForce(sp.x, beside, F)).ok);
+  double at100 = 0.0, at200 = 0.0, last = 0.0;
+  bool growing = true;  // |τ| sampled every 25 s rises each time
+  for (int i = 1; i <= 200000; ++i) {
+    REQUIRE(step(m, c).ok);
+    if (i % 25000 == 0) {
+      growing = growing && c.tau.norm() > last;
+      last = c.tau.norm();
+    }
+    if (i == 100000) at100 = c.tau.norm();
+  }
+  at200 = c.tau.norm();
+  CHECK(growing);
+  INFO("(c) |tau| at 100 s " << at100 << ", at 200 s " << at200);
+  CHECK(at200 > 1.2 * at100);
 }
