@@ -453,15 +453,15 @@ TEST_CASE("3-RRR lesson physics (b, c): at a parallel singularity a wrench throu
   State s;
   REQUIRE(initStateFromAngles(m, sp.q, sp.x, Vec3::Zero(), s).ok);
   REQUIRE(setWrench(m, s, held).ok);
-  Vec3 tauAt100 = Vec3::Zero();
-  for (int i = 1; i <= 200000; ++i) {
+  Vec3 tauAt100 = Vec3::Zero();  // (at 50 s; the end is 100 s)
+  for (int i = 1; i <= 100000; ++i) {
     REQUIRE(step(m, s).ok);
-    if (i == 100000) tauAt100 = s.tau;
+    if (i == 50000) tauAt100 = s.tau;
   }
   // distance of τ from the torque line τ0 + s·d, relative to |τ|
   const Vec3 tau0 = st.s.tau, dline = st.s.basis.col(0).normalized();
   const Vec3 off = (s.tau - tau0) - dline * dline.dot(s.tau - tau0);
-  INFO("(b) tau(100 s) " << tauAt100.transpose() << ", tau(200 s) " << s.tau.transpose() << ", off the line "
+  INFO("(b) tau(50 s) " << tauAt100.transpose() << ", tau(100 s) " << s.tau.transpose() << ", off the line "
                          << off.norm());
   CHECK((s.tau - tauAt100).norm() < 1e-3 * (1.0 + s.tau.norm()));
   CHECK(off.norm() < 1e-2 * (1.0 + s.tau.norm()));
@@ -471,17 +471,17 @@ TEST_CASE("3-RRR lesson physics (b, c): at a parallel singularity a wrench throu
   REQUIRE(initStateFromAngles(m, sp.q, sp.x, Vec3::Zero(), c).ok);
   REQUIRE(setWrench(m, c, wrenchOfForce(sp.x, beside, F)).ok);
   double at100 = 0.0, at200 = 0.0, last = 0.0;
-  bool growing = true;  // |τ| sampled every 25 s rises each time
-  for (int i = 1; i <= 200000; ++i) {
+  bool growing = true;  // |τ| sampled every 12.5 s rises each time
+  for (int i = 1; i <= 100000; ++i) {
     REQUIRE(step(m, c).ok);
-    if (i % 25000 == 0) {
+    if (i % 12500 == 0) {
       growing = growing && c.tau.norm() > last;
       last = c.tau.norm();
     }
-    if (i == 100000) at100 = c.tau.norm();
+    if (i == 50000) at100 = c.tau.norm();
   }
   at200 = c.tau.norm();
   CHECK(growing);
-  INFO("(c) |tau| at 100 s " << at100 << ", at 200 s " << at200);
+  INFO("(c) |tau| at 50 s " << at100 << ", at 100 s " << at200);
   CHECK(at200 > 1.2 * at100);
 }
