@@ -1,6 +1,6 @@
-// fk / ik commands (kinematics_command.hpp). The five-bar's file goes through the existing
-// scenario parser (loadScenarioFile), the 3-RRR's through rrr_scenario.hpp; the solutions of
-// both come from the generic interface ParallelMechanism<N> (mechanism.hpp).
+// fk / ik commands (kinematics_command.hpp). Both robots' files go through the one scenario
+// parser (parseScenario, "robot" says which); the solutions of both come from the generic
+// interface ParallelMechanism<N> (mechanism.hpp).
 #include "io/kinematics_command.hpp"
 
 #include "fivebar/mechanism.hpp"
@@ -119,14 +119,13 @@ int runKinematicsCommand(const std::string& command, const std::vector<std::stri
     return 2;
   }
   if (path.empty()) { err << command << ": --scenario FILE.json is required\n" << kUsage; return 2; }
-  std::string text, error, robot;
+  std::string text, error;
   if (!readText(path, text, error)) { err << command << ": " << error << "\n"; return 1; }
-  if (!scenarioRobot(text, robot, error)) { err << command << ": " << path << ": " << error << "\n"; return 1; }
+  const ScenarioParse p = parseScenario(text);  // the one parser, for both robots
+  if (!p.ok) { err << command << ": " << path << ": " << p.message << "\n"; return 1; }
   Json result;
-  if (robot == "3-RRR") {
-    const RrrScenarioParse p = parseRrrScenario(text);
-    if (!p.ok) { err << command << ": " << path << ": " << p.message << "\n"; return 1; }
-    const RrrScenario& s = p.scenario;
+  if (p.scenario.robot == Robot::Rrr) {
+    const RrrScenario& s = p.scenario.rrr;
     const rrr::RrrMechanism mech(s.design);
     if (forward && s.initial != RrrScenario::Initial::Theta) {
       err << command << ": " << path << ": initial.theta: missing (fk solves for the inputs theta)\n";
@@ -138,16 +137,6 @@ int runKinematicsCommand(const std::string& command, const std::vector<std::stri
     }
     result = forward ? forwardJson<3>(mech, s.theta, 2, {}) : inverseJson<3>(mech, s.pose);
   } else {
-    ScenarioParse p;
-    Json j = Json::parse(text);  // valid: scenarioRobot parsed it
-    if (!j.contains("robot")) {
-      p = loadScenarioFile(path);
-    } else {  // "robot": "five-bar" explicitly: the five-bar parser does not know the key yet
-      j.erase("robot");
-      p = parseScenario(j.dump());
-      if (!p.ok) p.message = path + ": " + p.message;
-    }
-    if (!p.ok) { err << command << ": " << p.message << "\n"; return 1; }
     const Scenario& s = p.scenario;
     const FiveBarMechanism mech(s.model.design);
     if (forward && s.initial.kind != InitialState::Kind::Angles) {

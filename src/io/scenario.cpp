@@ -3,9 +3,9 @@
 // types and out-of-range values are errors naming the key path.
 #include "io/scenario.hpp"
 
+#include "io/json_reader.hpp"
+#include "io/rrr_scenario_json.hpp"
 #include "io/timeline.hpp"
-
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -21,93 +21,9 @@ namespace fivebar {
 
 namespace {
 
-using Json = nlohmann::ordered_json;
-
-constexpr int kMaxJsonDepth = 64;  // arrays/objects inside each other (also inside "lab")
-
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
-// Collects the first error; every reader returns false once an error is set.
-class Reader {
- public:
-  std::string error;
-
-  bool fail(const std::string& path, const std::string& why) {
-    if (error.empty()) error = path + ": " + why;
-    return false;
-  }
-
-  bool object(const Json& j, const std::string& path, std::initializer_list<const char*> keys) {
-    if (!j.is_object()) return fail(path.empty() ? "(top level)" : path, "must be an object");
-    for (auto it = j.begin(); it != j.end(); ++it) {
-      bool known = false;
-      for (const char* k : keys) known = known || it.key() == k;
-      if (!known) {
-        std::string list;
-        for (const char* k : keys) list += std::string(list.empty() ? "" : ", ") + k;
-        return fail(join(path, it.key()), "unknown key (allowed here: " + list + ")");
-      }
-    }
-    return true;
-  }
-
-  // A number in [lo, hi]; `unit` for the message.
-  bool number(const Json& j, const std::string& path, double lo, double hi, const char* unit,
-              double& out) {
-    if (!j.is_number()) return fail(path, "must be a number");
-    const double v = j.get<double>();
-    if (!std::isfinite(v) || v < lo || v > hi)
-      return fail(path, "must be a finite number in [" + num(lo) + ", " + num(hi) + "]" +
-                            (unit[0] ? std::string(" ") + unit : std::string()) + ", got " + num(v));
-    out = v;
-    return true;
-  }
-
-  // A number > lo (exclusive) and ≤ hi.
-  bool positive(const Json& j, const std::string& path, double hi, const char* unit, double& out) {
-    if (!j.is_number()) return fail(path, "must be a number");
-    const double v = j.get<double>();
-    if (!std::isfinite(v) || v <= 0.0 || v > hi)
-      return fail(path, "must be a finite number > 0 and ≤ " + num(hi) + " " + unit + ", got " +
-                            num(v));
-    out = v;
-    return true;
-  }
-
-  template <std::size_t N>
-  bool numbers(const Json& j, const std::string& path, double lo, double hi, const char* unit,
-               std::array<double, N>& out) {
-    if (!j.is_array() || j.size() != N)
-      return fail(path, "must be an array of " + std::to_string(N) + " numbers");
-    std::array<double, N> v{};
-    for (std::size_t i = 0; i < N; ++i)
-      if (!number(j[i], path + "[" + std::to_string(i) + "]", lo, hi, unit, v[i])) return false;
-    out = v;
-    return true;
-  }
-
-  bool vec2(const Json& j, const std::string& path, double lo, double hi, const char* unit,
-            Vec2& out) {
-    std::array<double, 2> a{};
-    if (!numbers(j, path, lo, hi, unit, a)) return false;
-    out = Vec2(a[0], a[1]);
-    return true;
-  }
-
-  bool sign(const Json& j, const std::string& path, Sign& out) {
-    if (!j.is_string() || !parseSign(j.get<std::string>().c_str(), out))
-      return fail(path, "must be \"+\" or \"-\"");
-    return true;
-  }
-
-  static std::string join(const std::string& path, const std::string& key) {
-    return path.empty() ? key : path + "." + key;
-  }
-};
+using json::Json;
+using json::Reader;
+using json::num;
 
 bool onGrid(double t, double dt, std::int64_t& n) {
   const double r = std::round(t / dt);
@@ -242,10 +158,7 @@ constexpr double kMaxRunIntegral = 1e12; // rad·s
 template <int N>
 bool readFixed(Reader& r, const Json& j, const std::string& path, double bound, const char* unit,
                Eigen::Matrix<double, N, 1>& out) {
-  std::array<double, N> a{};
-  if (!r.numbers(j, path, -bound, bound, unit, a)) return false;
-  for (int i = 0; i < N; ++i) out[i] = a[static_cast<std::size_t>(i)];
-  return true;
+  return r.vec<N>(j, path, -bound, bound, unit, out);
 }
 
 void readRun(Reader& r, const Json& j, std::optional<ScenarioRun>& out) {
@@ -365,7 +278,19 @@ bool initialPose(const Scenario& s, Pose& out) {
 
 bool operator==(const ScenarioRun& a, const ScenarioRun& b) { return a.state == b.state && a.nextEvent == b.nextEvent; }
 
+const char* robotName(Robot r) { return r == Robot::Rrr ? "3-RRR" : "five-bar"; }
+
+bool parseRobot(const std::string& text, Robot& out) {
+  if (text == "five-bar") { out = Robot::FiveBar; return true; }
+  if (text == "3-RRR") { out = Robot::Rrr; return true; }
+  return false;
+}
+
 Check validateScenario(const Scenario& s) {
+  if (s.robot == Robot::Rrr) {
+    RrrScenario copy = s.rrr;
+    return resolveRrrStart(copy);
+  }
   Reader r;
   validate(r, s);
   return r.error.empty() ? Check{} : Check{false, r.error};
@@ -396,65 +321,40 @@ bool operator==(const Scenario& a, const Scenario& b) {
       return false;
   }
   return model && initial && sameBits(a.duration, b.duration) && sameBits(a.outputDt, b.outputDt) &&
-         a.lab == b.lab && a.run == b.run;
+         a.lab == b.lab && a.run == b.run && a.robot == b.robot && a.rrr == b.rrr;
 }
 
 ScenarioParse parseScenario(const std::string& text) {
   ScenarioParse out;
-  if (text.size() > kMaxScenarioBytes) {
-    out.message = "scenario too large: " + std::to_string(text.size()) + " bytes > " +
-                  std::to_string(kMaxScenarioBytes) + " bytes (1 MiB)";
-    return out;
-  }
-  // Duplicate keys would silently overwrite each other: reject them.
-  std::vector<std::vector<std::string>> keys;
-  std::string duplicate;
-  bool tooDeep = false;
-  const Json::parser_callback_t cb = [&](int depth, Json::parse_event_t ev, Json& parsed) {
-    if (depth > kMaxJsonDepth) tooDeep = true;  // keeps dump()/destruction recursion bounded
-    if (ev == Json::parse_event_t::object_start) {
-      keys.emplace_back();
-    } else if (ev == Json::parse_event_t::object_end) {
-      if (!keys.empty()) keys.pop_back();
-    } else if (ev == Json::parse_event_t::key && !keys.empty()) {
-      const std::string k = parsed.get<std::string>();
-      auto& level = keys.back();
-      if (std::find(level.begin(), level.end(), k) != level.end()) {
-        if (duplicate.empty()) duplicate = k;
-      } else {
-        level.push_back(k);
-      }
-    }
-    return true;
-  };
   Json j;
-  try {
-    j = Json::parse(text, cb, true, false);
-  } catch (const Json::exception& e) {
-    out.message = std::string("not valid JSON: ") + e.what();
-    return out;
-  }
-  if (tooDeep) {
-    out.message = "nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels";
-    return out;
-  }
-  if (!duplicate.empty()) {
-    out.message = "duplicate key \"" + duplicate + "\"";
-    return out;
-  }
+  if (!json::parseStrict(text, kMaxScenarioBytes, j, out.message)) return out;
   Reader r;
   Scenario s;
-  if (!r.object(j, "", {"version", "design", "dynamics", "control", "initial", "events",
-                                    "duration", "output_dt", "dt", "integrator", "tolerance", "lab", "run"})) {
-    out.message = r.error;
-    return out;
-  }
   long long version = 1;
   if (j.contains("version")) {
     const Json& v = j["version"];
     if (!v.is_number_integer() || v.get<long long>() < 1 || v.get<long long>() > kScenarioVersion)
       r.fail("version", "must be 1 or " + std::to_string(kScenarioVersion));
     else version = v.get<long long>();
+  }
+  if (j.contains("robot") && (!j["robot"].is_string() || !parseRobot(j["robot"].get<std::string>(), s.robot)))
+    r.fail("robot", "must be \"five-bar\" or \"3-RRR\"");
+  if (r.error.empty() && s.robot == Robot::Rrr) {
+    // The 3-RRR's keys (rrr_scenario.hpp): no dynamics, control or timeline yet (issue 16).
+    readRrrScenario(r, j, s.rrr);
+    if (r.error.empty() && j.contains("lab")) {
+      if (!j["lab"].is_object()) r.fail("lab", "must be an object");
+      else s.lab = j["lab"].dump();
+    }
+    if (!r.error.empty()) { out.message = r.error; return out; }
+    out.ok = true;
+    out.scenario = std::move(s);
+    return out;
+  }
+  if (!r.object(j, "", {"version", "robot", "design", "dynamics", "control", "initial", "events",
+                        "duration", "output_dt", "dt", "integrator", "tolerance", "lab", "run"})) {
+    out.message = r.error;
+    return out;
   }
   if (j.contains("run")) {
     if (version < 2) r.fail("run", "needs \"version\": 2 (version 1 files have no run snapshot)");
@@ -526,6 +426,12 @@ std::string serialiseScenario(const Scenario& s) {
   const Model& m = s.model;
   Json j;
   j["version"] = kScenarioVersion;
+  if (s.robot == Robot::Rrr) {  // a file holds one robot: the 3-RRR's keys only
+    j["robot"] = robotName(s.robot);
+    writeRrrScenario(s.rrr, j);
+    if (!s.lab.empty()) j["lab"] = Json::parse(s.lab);
+    return j.dump(2) + "\n";
+  }
   j["design"] = {{"l1", m.design.l1}, {"l2", m.design.l2}, {"l3", m.design.l3},
                  {"l4", m.design.l4}, {"l5", m.design.l5}};
   const Friction& f = m.dynamics.friction;

@@ -6,9 +6,13 @@
 // Version 2 adds the optional "run" snapshot (everything that evolves: the core State and
 // the timeline cursor), so a saved lab or a link continues exactly where it was. Version-1
 // files (no "run") load as before. The timeline that plays a scenario is in timeline.hpp.
+//
+// "robot" says which robot the file is for: absent or "five-bar" (every file before issue 15),
+// or "3-RRR", whose keys are in rrr_scenario.hpp. One parser reads both; a file holds one robot.
 #pragma once
 
 #include "fivebar/simulation.hpp"
+#include "io/rrr_scenario.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -57,7 +61,13 @@ struct ScenarioRun {
 bool operator==(const ScenarioRun& a, const ScenarioRun& b);  // bitwise on the State
 inline bool operator!=(const ScenarioRun& a, const ScenarioRun& b) { return !(a == b); }
 
+enum class Robot : std::uint8_t { FiveBar, Rrr };
+const char* robotName(Robot r);                      // "five-bar" / "3-RRR" (the file's text)
+bool parseRobot(const std::string& text, Robot& out);
+
 struct Scenario {
+  Robot robot = Robot::FiveBar;  // which part below the file holds (the other keeps its defaults)
+  RrrScenario rrr;            // Robot::Rrr: design, initial state, L, wrench
   Model model;                // design, dynamics, control, dt
   InitialState initial;
   std::vector<Event> events;  // in time order (non-decreasing t)

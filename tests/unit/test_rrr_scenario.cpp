@@ -1,6 +1,8 @@
 // The strict 3-RRR scenario reader (io/rrr_scenario.hpp): defaults, the two kinds of initial
 // state, pose_guess, robot detection, and messages that start with the key path.
+#include "io/permalink.hpp"
 #include "io/rrr_scenario.hpp"
+#include "io/scenario.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -71,4 +73,53 @@ TEST_CASE("scenario robot: absent means the five-bar / 3-RRR / anything else is 
   CHECK(message == "robot: must be \"five-bar\" or \"3-RRR\"");
   CHECK_FALSE(scenarioRobot("[1, 2]", robot, message));
   CHECK(message == "(top level): must be an object");
+}
+
+TEST_CASE("one scenario parser: robot key / 3-RRR save and link round-trip exactly / five-bar files unchanged") {
+  using fivebar::Robot;
+  using fivebar::Scenario;
+  using fivebar::parseScenario;
+  // no "robot" and "robot": "five-bar" are the same five-bar scenario
+  const fivebar::ScenarioParse a = parseScenario(R"({"version": 1, "design": {"l1": 0.2}})");
+  const fivebar::ScenarioParse b = parseScenario(R"({"version": 1, "robot": "five-bar", "design": {"l1": 0.2}})");
+  REQUIRE(a.ok);
+  REQUIRE(b.ok);
+  CHECK(a.scenario.robot == Robot::FiveBar);
+  CHECK(a.scenario == b.scenario);
+  CHECK(fivebar::serialiseScenario(a.scenario).find("\"robot\"") == std::string::npos);  // five-bar files as before
+  CHECK(parseScenario(R"({"robot": "delta"})").message == "robot: must be \"five-bar\" or \"3-RRR\"");
+  CHECK(parseScenario(R"({"robot": "five-bar", "characteristic_length": 0.1})").message.rfind("characteristic_length: unknown key", 0) == 0);
+  // a 3-RRR with every kind of field set, both initial kinds
+  Scenario s;
+  s.robot = Robot::Rrr;
+  s.rrr.design.l1 = {0.15, 0.13, 0.14};
+  s.rrr.initial = RrrScenario::Initial::Pose;
+  s.rrr.pose = rrr::Vec3(0.01, -0.02, 0.1);
+  s.rrr.working = {fivebar::Sign::Minus, fivebar::Sign::Plus, fivebar::Sign::Minus};
+  s.rrr.L = 0.0731;
+  s.rrr.wrench = rrr::Vec3(1.5, -2.0, 0.25);
+  s.lab = R"({"tab":"Jacobian"})";
+  REQUIRE(fivebar::resolveRrrStart(s.rrr).ok);
+  const std::string text = fivebar::serialiseScenario(s);
+  CHECK(text.find("\"robot\": \"3-RRR\"") != std::string::npos);
+  const fivebar::ScenarioParse back = parseScenario(text);
+  REQUIRE(back.ok);
+  CHECK(back.scenario == s);
+  CHECK(back.scenario.rrr.start.x == s.rrr.start.x);
+  const fivebar::PermalinkDecode link = fivebar::decodePermalink(fivebar::encodePermalink(s));
+  REQUIRE(link.ok);
+  CHECK(link.scenario == s);
+  s.rrr.initial = RrrScenario::Initial::Theta;
+  s.rrr.theta = s.rrr.start.q;
+  s.rrr.hasGuess = true;
+  s.rrr.poseGuess = s.rrr.start.x;
+  s.rrr.L.reset();
+  const fivebar::ScenarioParse back2 = parseScenario(fivebar::serialiseScenario(s));
+  REQUIRE(back2.ok);
+  CHECK(back2.scenario == s);
+  CHECK((back2.scenario.rrr.start.x - rrr::Vec3(0.01, -0.02, 0.1)).norm() < kSameTol);
+  CHECK(fivebar::characteristicLength(back2.scenario.rrr) == rrr::platformCircumradius(s.rrr.design));
+  // every tests/scenarios/rrr file goes through the one parser
+  CHECK(messageOf(R"({"robot": "3-RRR", "characteristic_length": 0})").rfind("characteristic_length: must be a finite number in [0.001, 10] m", 0) == 0);
+  CHECK(messageOf(R"({"robot": "3-RRR", "wrench": [0, 0]})").rfind("wrench: must be an array of 3 numbers", 0) == 0);
 }

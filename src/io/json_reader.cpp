@@ -1,0 +1,98 @@
+// The strict JSON reading helper (json_reader.hpp).
+#include "io/json_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace fivebar::json {
+
+std::string num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+bool parseStrict(const std::string& text, std::size_t maxBytes, Json& j, std::string& message) {
+  if (text.size() > maxBytes) {
+    message = "scenario too large: " + std::to_string(text.size()) + " bytes > " + std::to_string(maxBytes) +
+              " bytes (1 MiB)";
+    return false;
+  }
+  std::vector<std::vector<std::string>> keys;
+  std::string duplicate;
+  bool tooDeep = false;
+  const Json::parser_callback_t cb = [&](int depth, Json::parse_event_t ev, Json& parsed) {
+    if (depth > kMaxJsonDepth) tooDeep = true;  // keeps dump()/destruction recursion bounded
+    if (ev == Json::parse_event_t::object_start) {
+      keys.emplace_back();
+    } else if (ev == Json::parse_event_t::object_end) {
+      if (!keys.empty()) keys.pop_back();
+    } else if (ev == Json::parse_event_t::key && !keys.empty()) {
+      const std::string k = parsed.get<std::string>();
+      auto& level = keys.back();
+      if (std::find(level.begin(), level.end(), k) != level.end()) {
+        if (duplicate.empty()) duplicate = k;
+      } else {
+        level.push_back(k);
+      }
+    }
+    return true;
+  };
+  try {
+    j = Json::parse(text, cb, true, false);
+  } catch (const Json::exception& e) {
+    message = std::string("not valid JSON: ") + e.what();
+    return false;
+  }
+  if (tooDeep) { message = "nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels"; return false; }
+  if (!duplicate.empty()) { message = "duplicate key \"" + duplicate + "\""; return false; }
+  if (!j.is_object()) { message = "(top level): must be an object"; return false; }
+  return true;
+}
+
+bool Reader::fail(const std::string& path, const std::string& why) {
+  if (error.empty()) error = path + ": " + why;
+  return false;
+}
+
+bool Reader::object(const Json& j, const std::string& path, std::initializer_list<const char*> keys) {
+  if (!j.is_object()) return fail(path.empty() ? "(top level)" : path, "must be an object");
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    bool known = false;
+    for (const char* k : keys) known = known || it.key() == k;
+    if (!known) {
+      std::string list;
+      for (const char* k : keys) list += std::string(list.empty() ? "" : ", ") + k;
+      return fail(join(path, it.key()), "unknown key (allowed here: " + list + ")");
+    }
+  }
+  return true;
+}
+
+bool Reader::number(const Json& j, const std::string& path, double lo, double hi, const char* unit, double& out) {
+  if (!j.is_number()) return fail(path, "must be a number");
+  const double v = j.get<double>();
+  if (!std::isfinite(v) || v < lo || v > hi)
+    return fail(path, "must be a finite number in [" + num(lo) + ", " + num(hi) + "]" +
+                          (unit[0] ? std::string(" ") + unit : std::string()) + ", got " + num(v));
+  out = v;
+  return true;
+}
+
+bool Reader::positive(const Json& j, const std::string& path, double hi, const char* unit, double& out) {
+  if (!j.is_number()) return fail(path, "must be a number");
+  const double v = j.get<double>();
+  if (!std::isfinite(v) || v <= 0.0 || v > hi)
+    return fail(path, "must be a finite number > 0 and ≤ " + num(hi) + " " + unit + ", got " + num(v));
+  out = v;
+  return true;
+}
+
+bool Reader::sign(const Json& j, const std::string& path, Sign& out) {
+  if (!j.is_string() || !parseSign(j.get<std::string>().c_str(), out)) return fail(path, "must be \"+\" or \"-\"");
+  return true;
+}
+
+}  // namespace fivebar::json
