@@ -3,6 +3,7 @@
 #include "session/session.hpp"
 
 #include "io/timeline.hpp"
+#include "session/session_edit.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -125,27 +126,6 @@ Check Session::restartFrom(Document& d, ScenarioRun& r) const {
 
 void Session::detachLesson(Document& d) { d.lessonAttached = false; }
 
-template <class F>
-bool Session::edit(const char* label, EditKind kind, const char* refusal, F&& change) {
-  Document d = doc_;
-  ScenarioRun r = run_;
-  const Check c = change(d, r);
-  if (!c.ok) {
-    post(std::string(refusal) + c.message, Severity::Error);
-    return false;
-  }
-  if (d == doc_ && r == run_) return true;  // nothing changed: no undo step
-  if (!(gestureOpen_ && gestureRecorded_)) {
-    undo_.push({label, kind, doc_, run_, runId_});
-    redo_.clear();
-    gestureRecorded_ = gestureOpen_;
-  }
-  const bool detached = doc_.lessonAttached && !d.lessonAttached && d.lesson == doc_.lesson;
-  commit(std::move(d), std::move(r), kind);
-  if (detached) post(kLessonDetachedNote, Severity::Warning);
-  return true;
-}
-
 void Session::commit(Document doc, ScenarioRun run, EditKind kind) {
   const bool lessonChanged = doc.lesson != doc_.lesson;
   doc_ = std::move(doc);
@@ -253,6 +233,7 @@ void Session::refresh() {
   fk_ = solveForward(d, pose_.q);
   ik_ = solveInverse(d, pose_.p);
   if (lessonAttached()) lessonCheck_ = watch_.update(doc_.setup.model, run_.state, &pose_);
+  if (doc_.setup.robot == Robot::Rrr) refreshRrr();
 }
 
 void Session::clearPlots() {
@@ -311,6 +292,10 @@ bool Session::stepOnce() {
 }
 
 void Session::start() {
+  if (doc_.setup.robot == Robot::Rrr) {
+    post(kRrrNoDynamicsNote, Severity::Warning);
+    return;
+  }
   running_ = true;
   stepDebt_ = 0.0;
 }
@@ -345,6 +330,7 @@ void Session::advance(double wallSeconds) {
 
 bool Session::runUntil(double t) {
   if (!std::isfinite(t) || t < 0.0 || t > kMaxDuration) return false;
+  if (doc_.setup.robot == Robot::Rrr) { post(kRrrNoDynamicsNote, Severity::Warning); return false; }
   const std::int64_t target = std::llround(t / doc_.setup.model.dt);
   running_ = true;
   bool ok = true;
@@ -601,7 +587,7 @@ bool Session::load(const Scenario& s, const std::string& label, LabSettings* dis
     return restartFrom(doc, r);
   });
   if (!ok) return false;
-  running_ = lab.running.value_or(false);
+  running_ = lab.running.value_or(false) && s.robot == Robot::FiveBar;  // the 3-RRR has no run yet
   stepDebt_ = 0.0;
   if (display) *display = lab;
   return true;

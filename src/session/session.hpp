@@ -15,6 +15,13 @@
 //   Close lesson removes the lesson's timeline (events after t = 0) and its check.
 // - Undo restores the document bit for bit; for edits of the experiment it also restores
 //   the run as it was just before the edit, paused. One drag or slider gesture = one step.
+//
+// The robot (issue 15): the document holds either robot (Scenario::robot; the five-bar part
+// and the 3-RRR part, RrrScenario, side by side). Switching is an edit (undoable) that keeps the
+// other robot's setup in memory; a saved file or link holds the robot in use. The 3-RRR has
+// no dynamics yet (issue 16): its setup is kinematic (design, initial pose, L, wrench), Start
+// is refused for it, and its derived results (pose, FK/IK solutions, Jacobians, ellipsoids at
+// L, statics for the wrench, the two slices) are computed in refresh() as the five-bar's are.
 #pragma once
 
 #include "fivebar/continuation.hpp"
@@ -22,6 +29,9 @@
 #include "fivebar/kinematics.hpp"
 #include "fivebar/kinetostatics.hpp"
 #include "fivebar/loci.hpp"
+#include "fivebar/rrr/continuation.hpp"
+#include "fivebar/rrr/kinetostatics.hpp"
+#include "fivebar/rrr/slices.hpp"
 #include "fivebar/simulation.hpp"
 #include "fivebar/statics.hpp"
 #include "io/lab_settings.hpp"
@@ -53,6 +63,10 @@ constexpr double kMaxFrameSeconds = 0.25;  // wall time taken into account per f
 constexpr const char* kLessonDetachedNote =
     "you changed the setup: the check is off; Restart lesson runs it again";
 
+// Dynamics and Control for the 3-RRR (and Start): one line until issue 16.
+constexpr const char* kRrrNoDynamicsNote =
+    "the 3-RRR's dynamics and control come with the dynamics (issue 16): it has kinematics, Jacobians and statics for now";
+
 class Session {
  public:
   Session();
@@ -74,6 +88,43 @@ class Session {
   bool setSetpoint(const Vec2& thetaD);
   bool setForce(const Vec2& f);
   bool setSpeed(double simSecondsPerWallSecond);
+
+  // ---- the robot and the 3-RRR's edits ---------------------------------------------------
+  Robot robot() const { return doc_.setup.robot; }
+  bool setRobot(Robot r);  // pauses the five-bar's run; the other robot's setup is kept
+  // Keeps the last valid design when d is impossible (the reason is posted); the pose is
+  // re-solved on the same branch where it can be (same θ, else same pose), else anywhere.
+  bool setRrrDesign(const rrr::Design& d);
+  void resetRrrDesign();
+  // Drags that never break the robot: they stop at the edge of the branch and say why.
+  bool rrrTranslate(const Vec2& p);                 // platform to p, φ kept (working modes kept)
+  bool rrrRotate(double phi);                       // platform to φ, p kept (working modes kept)
+  bool rrrTurnInput(int leg, double theta);         // leg 1..3's input, forward (assembly kept)
+  bool rrrMoveInputs(const rrr::Vec3& q);           // typed θ1..3 (forward)
+  bool rrrMovePose(const rrr::Vec3& x);             // typed (x, y, φ) (inverse)
+  bool selectRrrAssembly(int k);                    // the k-th FK solution at the current θ
+  bool selectRrrWorking(const rrr::Working& w);     // the IK branch w at the current pose
+  bool setCharacteristicLength(double L);           // m, [kMinCharacteristicLength, kMax…]
+  bool resetCharacteristicLength();                 // back to the platform's circumradius
+  bool setRrrWrench(const rrr::Vec3& w);            // (f_x, f_y, m_z): N, N, N·m
+
+  const RrrScenario& rrrSetup() const { return doc_.setup.rrr; }
+  const rrr::Design& rrrDesign() const { return doc_.setup.rrr.design; }
+  const rrr::Pose& rrrPose() const { return rrrPose_; }
+  const rrr::Working& rrrWorking() const { return rrrWorking_; }       // kept (never Zero)
+  const rrr::Working& rrrPoseLabels() const { return rrrLabels_; }     // of the pose (Zero on a serial singularity)
+  int rrrAssembly() const { return rrrAssembly_; }                     // index in rrrForward(), -1 unknown
+  double rrrL() const { return rrrKin_.L; }
+  const rrr::Kinetostatics& rrrKinetostatics() const { return rrrKin_; }
+  const EllipsoidsN<3>& rrrEllipsoids() const { return rrrEll_; }
+  const rrr::TranslationalEllipses& rrrTranslational() const { return rrrTrans_; }
+  const rrr::Statics& rrrStatics() const { return rrrStatics_; }
+  const rrr::ForwardSolutions& rrrForward() const { return rrrFk_; }
+  const rrr::InverseSolutions& rrrInverse() const { return rrrIk_; }
+  const rrr::SliceSet& rrrWorkspaceSlice() const { return rrrWs_; }  // at the pose's φ
+  const rrr::SliceSet& rrrJointSlice() const { return rrrJs_; }      // at the pose's θ3
+  long rrrSliceVersion() const { return rrrSliceVersion_; }
+  double rrrSliceMs() const { return rrrSliceMs_; }  // wall time of the last slice update, ms
 
   // ---- lessons, files, links ---------------------------------------------------------
   bool startLesson(const std::string& id);
@@ -160,6 +211,9 @@ class Session {
   void detachLesson(Document& d);
   bool moveTo(const Vec2& target, DragMode how);
   Check restartFrom(Document& d, ScenarioRun& r) const;  // r = the start of d
+  void refreshRrr();
+  bool rrrApplyDrag(const rrr::DragResult& r, bool forward, const char* label);
+  bool rrrSetStart(const char* label, const rrr::Pose& next, bool byPose, const rrr::Working& w);
 
   Document doc_;
   ScenarioRun run_;
@@ -181,6 +235,22 @@ class Session {
   Outputs out_;
   LessonWatch watch_;
   LessonCheck lessonCheck_;
+  // derived, 3-RRR (refreshRrr)
+  rrr::Pose rrrPose_;
+  rrr::Working rrrWorking_{Sign::Plus, Sign::Plus, Sign::Plus}, rrrLabels_{};
+  int rrrAssembly_ = -1;
+  rrr::Kinetostatics rrrKin_;
+  EllipsoidsN<3> rrrEll_;
+  rrr::TranslationalEllipses rrrTrans_;
+  rrr::Statics rrrStatics_;
+  rrr::ForwardSolutions rrrFk_;
+  rrr::InverseSolutions rrrIk_;
+  rrr::SliceSet rrrWs_, rrrJs_;
+  rrr::Design rrrWsDesign_, rrrJsDesign_;
+  double rrrWsPhi_ = 0.0, rrrJsTheta3_ = 0.0;
+  bool rrrWsValid_ = false, rrrJsValid_ = false;
+  long rrrSliceVersion_ = 0;
+  double rrrSliceMs_ = 0.0;
 
   // the record of the run (cleared by reset, design changes and restores to another run)
   Ring<PlotSample> plots_{ui::kPlotCapacity, ui::RingPolicy::Decimate};  // the whole run, thinned

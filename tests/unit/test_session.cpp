@@ -3,6 +3,7 @@
 // gives an equal session, save → load → continue equals continue bit for bit, and undo of
 // everything returns the first document, redo of everything the last.
 #include "io/lessons.hpp"
+#include "io/permalink.hpp"
 #include "io/scenario.hpp"
 #include "io/timeline.hpp"
 #include "session/session.hpp"
@@ -277,4 +278,121 @@ TEST_CASE("session property: random actions — save/load, continuation and undo
   CHECK(done == total);
   CHECK(edits > total / 4);   // the walk really edits
   CHECK(refused > total / 50); // and really tries bad input
+}
+
+// ---- the 3-RRR in the session (issue 15) ----------------------------------------------------
+
+namespace {
+constexpr double kRrrClosureTol = 1e-10;  // m, closure of every pose the session shows
+}  // namespace
+
+TEST_CASE("session 3-RRR: switch, drags, L and wrench; save → load and links give the same document; undo returns each step bit for bit") {
+  Session s;
+  const Document fiveBar = s.document();
+  REQUIRE(s.setRobot(Robot::Rrr));
+  CHECK(s.robot() == Robot::Rrr);
+  CHECK(rrr::closureError(s.rrrDesign(), s.rrrPose()) < kRrrClosureTol);
+  CHECK(s.rrrForward().count >= 1);
+  CHECK(s.rrrInverse().count == 8);
+  CHECK_FALSE(s.rrrWorkspaceSlice().curves.empty());
+  CHECK_FALSE(s.rrrJointSlice().curves.empty());
+  CHECK(s.rrrL() == rrr::platformCircumradius(s.rrrDesign()));
+  // Start is refused with the note; nothing runs
+  s.start();
+  CHECK_FALSE(s.running());
+  REQUIRE(s.lastMessage() != nullptr);
+  CHECK(s.lastMessage()->text == kRrrNoDynamicsNote);
+  CHECK_FALSE(s.runUntil(0.1));
+
+  std::vector<Document> docs{s.document()};
+  REQUIRE(s.rrrTranslate(Vec2(0.02, -0.01)));
+  CHECK((s.rrrPose().x.head<2>() - Vec2(0.02, -0.01)).norm() < 1e-12);
+  docs.push_back(s.document());
+  REQUIRE(s.rrrRotate(0.2));
+  CHECK(std::fabs(s.rrrPose().x.z() - 0.2) < 1e-12);
+  docs.push_back(s.document());
+  const double theta1 = s.rrrPose().q.x();
+  REQUIRE(s.rrrTurnInput(1, theta1 + 0.05));
+  CHECK(std::fabs(s.rrrPose().q.x() - (theta1 + 0.05)) < 1e-12);
+  CHECK(s.rrrSetup().initial == RrrScenario::Initial::Theta);
+  docs.push_back(s.document());
+  const rrr::Vec3 sigmaAtDefault = s.rrrKinetostatics().sigma;
+  const double detA = s.rrrKinetostatics().m.detA;
+  REQUIRE(s.setCharacteristicLength(0.2));
+  CHECK(s.rrrL() == 0.2);
+  CHECK(s.rrrKinetostatics().m.detA == detA);           // det A does not depend on L
+  CHECK((s.rrrKinetostatics().sigma - sigmaAtDefault).norm() > 1e-6);  // σ(J_h) does
+  docs.push_back(s.document());
+  REQUIRE(s.setRrrWrench(rrr::Vec3(1.0, -2.0, 0.1)));
+  CHECK(s.rrrStatics().s.tau.allFinite());
+  docs.push_back(s.document());
+  const rrr::Working w = s.rrrWorking();
+  REQUIRE(s.selectRrrWorking({w[0] == Sign::Plus ? Sign::Minus : Sign::Plus, w[1], w[2]}));
+  docs.push_back(s.document());
+
+  // save → load, and the link, reproduce the document exactly
+  {
+    const Session back = reloaded(s);
+    requireSameSession(s, back);
+    CHECK(back.rrrPose().x == s.rrrPose().x);
+    CHECK(back.rrrPose().q == s.rrrPose().q);
+    const PermalinkDecode link = decodePermalink(encodePermalink(s.save(LabSettings{})));
+    REQUIRE(link.ok);
+    Session opened;
+    REQUIRE(opened.load(link.scenario, "open link"));
+    requireSameSession(s, opened);
+  }
+  // an impossible design is refused with the reason; the last valid one stays
+  rrr::Design bad = s.rrrDesign();
+  bad.l1 = {0.01, 0.01, 0.01};
+  bad.l2 = {0.01, 0.01, 0.01};
+  CHECK_FALSE(s.setRrrDesign(bad));
+  CHECK(s.lastMessage()->text.rfind("design not applied: ", 0) == 0);
+  CHECK(s.document() == docs.back());
+  // a drag far out of reach stops at the edge, says so, and the robot is whole
+  REQUIRE(s.rrrTranslate(Vec2(1.0, 0.0)));
+  CHECK(s.lastMessage()->text.rfind("drag stopped at the edge", 0) == 0);
+  CHECK(rrr::closureError(s.rrrDesign(), s.rrrPose()) < kRrrClosureTol);
+  docs.push_back(s.document());
+  // a design change keeps the pose's branch where it can
+  rrr::Design longer = s.rrrDesign();
+  longer.l2 = {0.125, 0.12, 0.12};
+  REQUIRE(s.setRrrDesign(longer));
+  CHECK(rrr::closureError(s.rrrDesign(), s.rrrPose()) < kRrrClosureTol);
+  docs.push_back(s.document());
+  // Reset keeps the 3-RRR where the document has it
+  s.reset();
+  CHECK(s.document() == docs.back());
+  // undo walks back through every document, to the five-bar's; redo forward again
+  for (std::size_t i = docs.size() - 1; i-- > 0;) {
+    REQUIRE(s.undo());
+    CHECK(s.document() == docs[i]);
+  }
+  REQUIRE(s.undo());
+  CHECK(s.document() == fiveBar);
+  CHECK(s.robot() == Robot::FiveBar);
+  for (std::size_t i = 0; i < docs.size(); ++i) {
+    REQUIRE(s.redo());
+    CHECK(s.document() == docs[i]);
+  }
+  // nothing the session shows is NaN
+  CHECK(s.rrrKinetostatics().sigma.allFinite());
+  CHECK(s.rrrPose().x.allFinite());
+}
+
+TEST_CASE("session 3-RRR: loading a 3-RRR file and then a five-bar file switches robot and never runs the 3-RRR") {
+  Session s;
+  const ScenarioParse p = parseScenario(R"({"robot": "3-RRR", "initial": {"pose": [0.01, 0.02, 0.1], "working": ["+", "-", "+"]}, "lab": {"running": true}})");
+  REQUIRE(p.ok);
+  REQUIRE(s.load(p.scenario, "load"));
+  CHECK(s.robot() == Robot::Rrr);
+  CHECK_FALSE(s.running());
+  CHECK((s.rrrPose().x - rrr::Vec3(0.01, 0.02, 0.1)).norm() == 0.0);
+  s.advance(0.5);
+  CHECK(s.simTime() == 0.0);
+  const ScenarioParse f = parseScenario(R"({"version": 1, "design": {"l1": 0.2}})");
+  REQUIRE(f.ok);
+  REQUIRE(s.load(f.scenario, "load"));
+  CHECK(s.robot() == Robot::FiveBar);
+  CHECK(s.design().l1 == 0.2);
 }

@@ -1,0 +1,274 @@
+// The 3-RRR in the lab session (session.hpp, issue 15): switching robots, the 3-RRR's edits
+// (design, drags, choice of solution, L, wrench), all validated through Session::edit so that
+// undo, save → load and links reproduce them exactly, and its derived results (refreshRrr).
+// The document stores the pose as a file does: inverse drags as "pose" + "working" (closed-form
+// IK gives it back bit for bit), forward drags as "theta" + "pose_guess" (the FK solution
+// nearest the continued pose: the same assembly mode).
+#include "session/session.hpp"
+
+#include "session/session_edit.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+namespace fivebar {
+
+namespace {
+
+bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+rrr::Working keptLabels(const rrr::Working& labels, const rrr::Working& fallback) {
+  rrr::Working w = labels;
+  for (int i = 0; i < 3; ++i)
+    if (w[i] == Sign::Zero) w[i] = fallback[i] == Sign::Zero ? Sign::Plus : fallback[i];
+  return w;
+}
+
+std::string workingText(const rrr::Working& w) {
+  return std::string("(") + signSymbol(w[0]) + ", " + signSymbol(w[1]) + ", " + signSymbol(w[2]) + ")";
+}
+
+// Some reachable pose of a design that passed checkDesign: IK over a grid of positions and a
+// few orientations (checkDesign found one at some φ, so this search ends on a real design).
+bool findAnyRrrPose(const rrr::Design& d, double phiFirst, rrr::Pose& out, rrr::Working& w) {
+  Vec2 lo = d.base[0], hi = d.base[0];
+  for (int i = 0; i < 3; ++i) {
+    const double r = d.l1[static_cast<std::size_t>(i)] + d.l2[static_cast<std::size_t>(i)];
+    lo = lo.cwiseMin(d.base[static_cast<std::size_t>(i)] - Vec2(r, r));
+    hi = hi.cwiseMax(d.base[static_cast<std::size_t>(i)] + Vec2(r, r));
+  }
+  constexpr int kGrid = 40, kTurns = 36;
+  for (int t = 0; t <= kTurns; ++t) {
+    const double phi = t == 0 ? phiFirst : -kPi + kTwoPi * (t - 1) / kTurns;
+    for (int i = 0; i <= kGrid; ++i)
+      for (int j = 0; j <= kGrid; ++j) {
+        const Vec2 p = lo + (hi - lo).cwiseProduct(Vec2(double(i) / kGrid, double(j) / kGrid));
+        const rrr::InverseSolutions ik = rrr::solveInverse(d, rrr::Vec3(p.x(), p.y(), phi));
+        if (ik.count > 0) {
+          out = ik.pose[0];
+          w = keptLabels(ik.working[0], {Sign::Plus, Sign::Plus, Sign::Plus});
+          return true;
+        }
+      }
+  }
+  return false;
+}
+
+void setPoseStart(RrrScenario& s, const rrr::Pose& p, bool byPose, const rrr::Working& w) {
+  if (byPose) {
+    s.initial = RrrScenario::Initial::Pose;
+    s.pose = p.x;
+    s.working = w;
+  } else {
+    s.initial = RrrScenario::Initial::Theta;
+    s.theta = p.q;
+    s.hasGuess = true;
+    s.poseGuess = p.x;
+  }
+}
+
+}  // namespace
+
+bool Session::setRobot(Robot r) {
+  if (r == robot()) return true;
+  running_ = false;
+  const bool ok = edit("robot", EditKind::Setting, "robot not changed: ", [&](Document& doc, ScenarioRun&) {
+    doc.setup.robot = r;
+    if (r == Robot::Rrr) detachLesson(doc);  // the lessons are the five-bar's
+    RrrScenario probe = doc.setup.rrr;
+    return resolveRrrStart(probe);
+  });
+  if (ok && r == Robot::Rrr) post("3-RRR: kinematics, Jacobians, singularities and statics; its dynamics come with issue 16");
+  return ok;
+}
+
+bool Session::rrrSetStart(const char* label, const rrr::Pose& next, bool byPose, const rrr::Working& w) {
+  return edit(label, EditKind::Setting, "", [&](Document& doc, ScenarioRun&) {
+    setPoseStart(doc.setup.rrr, next, byPose, w);
+    RrrScenario probe = doc.setup.rrr;
+    return resolveRrrStart(probe);
+  });
+}
+
+bool Session::setRrrDesign(const rrr::Design& d) {
+  const rrr::DesignCheck check = rrr::checkDesign(d);
+  if (!check.ok) {
+    post("design not applied: " + check.message, Severity::Error);
+    return false;
+  }
+  if (d == rrrDesign()) return true;
+  // Same θ in the nearest assembly mode, else the same pose in the same working modes, else anywhere.
+  rrr::Pose next;
+  bool byPose = false, found = false;
+  rrr::Working w = rrrWorking_;
+  const rrr::ForwardSolutions fk = rrr::solveForward(d, rrrPose_.q);
+  double best = 1e300;
+  for (int k = 0; k < fk.count; ++k) {
+    const double gap = (fk.pose[k].x - rrrPose_.x).norm();
+    if (gap < best) { best = gap; next = fk.pose[k]; found = true; }
+  }
+  if (!found) {
+    const rrr::InverseSolutions ik = rrr::solveInverse(d, rrrPose_.x);
+    for (int k = 0; k < ik.count && !found; ++k)
+      if (keptLabels(ik.working[k], w) == w) { next = ik.pose[k]; found = byPose = true; }
+  }
+  if (!found) {
+    if (!findAnyRrrPose(d, rrrPose_.x.z(), next, w)) {
+      post("design not applied: no configuration of it could be found", Severity::Error);
+      return false;
+    }
+    byPose = true;
+  }
+  return edit("design", EditKind::Setting, "design not applied: ", [&](Document& doc, ScenarioRun&) {
+    doc.setup.rrr.design = d;
+    setPoseStart(doc.setup.rrr, next, byPose, w);
+    RrrScenario probe = doc.setup.rrr;
+    return resolveRrrStart(probe);
+  });
+}
+
+void Session::resetRrrDesign() { setRrrDesign(rrr::Design{}); }
+
+bool Session::rrrApplyDrag(const rrr::DragResult& r, bool forward, const char* label) {
+  if (r.step.status == StepStatus::Unreachable || (r.fraction <= 0.0 && !r.reachedTarget)) {
+    const std::string why = r.why();
+    post("drag stopped at the edge: " + (why.empty() ? rrr::describe(r.step.reach) : why), Severity::Warning);
+    return false;
+  }
+  const rrr::Working before = rrrWorking_;
+  const rrr::Working w = forward ? keptLabels(rrr::workingOf(rrrDesign(), r.step.pose), before) : rrrWorking_;
+  if (!rrrSetStart(label, r.step.pose, !forward, w)) return false;
+  if (forward && r.step.status == StepStatus::CrossedSingularity && !(rrrWorking_ == before))
+    post("crossed a serial singularity: working modes now " + workingText(rrrWorking_));
+  if (!forward && r.step.parallelCrossed) post("crossed a parallel singularity (det A changed sign)");
+  if (!r.reachedTarget) post("drag stopped at the edge: " + r.why(), Severity::Warning);
+  return r.fraction > 0.0;
+}
+
+bool Session::rrrTranslate(const Vec2& p) {
+  if (!p.allFinite()) { post("x, y must be finite numbers", Severity::Error); return false; }
+  rrr::DragResult r;
+  rrr::dragTranslate(rrrDesign(), rrrPose_, rrrWorking_, p, r);
+  return rrrApplyDrag(r, false, "move platform");
+}
+
+bool Session::rrrRotate(double phi) {
+  if (!std::isfinite(phi)) { post("φ must be a finite number", Severity::Error); return false; }
+  rrr::DragResult r;
+  rrr::dragRotate(rrrDesign(), rrrPose_, rrrWorking_, phi, r);
+  return rrrApplyDrag(r, false, "rotate platform");
+}
+
+bool Session::rrrTurnInput(int leg, double theta) {
+  if (leg < 1 || leg > 3 || !std::isfinite(theta)) { post("θ must be a finite number", Severity::Error); return false; }
+  rrr::DragResult r;
+  rrr::dragInput(rrrDesign(), rrrPose_, leg, theta, r);
+  return rrrApplyDrag(r, true, "drag θ");
+}
+
+bool Session::rrrMoveInputs(const rrr::Vec3& q) {
+  if (!q.allFinite()) { post("θ must be finite numbers", Severity::Error); return false; }
+  rrr::DragResult r;
+  rrr::dragFarthest(rrrDesign(), rrrPose_, rrrWorking_, rrr::DragMode::Forward, q, r);
+  return rrrApplyDrag(r, true, "set θ");
+}
+
+bool Session::rrrMovePose(const rrr::Vec3& x) {
+  if (!x.allFinite()) { post("x, y, φ must be finite numbers", Severity::Error); return false; }
+  rrr::DragResult r;
+  rrr::dragFarthest(rrrDesign(), rrrPose_, rrrWorking_, rrr::DragMode::Inverse, x, r);
+  return rrrApplyDrag(r, false, "set pose");
+}
+
+bool Session::selectRrrAssembly(int k) {
+  if (k < 0 || k >= rrrFk_.count) {
+    post("no such assembly mode here (" + std::to_string(rrrFk_.count) + " at these θ)", Severity::Warning);
+    return false;
+  }
+  const rrr::Pose next = rrrFk_.pose[k];
+  return rrrSetStart("assembly mode", next, false, keptLabels(rrrFk_.working[k], rrrWorking_));
+}
+
+bool Session::selectRrrWorking(const rrr::Working& w) {
+  for (int k = 0; k < rrrIk_.count; ++k) {
+    if (!(keptLabels(rrrIk_.working[k], w) == w)) continue;
+    return rrrSetStart("working modes", rrrIk_.pose[k], true, w);
+  }
+  post("no inverse solution with working modes " + workingText(w) + " here", Severity::Warning);
+  return false;
+}
+
+bool Session::setCharacteristicLength(double L) {
+  if (!(L >= kMinCharacteristicLength && L <= kMaxCharacteristicLength)) {
+    post("L must be between 0.001 m and 10 m", Severity::Error);
+    return false;
+  }
+  if (rrrSetup().L && sameBits(*rrrSetup().L, L)) return true;
+  return edit("L", EditKind::Setting, "", [&](Document& doc, ScenarioRun&) {
+    doc.setup.rrr.L = L;
+    return Check{};
+  });
+}
+
+bool Session::resetCharacteristicLength() {
+  return edit("L", EditKind::Setting, "", [&](Document& doc, ScenarioRun&) {
+    doc.setup.rrr.L.reset();
+    return Check{};
+  });
+}
+
+bool Session::setRrrWrench(const rrr::Vec3& w) {
+  if (!w.allFinite() || w.cwiseAbs().maxCoeff() > kMaxRrrWrench) {
+    post("wrench not applied: each component must be a finite number within ±1e6 (N, N, N·m)", Severity::Error);
+    return false;
+  }
+  return edit("wrench", EditKind::Setting, "", [&](Document& doc, ScenarioRun&) {
+    doc.setup.rrr.wrench = w;
+    return Check{};
+  });
+}
+
+void Session::refreshRrr() {
+  RrrScenario s = doc_.setup.rrr;
+  if (resolveRrrStart(s).ok) rrrPose_ = s.start;  // the document is valid: always
+  const rrr::Design& d = s.design;
+  rrrLabels_ = rrr::workingOf(d, rrrPose_);
+  rrrWorking_ = s.initial == RrrScenario::Initial::Pose ? keptLabels(s.working, rrrWorking_)
+                                                        : keptLabels(rrrLabels_, rrrWorking_);
+  rrr::computeKinetostatics(d, rrrPose_, characteristicLength(s), rrrKin_);
+  rrr::computeEllipsoids(rrrKin_, rrrEll_);
+  rrr::computeTranslationalEllipses(rrrKin_, rrrTrans_);
+  rrr::solveStatics(rrrKin_, s.wrench, rrrStatics_);
+  rrrFk_ = rrr::solveForward(d, rrrPose_.q);
+  rrrIk_ = rrr::solveInverse(d, rrrPose_.x);
+  rrrAssembly_ = -1;
+  double best = 1e300;
+  for (int k = 0; k < rrrFk_.count; ++k) {
+    const double gap = (rrrFk_.pose[k].x - rrrPose_.x).norm();
+    if (gap < best) { best = gap; rrrAssembly_ = k; }
+  }
+  // The slices follow φ and θ3; recomputed only when they (or the design) change.
+  const double phi = rrrPose_.x.z(), theta3 = rrrPose_.q.z();
+  const auto t0 = std::chrono::steady_clock::now();
+  bool changed = false;
+  if (!rrrWsValid_ || !(d == rrrWsDesign_) || !sameBits(phi, rrrWsPhi_)) {
+    rrr::computeWorkspaceSlice(d, phi, rrrWs_);
+    rrrWsDesign_ = d;
+    rrrWsPhi_ = phi;
+    rrrWsValid_ = changed = true;
+  }
+  if (!rrrJsValid_ || !(d == rrrJsDesign_) || !sameBits(theta3, rrrJsTheta3_)) {
+    rrr::computeJointSlice(d, theta3, rrrJs_);
+    rrrJsDesign_ = d;
+    rrrJsTheta3_ = theta3;
+    rrrJsValid_ = changed = true;
+  }
+  if (changed) {
+    ++rrrSliceVersion_;
+    rrrSliceMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  }
+}
+
+}  // namespace fivebar
