@@ -123,6 +123,9 @@ class Session {
   const rrr::InverseSolutions& rrrInverse() const { return rrrIk_; }
   const rrr::SliceSet& rrrWorkspaceSlice() const { return rrrWs_; }  // at the pose's φ
   const rrr::SliceSet& rrrJointSlice() const { return rrrJs_; }      // at the pose's θ3
+  // σ(J_h) at L/2, L, 2L (how the singular values change with L; decreasing, 0 for +∞).
+  static constexpr std::array<double, 3> kRrrLScan{0.5, 1.0, 2.0};
+  const std::array<rrr::Vec3, 3>& rrrSigmaScan() const { return rrrSigmaScan_; }
   long rrrSliceVersion() const { return rrrSliceVersion_; }
   double rrrSliceMs() const { return rrrSliceMs_; }  // wall time of the last slice update, ms
 
@@ -246,6 +249,7 @@ class Session {
   rrr::ForwardSolutions rrrFk_;
   rrr::InverseSolutions rrrIk_;
   rrr::SliceSet rrrWs_, rrrJs_;
+  std::array<rrr::Vec3, 3> rrrSigmaScan_{};
   rrr::Design rrrWsDesign_, rrrJsDesign_;
   double rrrWsPhi_ = 0.0, rrrJsTheta3_ = 0.0;
   bool rrrWsValid_ = false, rrrJsValid_ = false;

@@ -239,6 +239,11 @@ void Session::refreshRrr() {
                                                         : keptLabels(rrrLabels_, rrrWorking_);
   rrr::computeKinetostatics(d, rrrPose_, characteristicLength(s), rrrKin_);
   rrr::computeEllipsoids(rrrKin_, rrrEll_);
+  for (std::size_t i = 0; i < kRrrLScan.size(); ++i) {
+    rrr::Kinetostatics k;
+    rrr::computeKinetostatics(d, rrrPose_, kRrrLScan[i] * rrrKin_.L, k);
+    rrrSigmaScan_[i] = k.sigma;
+  }
   rrr::computeTranslationalEllipses(rrrKin_, rrrTrans_);
   rrr::solveStatics(rrrKin_, s.wrench, rrrStatics_);
   rrrFk_ = rrr::solveForward(d, rrrPose_.q);

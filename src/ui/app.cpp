@@ -27,6 +27,68 @@ nlohmann::json vec(const Vec2& v) { return {v.x(), v.y()}; }
 
 nlohmann::json viewJson(const View2D& v) { return {{"center", vec(v.center)}, {"ppu", v.pixelsPerUnit}}; }
 
+nlohmann::json vec3(const rrr::Vec3& v) { return {v(0), v(1), v(2)}; }
+
+// The 3-RRR's part of the state (issue 15): its setup, pose, labels, solutions, Jacobians
+// at L, the slices and the statics. Computed for the five-bar too (the default 3-RRR is kept
+// in the document), so the keys are always there.
+nlohmann::json rrrStateJson(const Session& lab) {
+  using nlohmann::json;
+  const RrrScenario& sc = lab.rrrSetup();
+  const rrr::Design& d = sc.design;
+  const rrr::Pose& p = lab.rrrPose();
+  const rrr::Kinetostatics& k = lab.rrrKinetostatics();
+  auto pts = [](const std::array<Vec2, 3>& a) { return json::array({vec(a[0]), vec(a[1]), vec(a[2])}); };
+  auto work = [](const rrr::Working& w) { return json::array({signText(w[0]), signText(w[1]), signText(w[2])}); };
+  json j;
+  j["design"] = {{"base", pts(d.base)}, {"platform", pts(d.platform)}, {"l1", {d.l1[0], d.l1[1], d.l1[2]}},
+                 {"l2", {d.l2[0], d.l2[1], d.l2[2]}}};
+  j["pose"] = vec3(p.x);
+  j["theta"] = vec3(p.q);
+  j["B"] = pts(p.b);
+  j["C"] = pts(p.c);
+  j["working"] = work(lab.rrrWorking());
+  j["labels"] = work(lab.rrrPoseLabels());
+  j["assembly"] = lab.rrrAssembly();
+  j["initial"] = sc.initial == RrrScenario::Initial::Pose ? "pose" : "theta";
+  j["fk_count"] = lab.rrrForward().count;
+  j["ik_count"] = lab.rrrInverse().count;
+  j["L"] = k.L;
+  j["L_default"] = !sc.L.has_value();
+  j["circumradius"] = rrr::platformCircumradius(d);
+  j["detA"] = k.m.detA;
+  j["detB"] = k.m.detB;
+  j["detAh"] = k.detAh;
+  j["classification"] = singularityName(k.h.kind);
+  j["proximity"] = {{"parallel", k.h.parallelProximity}, {"serial", k.h.serialProximity}};
+  j["sigma"] = vec3(k.sigma);
+  j["sigma_unbounded"] = k.sigmaUnbounded;
+  json scan = json::array();
+  for (std::size_t i = 0; i < Session::kRrrLScan.size(); ++i)
+    scan.push_back({{"L", Session::kRrrLScan[i] * k.L}, {"sigma", vec3(lab.rrrSigmaScan()[i])}});
+  j["sigma_scan"] = scan;
+  const EllipsoidsN<3>& e = lab.rrrEllipsoids();
+  j["ellipsoids"] = {{"defined", e.defined}, {"xdot", vec3(e.xdot.lengths)}, {"f", vec3(e.f.lengths)}};
+  const rrr::TranslationalEllipses& t = lab.rrrTranslational();
+  j["translational"] = {{"velocity", t.velocityDefined ? json{t.velocity.major.length, t.velocity.minor.length} : json(nullptr)},
+                        {"force", t.forceDefined ? json{t.force.major.length, t.force.minor.length} : json(nullptr)}};
+  int ws[2] = {0, 0}, js[2] = {0, 0};
+  for (const rrr::SliceCurve& c : lab.rrrWorkspaceSlice().curves) ++ws[c.kind == LocusKind::Serial ? 0 : 1];
+  for (const rrr::SliceCurve& c : lab.rrrJointSlice().curves) ++js[c.kind == LocusKind::Serial ? 0 : 1];
+  j["slices"] = {{"version", lab.rrrSliceVersion()}, {"ms", lab.rrrSliceMs()},
+                 {"workspace_serial", ws[0]}, {"workspace_parallel", ws[1]},
+                 {"joint_serial", js[0]}, {"joint_parallel", js[1]},
+                 {"workspace_points", lab.rrrWorkspaceSlice().points.size()},
+                 {"joint_points", lab.rrrJointSlice().points.size()}};
+  const rrr::Statics& st = lab.rrrStatics();
+  j["wrench"] = vec3(sc.wrench);
+  j["statics"] = {{"parallel", st.parallel}, {"rankA", st.rankA}, {"tau", vec3(st.s.tau)},
+                  {"case", st.s.result == StaticsCase::Unique ? "unique"
+                           : st.s.result == StaticsCase::Line ? "line" : "not_resistible"},
+                  {"concurrent", st.concurrent}, {"centre", vec(st.centre)}, {"work", st.work}};
+  return j;
+}
+
 }  // namespace
 
 const char* tabName(Tab t) { return kTabNames[static_cast<int>(t)]; }
@@ -123,7 +185,7 @@ void App::handleKeyboard() {
     const ImWchar ch = io.InputQueueCharacters[i];
     if (ch == ' ') lab_.togglePause();
     else if (ch == 'r' || ch == 'R') lab_.reset();
-    else if (ch == 'f' || ch == 'F') { mechFitted_ = jointFitted_ = false; mechUserView_ = false; }
+    else if (ch == 'f' || ch == 'F') { mechFitted_ = jointFitted_ = rrrMechFitted_ = rrrJointFitted_ = false; mechUserView_ = false; }
     else if (ch == '?' || ch == 'h' || ch == 'H') welcomeOpen_ = true;
     else if (ch == 'm' || ch == 'M')
       lab_.setMode(lab_.mode() == KinematicsMode::Forward ? KinematicsMode::Inverse : KinematicsMode::Forward);
@@ -141,7 +203,8 @@ void App::layoutAndDraw() {
   if (!portrait && ctrlW > ds.x * 0.5f) ctrlW = ds.x * 0.5f;
   const float areaW = portrait ? ds.x : ds.x - ctrlW;
   const float areaH = portrait ? h * 0.58f : h;
-  const float plotsH = opt_.showPlots ? std::max(120.0f * s, areaH * 0.3f) : 0.0f;
+  const bool plots = opt_.showPlots && lab_.robot() == Robot::FiveBar;  // the 3-RRR has no run to plot yet
+  const float plotsH = plots ? std::max(120.0f * s, areaH * 0.3f) : 0.0f;
   const float panelH = std::max(1.0f, areaH - plotsH);
   const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                  ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
@@ -152,16 +215,19 @@ void App::layoutAndDraw() {
   };
   const float mechW = areaW * 0.54f;
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(2 * s, 2 * s));
+  const bool rrrRobot = lab_.robot() == Robot::Rrr;
   place(0, 0, mechW, panelH);
-  if (ImGui::Begin("Mechanism  (x, y) [m]", nullptr, fixed | ImGuiWindowFlags_NoScrollbar))
-    drawMechanismPanel();
+  const char* mechTitle = rrrRobot ? "Mechanism  (x, y) [m], workspace at the current φ###mechanism" : "Mechanism  (x, y) [m]";
+  if (ImGui::Begin(mechTitle, nullptr, fixed | ImGuiWindowFlags_NoScrollbar))
+    rrrRobot ? drawRrrMechanismPanel() : drawMechanismPanel();
   ImGui::End();
   place(mechW, 0, areaW - mechW, panelH);
-  const char* jointTitle = opt_.degrees ? "Joint space  (θ1, θ2) [°]###joint" : "Joint space  (θ1, θ2) [rad]###joint";
-  if (ImGui::Begin(jointTitle, nullptr, fixed | ImGuiWindowFlags_NoScrollbar)) drawJointPanel();
+  const char* jointTitle = rrrRobot ? (opt_.degrees ? "Joint slice  (θ1, θ2) at θ3 [°]###joint" : "Joint slice  (θ1, θ2) at θ3 [rad]###joint")
+                         : opt_.degrees ? "Joint space  (θ1, θ2) [°]###joint" : "Joint space  (θ1, θ2) [rad]###joint";
+  if (ImGui::Begin(jointTitle, nullptr, fixed | ImGuiWindowFlags_NoScrollbar)) rrrRobot ? drawRrrJointPanel() : drawJointPanel();
   ImGui::End();
   ImGui::PopStyleVar();
-  if (opt_.showPlots) {
+  if (plots) {
     place(0, panelH, areaW, plotsH);
     if (ImGui::Begin("Plots  θd (green), θ (red), τ (blue)###plots", nullptr, fixed | ImGuiWindowFlags_NoScrollbar))
       drawPlotsWindow();
@@ -178,11 +244,11 @@ void App::layoutAndDraw() {
   if (welcomeOpen_) drawWelcomeCard();
 }
 
-void App::panAndZoom(View2D& v, const Rect& r, bool hovered, Drag panKind) {
+void App::panAndZoom(View2D& v, const Rect& r, bool hovered, Drag panKind, bool wheelZooms) {
   const ImGuiIO& io = ImGui::GetIO();
   const Vec2 mouse(io.MousePos.x, io.MousePos.y);
   const bool mech = panKind == Drag::PanMechanism;
-  if (hovered && io.MouseWheel != 0.0f) {
+  if (hovered && wheelZooms && io.MouseWheel != 0.0f) {
     v.zoomAt(mouse, wheelZoomFactor(io.MouseWheel), r);
     if (mech) mechUserView_ = true;
   }
@@ -362,6 +428,8 @@ std::string App::stateJson() const {
   else
     j["lesson"] = nullptr;
   j["undo"] = {{"undo", lab_.undoCount()}, {"redo", lab_.redoCount()}};
+  j["robot"] = robotName(lab_.robot());
+  j["rrr"] = rrrStateJson(lab_);
   const std::string link = encodePermalink(currentScenario());
   j["link"] = permalinkFits(link) ? link : "";
   const Message* m = lab_.lastMessage();

@@ -30,7 +30,7 @@ enum class Tab { Kinematics = 0, Design, Dynamics, Control, Jacobian, Lessons };
 constexpr int kTabCount = 6;
 const char* tabName(Tab t);
 
-enum class Drag { None, P, Link1, Link4, Robot, PanMechanism, PanJoint };
+enum class Drag { None, P, Link1, Link4, Robot, PanMechanism, PanJoint, RrrPlatform, RrrRotate, RrrInput };
 
 // How the lab is shown (not what it simulates).
 struct UiOptions {
@@ -135,7 +135,17 @@ class App {
   void drawSetpointEntry();
   void drawSetpointStatics();
   void drawWelcomeCard();
-  void panAndZoom(View2D& v, const Rect& r, bool hovered, Drag panKind);
+  void panAndZoom(View2D& v, const Rect& r, bool hovered, Drag panKind, bool wheelZooms = true);
+  // the 3-RRR (issue 15): panel_rrr_planes.cpp, panel_rrr_tabs.cpp
+  void drawRobotSelector();
+  void drawRrrMechanismPanel();
+  void drawRrrJointPanel();
+  void drawRrrLegend(bool mechanism, const Rect& r);
+  void fitRrrMechanism(const Rect& r);
+  void drawRrrKinematicsTab();
+  void drawRrrDesignTab();
+  void drawRrrJacobianTab();
+  void drawRrrNoDynamics();
   void fitMechanism(const Rect& r);
   void fitJoint(const Rect& r);
   void applyDisplay(const LabSettings& s, bool viewsOnly);
@@ -180,6 +190,11 @@ class App {
   Branch mapBranch_{Sign::Zero, Sign::Zero, Sign::Zero};
   double mapCostMs_ = 0.0;
   bool welcomeOpen_ = false, welcomeChecked_ = false;
+  // the 3-RRR's views and drags (its planes are not the five-bar's: (−π, π]² joint slice)
+  View2D rrrMechView_, rrrJointView_;
+  bool rrrMechFitted_ = false, rrrJointFitted_ = false;
+  Vec2 rrrGrabOffset_ = Vec2::Zero();  // p − pointer at the grab, m
+  int rrrDragLeg_ = 0;
 };
 
 }  // namespace fivebar::ui

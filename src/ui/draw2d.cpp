@@ -213,4 +213,14 @@ void drawLabel(const Canvas& c, const Vec2& s, ImU32 col, const char* text) {
   c.dl->AddText(p, col, text);
 }
 
+Rect reserveCanvas(const char* id) {
+  const ImVec2 p0 = ImGui::GetCursorScreenPos();
+  ImVec2 sz = ImGui::GetContentRegionAvail();
+  sz.x = std::max(sz.x, 8.0f);
+  sz.y = std::max(sz.y, 8.0f);
+  ImGui::InvisibleButton(id, sz, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                                     ImGuiButtonFlags_MouseButtonMiddle);
+  return Rect{Vec2(p0.x, p0.y), Vec2(p0.x + sz.x, p0.y + sz.y)};
+}
+
 }  // namespace fivebar::ui

@@ -44,6 +44,10 @@ void drawGrid(const Canvas& c, const Palette& pal, double valueScale, const char
 // Text with a translucent plate behind it for legibility over lines.
 void drawLabel(const Canvas& c, const Vec2& screen, ImU32 col, const char* text);
 
+// Reserves the rest of the window as an invisible button (left, right and middle clicks) and
+// returns its screen rectangle: the canvas of a plane panel.
+Rect reserveCanvas(const char* id);
+
 // A "nice" grid step (1, 2, 5 × 10^k) of about `target` world units.
 double niceStep(double target);
 

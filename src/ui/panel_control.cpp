@@ -72,6 +72,7 @@ void App::drawControlPanel() {
   if (ImGui::SmallButton("Help")) welcomeOpen_ = true;
   mark("options.help");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("What the lab is, where to start, gestures and keys (H or ?)");
+  drawRobotSelector();
   drawFileSection();
   drawLessonBanner();
   if (!ImGui::BeginTabBar("tabs")) return;
@@ -92,12 +93,13 @@ void App::drawControlPanel() {
     if (open) {
       tab_ = static_cast<Tab>(i);
       ImGui::BeginChild("##tab", ImVec2(0, 0), false);
+      const bool rrrRobot = lab_.robot() == Robot::Rrr;
       switch (tab_) {
-        case Tab::Kinematics: drawKinematicsTab(); break;
-        case Tab::Design: drawDesignTab(); break;
-        case Tab::Dynamics: drawDynamicsTab(); break;
-        case Tab::Control: drawControlTab(); break;
-        case Tab::Jacobian: drawJacobianTab(); break;
+        case Tab::Kinematics: rrrRobot ? drawRrrKinematicsTab() : drawKinematicsTab(); break;
+        case Tab::Design: rrrRobot ? drawRrrDesignTab() : drawDesignTab(); break;
+        case Tab::Dynamics: rrrRobot ? drawRrrNoDynamics() : drawDynamicsTab(); break;
+        case Tab::Control: rrrRobot ? drawRrrNoDynamics() : drawControlTab(); break;
+        case Tab::Jacobian: rrrRobot ? drawRrrJacobianTab() : drawJacobianTab(); break;
         case Tab::Lessons: drawLessonsTab(); break;
       }
       ImGui::EndChild();

@@ -22,16 +22,6 @@ constexpr double kFToMetres = 0.006;    // m per (N per N·m)
 constexpr double kForceArrowMetresPerNewton = 0.012;
 constexpr double kMaxArrowMetres = 0.25;
 
-Rect reserveCanvas(const char* id) {
-  const ImVec2 p0 = ImGui::GetCursorScreenPos();
-  ImVec2 sz = ImGui::GetContentRegionAvail();
-  sz.x = std::max(sz.x, 8.0f);
-  sz.y = std::max(sz.y, 8.0f);
-  ImGui::InvisibleButton(id, sz, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
-                                     ImGuiButtonFlags_MouseButtonMiddle);
-  return Rect{Vec2(p0.x, p0.y), Vec2(p0.x + sz.x, p0.y + sz.y)};
-}
-
 void drawRobot(const Canvas& c, const Design& d, const Pose& s, ImU32 link, ImU32 joint, ImU32 outline,
                float width, bool labels, ImU32 text) {
   const Vec2 a1(0, 0), a2(d.l5, 0);

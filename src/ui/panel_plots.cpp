@@ -121,6 +121,10 @@ void drawOnePlot(ImDrawList* dl, const Palette& pal, const PlotInput& in, int jo
 }  // namespace
 
 void App::drawPlotsWindow() {
+  if (lab_.robot() == Robot::Rrr) {  // no run to plot before the 3-RRR's dynamics (issue 16)
+    ImGui::TextWrapped("%s", kRrrNoDynamicsNote);
+    return;
+  }
   const Palette& pal = palette(opt_.theme);
   const Ring<PlotSample>& ring = lab_.plots();
   ImGui::Checkbox("pause plots", &opt_.plotsPaused);

@@ -26,6 +26,24 @@ void App::updateClassification() { status_ = classify(lab_.kinetostatics(), clas
 void App::drawStatusLine() {
   updateClassification();  // after this frame's drags, so the line shows the pose drawn
   const Palette& pal = palette(opt_.theme);
+  if (lab_.robot() == Robot::Rrr) {  // the 3-RRR: its exact classification, dets, slice cost, the message
+    const rrr::Kinetostatics& rk = lab_.rrrKinetostatics();
+    const ImU32 col = rk.h.kind == SingularityKind::Regular ? pal.ok
+                    : rk.h.kind == SingularityKind::Parallel ? pal.parallel : pal.serial;
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(col), "3-RRR %s", singularityName(rk.h.kind));
+    mark("status.classification");
+    ImGui::SameLine();
+    ImGui::Text("det A %+.3e  det B %+.3e  L %.4g m", rk.m.detA, rk.m.detB, rk.L);
+    ImGui::SameLine();
+    ImGui::TextDisabled("slices %.2f ms  %.0f FPS %.2f ms", lab_.rrrSliceMs(), stats_.fps, stats_.lastFrameCpuMs);
+    const Message* rm = lab_.lastMessage();
+    if (rm && lab_.wallClock() - rm->wallTime < 8.0) {
+      ImGui::SameLine();
+      const ImU32 mc = rm->severity == Severity::Error ? pal.error : rm->severity == Severity::Warning ? pal.warning : pal.text;
+      ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(mc), "  %s", rm->text.c_str());
+    }
+    return;
+  }
   const Kinetostatics& k = lab_.kinetostatics();
   const ImU32 kindCol = status_.kind == SingularityKind::Regular ? pal.ok
                       : status_.kind == SingularityKind::Parallel ? pal.parallel : pal.serial;
