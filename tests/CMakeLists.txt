@@ -22,4 +22,7 @@ add_subdirectory(soak)  # fivebar_soak and its short form soak:short
 if(TARGET fivebar-headless)
   add_test(NAME headless:kinematics
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/headless/kinematics.sh $<TARGET_FILE_DIR:fivebar-headless>)
+  # The 3-RRR's headless renders (robot and curves drawn, finite state).
+  add_test(NAME headless:rrr_render
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/headless/rrr.sh $<TARGET_FILE_DIR:fivebar-headless>)
 endif()

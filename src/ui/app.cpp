@@ -70,8 +70,11 @@ nlohmann::json rrrStateJson(const Session& lab) {
   const EllipsoidsN<3>& e = lab.rrrEllipsoids();
   j["ellipsoids"] = {{"defined", e.defined}, {"xdot", vec3(e.xdot.lengths)}, {"f", vec3(e.f.lengths)}};
   const rrr::TranslationalEllipses& t = lab.rrrTranslational();
-  j["translational"] = {{"velocity", t.velocityDefined ? json{t.velocity.major.length, t.velocity.minor.length} : json(nullptr)},
-                        {"force", t.forceDefined ? json{t.force.major.length, t.force.minor.length} : json(nullptr)}};
+  // semi-axes (major, minor); [0, 0] where undefined (E_v needs J_inv, E_f needs J)
+  j["translational"] = {{"velocity_defined", t.velocityDefined},
+                        {"velocity", t.velocityDefined ? json{t.velocity.major.length, t.velocity.minor.length} : json{0.0, 0.0}},
+                        {"force_defined", t.forceDefined},
+                        {"force", t.forceDefined ? json{t.force.major.length, t.force.minor.length} : json{0.0, 0.0}}};
   int ws[2] = {0, 0}, js[2] = {0, 0};
   for (const rrr::SliceCurve& c : lab.rrrWorkspaceSlice().curves) ++ws[c.kind == LocusKind::Serial ? 0 : 1];
   for (const rrr::SliceCurve& c : lab.rrrJointSlice().curves) ++js[c.kind == LocusKind::Serial ? 0 : 1];

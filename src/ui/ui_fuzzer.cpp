@@ -50,6 +50,9 @@ void UiFuzzer::inject(ImGuiIO& io, App& app) {
     if (z >= 0 && z < n) io.KeysDown[z] = chord && useZ;
     if (y >= 0 && y < n) io.KeysDown[y] = chord && !useZ;
   }
+  // Switch robots now and then (issue 15), as the selector does, so every panel, tab and drag
+  // of both robots gets the same nonsense.
+  if (chance(0.004)) app.lab().setRobot(app.lab().robot() == Robot::FiveBar ? Robot::Rrr : Robot::FiveBar);
   // Two-pointer gestures: pan and pinch about a random point.
   if (chance(0.04)) {
     const Vec2 c(uniform(0, size.x()), uniform(0, size.y()));

@@ -1,4 +1,5 @@
-// UI fuzzing, after PhET's ?fuzz: every frame, synthesise random input — one or two
+// UI fuzzing, after PhET's ?fuzz: every frame, synthesise random input — the robot (five-bar /
+// 3-RRR) switched now and then, one or two
 // pointers (press, drag, release, anywhere: panels, tabs, sliders, fields), wheel
 // notches, key presses and typed characters (digits, letters, '.', '-', 'e', Enter) —
 // so thousands of frames exercise every widget and Lab action with nonsense a student
