@@ -433,6 +433,7 @@ std::string App::stateJson() const {
   j["undo"] = {{"undo", lab_.undoCount()}, {"redo", lab_.redoCount()}};
   j["robot"] = robotName(lab_.robot());
   j["rrr"] = rrrStateJson(lab_);
+  j["rrr"]["views"] = {{"mechanism", viewJson(rrrMechView_)}, {"joint", viewJson(rrrJointView_)}};
   const std::string link = encodePermalink(currentScenario());
   j["link"] = permalinkFits(link) ? link : "";
   const Message* m = lab_.lastMessage();
