@@ -288,7 +288,7 @@ bool App::loadScenarioText(const std::string& text, const std::string& label) {
 // After a file, a link or a lesson: fit the views (unless the file has its own), show the
 // whole run in the plots, and apply the display part of the "lab" object.
 void App::showLoaded(const Scenario& s, const LabSettings& display) {
-  mechFitted_ = jointFitted_ = false;
+  mechFitted_ = jointFitted_ = rrrMechFitted_ = rrrJointFitted_ = false;
   mechUserView_ = false;
   // The plots show the whole run the scenario describes (a lesson's 500 s at once).
   plotWindow_.runDuration = s.duration;
