@@ -105,11 +105,7 @@ void App::drawRrrMechanismPanel() {
   const RrrHandle hit = hitRrr(d, lab_.rrrPose(), forward, rrrMechView_, r, mouse, grab);
   // The wheel over the platform rotates it; elsewhere it zooms.
   const bool wheelRotates = hovered && io.MouseWheel != 0.0f && hit == RrrHandle::Platform;
-  if (wheelRotates) {
-    lab_.beginGesture();
-    lab_.rrrRotate(lab_.rrrPose().x.z() + kRrrWheelRadians * io.MouseWheel);
-    lab_.endGesture();
-  }
+  if (wheelRotates) lab_.rrrRotate(lab_.rrrPose().x.z() + kRrrWheelRadians * io.MouseWheel);  // one undo step a notch
   panAndZoom(rrrMechView_, r, hovered, Drag::PanMechanism, !wheelRotates);
   // ---- input: grab and drag (acts on the session before drawing, so the picture is current)
   if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && drag_ == Drag::None) {
