@@ -4,8 +4,10 @@
 
 #include "io/rrr_scenario_json.hpp"
 #include "io/scenario.hpp"
+#include "io/timeline.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 namespace fivebar {
@@ -41,11 +43,85 @@ Json arr3(const std::array<double, 3>& v) { return Json::array({v[0], v[1], v[2]
 
 bool operator==(const RrrScenario& a, const RrrScenario& b) {
   bool same = a.design == b.design && a.initial == b.initial && a.L.has_value() == b.L.has_value() &&
-              sameV(a.wrench, b.wrench);
+              sameV(a.wrench, b.wrench) && a.dynamics == b.dynamics && a.control == b.control &&
+              sameBits(a.dt, b.dt) && a.integrator == b.integrator && sameBits(a.tolerance, b.tolerance) &&
+              sameV(a.omega, b.omega) && sameBits(a.duration, b.duration) && sameBits(a.outputDt, b.outputDt) &&
+              a.events.size() == b.events.size();
+  for (std::size_t i = 0; same && i < a.events.size(); ++i) {
+    const RrrEvent &x = a.events[i], &y = b.events[i];
+    same = sameBits(x.t, y.t) && x.hasSetpoint == y.hasSetpoint && x.hasForce == y.hasForce &&
+           (!x.hasSetpoint || sameV(x.setpoint, y.setpoint)) && (!x.hasForce || sameV(x.force, y.force));
+  }
   if (same && a.L) same = sameBits(*a.L, *b.L);
   if (a.initial == RrrScenario::Initial::Theta)
     return same && sameV(a.theta, b.theta) && a.hasGuess == b.hasGuess && (!a.hasGuess || sameV(a.poseGuess, b.poseGuess));
   return same && sameV(a.pose, b.pose) && a.working == b.working;
+}
+
+rrr::Model rrrModel(const RrrScenario& s) {
+  rrr::Model m;
+  m.design = s.design;
+  m.dynamics = s.dynamics;
+  m.control = s.control;
+  m.dt = s.dt;
+  m.integrator = s.integrator;
+  m.tolerance = s.tolerance;
+  return m;
+}
+
+namespace {
+
+// The model, the grid and every event (setpoints reachable, forces in range); the message
+// starts with the key path.
+Check checkRrrTimeline(const RrrScenario& s) {
+  const rrr::Model m = rrrModel(s);
+  const Check mc = rrr::checkModel(m);
+  if (!mc.ok) return mc;  // "design.…", "dynamics.…", "control.…", "dt …"
+  std::int64_t n = 0;
+  char dtText[64];
+  std::snprintf(dtText, sizeof dtText, "%g", s.dt);
+  if (!onStepGrid(s.duration, s.dt, n)) return {false, std::string("duration: must be a multiple of dt = ") + dtText + " s"};
+  if (!onStepGrid(s.outputDt, s.dt, n)) return {false, std::string("output_dt: must be a multiple of dt = ") + dtText + " s"};
+  if (s.outputDt > s.duration) return {false, "output_dt: must not exceed duration"};
+  double last = 0.0;
+  for (std::size_t i = 0; i < s.events.size(); ++i) {
+    const RrrEvent& e = s.events[i];
+    const std::string path = "events[" + std::to_string(i) + "]";
+    if (!onStepGrid(e.t, s.dt, n)) return {false, path + ".t: must be a multiple of dt = " + dtText + " s"};
+    if (e.t < last) return {false, path + ".t: events must be in time order"};
+    if (e.t > s.duration) return {false, path + ".t: after the end (duration)"};
+    last = e.t;
+    if (e.hasSetpoint) {
+      const rrr::ForwardSolutions fk = rrr::solveForward(s.design, e.setpoint);
+      if (fk.count == 0) return {false, path + ".setpoint: cannot be assembled: " + rrr::describe(fk.reach)};
+    }
+    if (e.hasForce && !(e.force.allFinite() && e.force.cwiseAbs().maxCoeff() <= rrr::kMaxWrench))
+      return {false, path + ".force: must be finite numbers with |fx|, |fy| ≤ 1000 N, |mz| ≤ 1000 N·m"};
+  }
+  if (!(s.wrench.cwiseAbs().maxCoeff() <= rrr::kMaxWrench))
+    return {false, "wrench: must be finite numbers with |fx|, |fy| ≤ 1000 N, |mz| ≤ 1000 N·m"};
+  if (!(s.omega.allFinite() && s.omega.cwiseAbs().maxCoeff() <= kMaxOmega))
+    return {false, "initial.omega: must be finite numbers with |ω| ≤ 1000 rad/s"};
+  return {};
+}
+
+}  // namespace
+
+Check rrrStartState(const RrrScenario& s, rrr::State& out, std::size_t& nextEvent) {
+  const rrr::Model m = rrrModel(s);
+  rrr::State st;
+  Check c = rrr::initStateFromAngles(m, s.start.q, s.start.x, s.omega, st);
+  if (!c.ok) return {false, "initial: " + c.message};
+  c = rrr::setWrench(m, st, s.wrench);
+  if (!c.ok) return {false, "wrench: " + c.message};
+  nextEvent = 0;
+  while (nextEvent < s.events.size() && s.events[nextEvent].t <= 0.0) {
+    const RrrEvent& e = s.events[nextEvent++];
+    if (e.hasSetpoint && !(c = rrr::setSetpoint(m, st, e.setpoint)).ok) return c;
+    if (e.hasForce && !(c = rrr::setWrench(m, st, e.force)).ok) return c;
+  }
+  out = st;
+  return {};
 }
 
 double characteristicLength(const RrrScenario& s) { return s.L ? *s.L : rrr::platformCircumradius(s.design); }
@@ -56,6 +132,8 @@ Check resolveRrrStart(RrrScenario& s) {
   if (s.L && !(*s.L >= kMinCharacteristicLength && *s.L <= kMaxCharacteristicLength))
     return {false, "characteristic_length: must be a finite number in [0.001, 10] m"};
   if (!s.wrench.allFinite()) return {false, "wrench: must be finite numbers"};
+  const Check timeline = checkRrrTimeline(s);
+  if (!timeline.ok) return timeline;
   if (s.initial == RrrScenario::Initial::Theta) {
     const rrr::ForwardSolutions fk = rrr::solveForward(s.design, s.theta);
     if (fk.count == 0) return {false, "initial.theta: cannot be assembled: " + rrr::describe(fk.reach)};
@@ -82,8 +160,90 @@ Check resolveRrrStart(RrrScenario& s) {
   return {false, "initial.working: no such branch at this pose"};
 }
 
+namespace {
+
+// "dynamics", "control", "events" and the timeline keys (rrr_scenario.hpp).
+void readRrrDynamics(json::Reader& r, const Json& j, RrrScenario& s) {
+  if (j.contains("dynamics")) {
+    const Json& d = j["dynamics"];
+    if (!r.object(d, "dynamics", {"l1_mass", "l2_mass", "platform_mass", "platform_inertia", "friction"})) return;
+    rrr::DynamicsParams& p = s.dynamics;
+    if (d.contains("l1_mass") && !r.numbers(d["l1_mass"], "dynamics.l1_mass", kMinMass, kMaxMass, "kg", p.l1Mass)) return;
+    if (d.contains("l2_mass") && !r.numbers(d["l2_mass"], "dynamics.l2_mass", kMinMass, kMaxMass, "kg", p.l2Mass)) return;
+    if (d.contains("platform_mass") &&
+        !r.number(d["platform_mass"], "dynamics.platform_mass", kMinMass, kMaxMass, "kg", p.platformMass))
+      return;
+    if (d.contains("platform_inertia")) {
+      double I = 0.0;
+      if (!r.positive(d["platform_inertia"], "dynamics.platform_inertia", rrr::kMaxInertia, "kg·m²", I)) return;
+      p.platformInertia = I;
+    }
+    if (d.contains("friction")) {
+      const Json& f = d["friction"];
+      if (!r.object(f, "dynamics.friction", {"A", "B", "C"})) return;
+      if (f.contains("A") && !r.numbers(f["A"], "dynamics.friction.A", 0.0, kMaxFriction, "N·m·s/rad", p.friction.A)) return;
+      if (f.contains("B") && !r.numbers(f["B"], "dynamics.friction.B", 0.0, kMaxFriction, "N·m·s/rad", p.friction.B)) return;
+      if (f.contains("C") && !r.numbers(f["C"], "dynamics.friction.C", 0.0, kMaxFriction, "N·m·s/rad", p.friction.C)) return;
+    }
+  }
+  if (j.contains("control")) {
+    const Json& c = j["control"];
+    if (!r.object(c, "control", {"type", "P", "I", "D", "torque_limit"})) return;
+    rrr::ControlParams& k = s.control;
+    if (c.contains("type") && (!c["type"].is_string() || !parseControlType(c["type"].get<std::string>().c_str(), k.type))) {
+      r.fail("control.type", "must be \"none\", \"pid\" or \"computed_torque\"");
+      return;
+    }
+    if (c.contains("P") && !r.numbers(c["P"], "control.P", 0.0, kMaxGain, "", k.P)) return;
+    if (c.contains("I") && !r.numbers(c["I"], "control.I", 0.0, kMaxGain, "", k.I)) return;
+    if (c.contains("D") && !r.numbers(c["D"], "control.D", 0.0, kMaxGain, "", k.D)) return;
+    if (c.contains("torque_limit") &&
+        !r.numbers(c["torque_limit"], "control.torque_limit", 0.0, kMaxTorqueLimit, "N·m (0 = unlimited)", k.torqueLimit))
+      return;
+  }
+  if (j.contains("dt") && !r.number(j["dt"], "dt", kMinDt, kMaxDt, "s", s.dt)) return;
+  if (j.contains("integrator") &&
+      (!j["integrator"].is_string() || !parseIntegrator(j["integrator"].get<std::string>().c_str(), s.integrator))) {
+    r.fail("integrator", "must be \"adaptive\" or \"fixed\"");
+    return;
+  }
+  if (j.contains("tolerance") && !r.number(j["tolerance"], "tolerance", kMinTolerance, kMaxTolerance, "", s.tolerance))
+    return;
+  if (j.contains("duration") && !r.positive(j["duration"], "duration", kMaxDuration, "s", s.duration)) return;
+  if (j.contains("output_dt") && !r.positive(j["output_dt"], "output_dt", kMaxDuration, "s", s.outputDt)) return;
+  if (j.contains("events")) {
+    const Json& ev = j["events"];
+    if (!ev.is_array()) { r.fail("events", "must be an array"); return; }
+    s.events.clear();
+    for (std::size_t i = 0; i < ev.size(); ++i) {
+      const std::string path = "events[" + std::to_string(i) + "]";
+      const Json& e = ev[i];
+      if (!r.object(e, path, {"t", "setpoint", "force"})) return;
+      RrrEvent x;
+      if (!e.contains("t")) { r.fail(path + ".t", "missing (event time in s)"); return; }
+      if (!r.number(e["t"], path + ".t", 0.0, kMaxDuration, "s", x.t)) return;
+      if (e.contains("setpoint")) {
+        x.hasSetpoint = true;
+        if (!r.vec<3>(e["setpoint"], path + ".setpoint", -kMaxRrrAngle, kMaxRrrAngle, "rad", x.setpoint)) return;
+      }
+      if (e.contains("force")) {
+        x.hasForce = true;
+        if (!r.vec<3>(e["force"], path + ".force", -rrr::kMaxWrench, rrr::kMaxWrench, "N, N, N·m", x.force)) return;
+      }
+      if (!x.hasSetpoint && !x.hasForce) { r.fail(path, "needs \"setpoint\" and/or \"force\""); return; }
+      s.events.push_back(x);
+    }
+  }
+}
+
+}  // namespace
+
 void readRrrScenario(json::Reader& r, const Json& j, RrrScenario& s) {
-  if (!r.object(j, "", {"version", "robot", "design", "initial", "characteristic_length", "wrench", "lab"})) return;
+  if (!r.object(j, "", {"version", "robot", "design", "initial", "characteristic_length", "wrench", "dynamics",
+                        "control", "events", "dt", "integrator", "tolerance", "duration", "output_dt", "lab"}))
+    return;
+  readRrrDynamics(r, j, s);
+  if (!r.error.empty()) return;
   if (j.contains("design")) {
     const Json& d = j["design"];
     if (r.object(d, "design", {"base", "platform", "l1", "l2"})) {
@@ -107,7 +267,8 @@ void readRrrScenario(json::Reader& r, const Json& j, RrrScenario& s) {
   constexpr double kMaxPosition = 4.0 * rrr::kMaxCoordinate;
   if (j.contains("initial")) {
     const Json& in = j["initial"];
-    if (!r.object(in, "initial", {"theta", "pose_guess", "pose", "working"})) return;
+    if (!r.object(in, "initial", {"theta", "pose_guess", "pose", "working", "omega"})) return;
+    if (in.contains("omega") && !r.vec<3>(in["omega"], "initial.omega", -kMaxOmega, kMaxOmega, "rad/s", s.omega)) return;
     const bool byTheta = in.contains("theta"), byPose = in.contains("pose");
     if (byTheta == byPose) {
       r.fail("initial", "give either \"theta\" (with an optional \"pose_guess\") or \"pose\" with \"working\"");
@@ -147,8 +308,31 @@ void writeRrrScenario(const RrrScenario& s, Json& j) {
     for (Sign x : s.working) w.push_back(std::string(1, signChar(x)));
     j["initial"] = {{"pose", arr3(s.pose)}, {"working", w}};
   }
+  if (!s.omega.isZero()) j["initial"]["omega"] = arr3(s.omega);
   if (s.L) j["characteristic_length"] = *s.L;
   j["wrench"] = arr3(s.wrench);
+  const rrr::DynamicsParams& p = s.dynamics;
+  j["dynamics"] = {{"l1_mass", arr3(p.l1Mass)},
+                   {"l2_mass", arr3(p.l2Mass)},
+                   {"platform_mass", p.platformMass},
+                   {"friction", {{"A", arr3(p.friction.A)}, {"B", arr3(p.friction.B)}, {"C", arr3(p.friction.C)}}}};
+  if (p.platformInertia) j["dynamics"]["platform_inertia"] = *p.platformInertia;
+  const rrr::ControlParams& c = s.control;
+  j["control"] = {{"type", controlTypeName(c.type)}, {"P", arr3(c.P)}, {"I", arr3(c.I)}, {"D", arr3(c.D)},
+                  {"torque_limit", arr3(c.torqueLimit)}};
+  j["dt"] = s.dt;
+  j["integrator"] = integratorName(s.integrator);
+  j["tolerance"] = s.tolerance;
+  Json ev = Json::array();
+  for (const RrrEvent& e : s.events) {
+    Json x = {{"t", e.t}};
+    if (e.hasSetpoint) x["setpoint"] = arr3(e.setpoint);
+    if (e.hasForce) x["force"] = arr3(e.force);
+    ev.push_back(x);
+  }
+  j["events"] = ev;
+  j["duration"] = s.duration;
+  j["output_dt"] = s.outputDt;
 }
 
 RrrScenarioParse parseRrrScenario(const std::string& text) {

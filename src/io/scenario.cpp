@@ -25,11 +25,7 @@ using json::Json;
 using json::Reader;
 using json::num;
 
-bool onGrid(double t, double dt, std::int64_t& n) {
-  const double r = std::round(t / dt);
-  n = static_cast<std::int64_t>(r);
-  return std::fabs(r * dt - t) <= 1e-9 * std::max(1.0, std::fabs(t));
-}
+bool onGrid(double t, double dt, std::int64_t& n) { return onStepGrid(t, dt, n); }
 
 void readDesign(Reader& r, const Json& j, Design& d) {
   if (!r.object(j, "design", {"l1", "l2", "l3", "l4", "l5"})) return;

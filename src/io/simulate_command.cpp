@@ -31,7 +31,49 @@ bool parseTime(const std::string& text, double& out) {
   out = std::strtod(text.c_str(), &end);
   return !text.empty() && end && *end == '\0' && std::isfinite(out) && out >= 0.0;
 }
+
+// The 3-RRR (issue 16): its timeline and CSV; no run snapshot yet, so no --until / --save.
+int simulateRrr(const RrrScenario& sc, const std::string& csvPath, const std::string& untilText,
+                const std::string& savePath, std::ostream& out, std::ostream& err) {
+  if (!untilText.empty() || !savePath.empty()) {
+    err << "simulate: --until and --save are not available for the 3-RRR yet (its run snapshot comes later); "
+           "simulate the whole scenario\n";
+    return 1;
+  }
+  std::ofstream file;
+  std::ostream* sink = &out;
+  if (csvPath != "-") {
+    file.open(csvPath, std::ios::binary | std::ios::trunc);
+    if (!file) {
+      err << "simulate: cannot write " << csvPath << "\n";
+      return 1;
+    }
+    sink = &file;
+  }
+  std::string buf = std::string(kRrrCsvHeader) + "\n";
+  constexpr std::size_t kFlushBytes = 1u << 16;
+  RrrCsvRowWriter rows;
+  const Check run = runRrrScenario(sc, [&](const rrr::Model& m, const rrr::State& s) {
+    rows.append(buf, rrr::observe(m, s));
+    if (buf.size() >= kFlushBytes) {
+      sink->write(buf.data(), static_cast<std::streamsize>(buf.size()));
+      buf.clear();
+    }
+  });
+  sink->write(buf.data(), static_cast<std::streamsize>(buf.size()));
+  sink->flush();
+  if (!run.ok) {
+    err << "simulate: " << run.message << "\n";
+    return 1;
+  }
+  if (!*sink) {
+    err << "simulate: error writing " << (csvPath == "-" ? std::string("standard output") : csvPath) << "\n";
+    return 1;
+  }
+  return 0;
 }
+
+}  // namespace
 
 int runSimulateCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   std::string scenarioPath, csvPath = "-", lessonId, savePath, untilText;
@@ -81,6 +123,7 @@ int runSimulateCommand(const std::vector<std::string>& args, std::ostream& out, 
     return 1;
   }
   const Scenario& sc = parsed.scenario;
+  if (sc.robot == Robot::Rrr) return simulateRrr(sc.rrr, csvPath, untilText, savePath, out, err);
   std::int64_t untilStep = totalSteps(sc);
   if (!untilText.empty()) {
     double t = 0.0;

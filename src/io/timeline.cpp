@@ -8,6 +8,12 @@
 
 namespace fivebar {
 
+bool onStepGrid(double t, double dt, std::int64_t& n) {
+  const double r = std::round(t / dt);
+  n = static_cast<std::int64_t>(r);
+  return std::fabs(r * dt - t) <= 1e-9 * std::max(1.0, std::fabs(t));
+}
+
 std::int64_t eventStep(const Scenario& s, const Event& e) {
   return static_cast<std::int64_t>(std::llround(e.t / s.model.dt));
 }
@@ -81,6 +87,38 @@ Check runScenario(const Scenario& s, const SampleFn& onSample, std::int64_t unti
     if (!c.ok) return c;
   }
   if (finalRun) *finalRun = run;
+  return {};
+}
+
+Check runRrrScenario(const RrrScenario& s, const RrrSampleFn& onSample) {
+  rrr::State st;
+  std::size_t next = 0;
+  const Check start = rrrStartState(s, st, next);
+  if (!start.ok) return start;
+  const rrr::Model m = rrrModel(s);
+  std::int64_t total = 0, every = 1;
+  onStepGrid(s.duration, s.dt, total);
+  onStepGrid(s.outputDt, s.dt, every);
+  every = std::max<std::int64_t>(1, every);
+  onSample(m, st);
+  while (st.step < total) {
+    const StepResult r = rrr::step(m, st);
+    if (!r.ok) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "at t = %g s: ", st.t);
+      return {false, buf + std::string(r.reason)};
+    }
+    while (next < s.events.size()) {
+      std::int64_t n = 0;
+      onStepGrid(s.events[next].t, s.dt, n);
+      if (n > st.step) break;
+      const RrrEvent& e = s.events[next++];
+      Check c;
+      if (e.hasSetpoint && !(c = rrr::setSetpoint(m, st, e.setpoint)).ok) return c;
+      if (e.hasForce && !(c = rrr::setWrench(m, st, e.force)).ok) return c;
+    }
+    if (st.step % every == 0) onSample(m, st);
+  }
   return {};
 }
 

@@ -16,6 +16,8 @@
 
 namespace fivebar {
 
+// Whether t lies on the step grid n·dt (within 1e-9 relative), and its n. Both robots' files.
+bool onStepGrid(double t, double dt, std::int64_t& n);
 // The step index of an event time (t on the dt grid).
 std::int64_t eventStep(const Scenario& s, const Event& e);
 // The last step of the scenario: duration / dt.
@@ -40,5 +42,11 @@ Check stepRun(const Scenario& s, ScenarioRun& run);
 using SampleFn = std::function<void(const Model&, const State&)>;
 Check runScenario(const Scenario& s, const SampleFn& onSample, std::int64_t untilStep = -1,
                   ScenarioRun* finalRun = nullptr);
+
+// The 3-RRR's timeline (issue 16), the same rules: the start state with the events due at
+// step 0, then one step of dt and the events due at the new step; a sample at every multiple
+// of output_dt / dt from 0 to duration / dt.
+using RrrSampleFn = std::function<void(const rrr::Model&, const rrr::State&)>;
+Check runRrrScenario(const RrrScenario& s, const RrrSampleFn& onSample);
 
 }  // namespace fivebar

@@ -9,6 +9,8 @@
 #include "fivebar/rrr/simulation.hpp"
 #include "fivebar/rrr/slices.hpp"
 #include "io/csv.hpp"
+#include "io/scenario.hpp"
+#include "io/timeline.hpp"
 #include "rrr_fixtures.hpp"
 
 #include <algorithm>
@@ -484,4 +486,44 @@ TEST_CASE("3-RRR lesson physics (b, c): at a parallel singularity a wrench throu
   CHECK(growing);
   INFO("(c) |tau| at 50 s " << at100 << ", at 100 s " << at200);
   CHECK(at200 > 1.2 * at100);
+}
+
+TEST_CASE("3-RRR scenario with dynamics: keys round-trip, events on the timeline, rows every output_dt") {
+  const fivebar::ScenarioParse p =
+      fivebar::loadScenarioFile(std::string(FIVEBAR_SOURCE_DIR) + "/tests/scenarios/rrr/pid_wrench.json");
+  INFO(p.message);
+  REQUIRE(p.ok);
+  const fivebar::RrrScenario& sc = p.scenario.rrr;
+  REQUIRE(sc.events.size() == 2);
+  const fivebar::ScenarioParse again = fivebar::parseScenario(fivebar::serialiseScenario(p.scenario));
+  REQUIRE(again.ok);
+  CHECK(again.scenario == p.scenario);
+  long rows = 0;
+  double worst = 0.0;
+  Outputs last;
+  REQUIRE(fivebar::runRrrScenario(sc, [&](const Model& m, const State& s) {
+            last = observe(m, s);
+            worst = std::fmax(worst, last.constraintError);
+            if (std::fabs(last.t - 10.0) < 1e-12) CHECK(last.wrench.isApprox(Vec3(0.5, -0.3, 0.02)));
+            if (std::fabs(last.t - 9.99) < 1e-9) CHECK(last.wrench.isZero());
+            ++rows;
+          }).ok);
+  CHECK(rows == 2001);
+  CHECK(worst <= kResidualTol);
+  CHECK(last.setpoint.isApprox(Vec3(-0.3176, 1.6558, -2.3136)));
+  CHECK((last.theta - last.setpoint).cwiseAbs().maxCoeff() < 1e-3);  // held under the wrench
+  // bad keys: a message with the key path, nothing else
+  const char* bad[] = {
+      R"({"robot": "3-RRR", "dynamics": {"l1_mass": [1, -1, 1]}})",
+      R"({"robot": "3-RRR", "control": {"P": [1, 2]}})",
+      R"({"robot": "3-RRR", "events": [{"t": 0.0005, "force": [0, 0, 0]}]})",
+      R"({"robot": "3-RRR", "events": [{"t": 1, "setpoint": [9, 9, 9]}]})",
+      R"({"robot": "3-RRR", "dynamics": {"mass": [1, 1, 1, 1]}})"};
+  const char* paths[] = {"dynamics.l1_mass[1]", "control.P", "events[0].t", "events[0].setpoint", "dynamics"};
+  for (int i = 0; i < 5; ++i) {
+    const fivebar::ScenarioParse b = fivebar::parseScenario(bad[i]);
+    INFO(bad[i] << " -> " << b.message);
+    CHECK_FALSE(b.ok);
+    CHECK(b.message.rfind(paths[i], 0) == 0);
+  }
 }

@@ -57,7 +57,7 @@ TEST_CASE("rrr scenario: every bad input names its key path") {
   CHECK(messageOf(R"({"robot": "3-RRR", "initial": {"pose": [0.5, 0, 0], "working": ["+", "+", "+"]}})").rfind("initial.pose: unreachable", 0) == 0);
   CHECK(messageOf(R"({"robot": "3-RRR", "version": 3})").rfind("version: must be 1 or 2", 0) == 0);
   CHECK(messageOf(R"({"robot": "five-bar"})").rfind("robot: must be \"3-RRR\"", 0) == 0);
-  CHECK(messageOf(R"({"robot": "3-RRR", "dynamics": {}})").rfind("dynamics: unknown key", 0) == 0);
+  CHECK(messageOf(R"({"robot": "3-RRR", "dynamics": {"mass": [1, 1, 1, 1]}})").rfind("dynamics", 0) == 0);
   CHECK(messageOf(R"({"robot": "3-RRR", "design": {"l1": [0.1, 0.1, 0.1], "l1": [0.1, 0.1, 0.1]}})") == "duplicate key \"l1\"");
   CHECK(messageOf(R"({"robot": "3-RRR", )").rfind("not valid JSON", 0) == 0);
   CHECK(messageOf(std::string(70, '[') + std::string(70, ']')).rfind("nesting deeper than 64", 0) == 0);
