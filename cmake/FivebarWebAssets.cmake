@@ -1,6 +1,7 @@
 # Web assets made at build time (included from FivebarApps.cmake, EMSCRIPTEN branch, after the
 # copy of web/*):
 #   - the install icons icon-192.png, icon-512.png (scripts/make_icons.py, Python stdlib only);
+#   - build/web/five-bar-lab.html, the single-file lab (scripts/make_single_html.py, at the end);
 #   - site/sw.js = web/sw.js with __FIVEBAR_BUILD__ replaced by a build version: the first 16
 #     hex digits of the SHA-256 over "name:sha256" of every other file of the site (fivebar.wasm,
 #     fivebar.js, index.html, boot.js, …). A new build with any changed byte gets a new service
@@ -47,3 +48,11 @@ add_custom_command(TARGET fivebar_web POST_BUILD
   COMMAND ${CMAKE_COMMAND} "-DSITE=${FIVEBAR_SITE_DIR}" "-DTEMPLATE=${CMAKE_SOURCE_DIR}/web/sw.js"
           -P "${CMAKE_CURRENT_LIST_FILE}"
   VERBATIM COMMENT "Install icons and the versioned service worker")
+
+# The single-file build: build/web/five-bar-lab.html, the whole site in one HTML file that runs
+# from file:// with no server and no network (scripts/make_single_html.py; fails the build above
+# 1.5 MiB). After the copy of web/* (POST_BUILD commands run in order of definition).
+add_custom_command(TARGET fivebar_web POST_BUILD
+  COMMAND Python3::Interpreter "${CMAKE_SOURCE_DIR}/scripts/make_single_html.py"
+          "${FIVEBAR_SITE_DIR}" "${CMAKE_BINARY_DIR}/five-bar-lab.html"
+  VERBATIM COMMENT "Writing the single-file lab five-bar-lab.html")

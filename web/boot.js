@@ -1,6 +1,10 @@
-// Boots Five-Bar Lab: checks WebGL2, configures the emscripten Module, loads index.js,
+// Boots Five-Bar Lab: checks WebGL2, configures the emscripten Module, loads fivebar.js,
 // and turns any failure into a clear message instead of a blank page.
 // (External file rather than an inline script, so the page's CSP allows only 'self'.)
+// The same file boots the single-file build (build/web/five-bar-lab.html, written by
+// scripts/make_single_html.py): there the wasm is a base64 data block (#fivebar-wasm) and
+// fivebar.js an inert text block (#fivebar-code) run as an inline script (allowed by its CSP
+// hash); nothing is fetched and no service worker is registered (none works from file://).
 'use strict';
 (function () {
   var overlay = document.getElementById('overlay');
@@ -36,11 +40,16 @@
   // Offline use and install (web/sw.js): registered once the app runs, so the first visit
   // loads at full speed; the worker then caches the app shell for the next (offline) visit.
   function registerServiceWorker() {
+    if (singleFile || location.protocol === 'file:') return;
     if (!('serviceWorker' in navigator) || !window.isSecureContext) return;
     navigator.serviceWorker.register('sw.js').catch(function (e) {
       console.warn('Five-Bar Lab works online only: the offline cache is unavailable (' + e + ')');
     });
   }
+
+  var wasmBlock = document.getElementById('fivebar-wasm');
+  var codeBlock = document.getElementById('fivebar-code');
+  var singleFile = !!(wasmBlock && codeBlock);
 
   var canvas = document.getElementById('canvas');
   canvas.addEventListener('webglcontextlost', function (e) {
@@ -68,11 +77,44 @@
     }
   };
 
-  var script = document.createElement('script');
-  script.src = 'fivebar.js';
-  script.async = true;
-  script.onerror = function () {
-    fail('Could not load the simulator (fivebar.js). Check the connection and reload.');
-  };
-  document.body.appendChild(script);
+  if (singleFile) {
+    startSingleFile();
+  } else {
+    var script = document.createElement('script');
+    script.src = 'fivebar.js';
+    script.async = true;
+    script.onerror = function () {
+      fail('Could not load the simulator (fivebar.js). Check the connection and reload.');
+    };
+    document.body.appendChild(script);
+  }
+
+  // The single file: the wasm is gzip + base64 (it keeps the file under 1.5 MB), unpacked by the
+  // browser's own DecompressionStream (no request: a Blob's stream), then fivebar.js runs.
+  function startSingleFile() {
+    var damaged = function (e) { fail('This copy of Five-Bar Lab is damaged (' + e + '). Copy the file again.'); };
+    var bytes;
+    try {
+      var b64 = atob(wasmBlock.textContent.trim());
+      bytes = new Uint8Array(b64.length);
+      for (var i = 0; i < b64.length; i++) bytes[i] = b64.charCodeAt(i);
+    } catch (e) {
+      damaged(e);
+      return;
+    }
+    var run = function (wasm) {
+      window.Module.wasmBinary = wasm;  // emscripten instantiates it: no fetch of fivebar.wasm
+      var script = document.createElement('script');
+      script.textContent = codeBlock.textContent;  // allowed by its hash in the page's CSP
+      document.body.appendChild(script);
+    };
+    if (wasmBlock.getAttribute('data-encoding') !== 'gzip') { run(bytes); return; }
+    if (typeof DecompressionStream !== 'function') {
+      fail('This browser is too old for the single-file Five-Bar Lab (it has no DecompressionStream). ' +
+           'Please use a current Chrome, Edge, Firefox (113 or later) or Safari (16.4 or later).');
+      return;
+    }
+    new Response(new Blob([bytes]).stream().pipeThrough(new DecompressionStream('gzip'))).arrayBuffer()
+      .then(function (buf) { run(new Uint8Array(buf)); }, damaged);
+  }
 })();

@@ -171,7 +171,8 @@
   window.fivebarLinkForFragment = function (fragment) {
     var f = String(fragment || '');
     if (f && f.charAt(0) !== '#') f = '#' + f;
-    return location.origin + location.pathname + location.search + f;
+    // Not location.origin + pathname: a file:// page (the single-file build) has origin "null".
+    return location.href.replace(/#.*$/, '') + f;
   };
 
   function deliver(fragment) {

@@ -61,12 +61,18 @@ export async function launchBrowser() {
 // Opens the app in a new context and page, recording console errors and every request.
 // The welcome card of a first visit is dismissed beforehand (as a returning student has it)
 // unless `welcome` is true.
+// `offline`: the context is offline and every http(s)/ws request is aborted (the single file).
 export async function openApp(browser, siteUrl, { width = 1280, height = 800, dpr = 1, query = '', touch = false,
-                                                  welcome = false } = {}) {
-  const context = await browser.newContext({ viewport: { width, height }, deviceScaleFactor: dpr, hasTouch: touch });
+                                                  welcome = false, offline = false } = {}) {
+  const context = await browser.newContext({ viewport: { width, height }, deviceScaleFactor: dpr, hasTouch: touch,
+                                             acceptDownloads: true });
+  if (offline) {
+    await context.setOffline(true);
+    await context.route(/^(https?|wss?):/, (route) => route.abort('internetdisconnected'));
+  }
   if (!welcome) await context.addInitScript(() => { try { localStorage.setItem('fivebar.welcome', 'dismissed'); } catch (e) {} });
   const page = await context.newPage();
-  const log = { errors: [], requests: [], messages: [] };
+  const log = { errors: [], requests: [], messages: [], documentUrl: siteUrl + query };
   page.on('console', (m) => {
     log.messages.push(`${m.type()}: ${m.text()}`);
     if (m.type() === 'error') log.errors.push(m.text());
