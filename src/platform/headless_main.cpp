@@ -1,8 +1,10 @@
 // fivebar-headless: the lab without a display or a GPU.
 //   render   --png OUT.png [--width W] [--height H] [--scale S] [--frames N]
 //            [--scenario FILE.json | --lesson ID] [--time T] [--state OUT.json]
+//            [--svg OUT.svg [--svg-panel mechanism|joint|plots] [--svg-theme print|screen]]
 //            renders the whole UI offscreen with OSMesa (llvmpipe) and writes a PNG; with a
-//            scenario or lesson, the lab is loaded from it and simulated to time T first
+//            scenario or lesson, the lab is loaded from it and simulated to time T first;
+//            --svg also (or only) writes the panels of the last frame as a vector figure
 //   simulate --scenario FILE.json | --lesson ID [--csv OUT.csv|-]   runs it, writes the CSV
 //   lessons  lists the built-in lessons: "ID<TAB>title" per line
 //   fuzz     [--frames N] [--seed S]   drives the whole UI with random input (no GL)
@@ -14,6 +16,7 @@
 #include "io/simulate_command.hpp"
 #include "platform/headless_fuzz.hpp"
 #include "platform/headless_render.hpp"
+#include "ui/figure_export.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -28,6 +31,7 @@ void usage(FILE* to) {
   std::fprintf(to,
                "usage: fivebar-headless render --png OUT.png [--width W] [--height H] [--scale S] [--frames N]\n"
                "                               [--scenario FILE.json | --lesson ID] [--time T] [--state OUT.json]\n"
+               "                               [--svg OUT.svg [--svg-panel mechanism|joint|plots] [--svg-theme print|screen]]\n"
                "       fivebar-headless simulate --scenario FILE.json | --lesson ID [--csv OUT.csv|-]\n"
                "       fivebar-headless lessons\n"
                "       fivebar-headless fuzz [--frames N] [--seed S] [--check-every K]\n"
@@ -63,6 +67,7 @@ bool readFile(const std::string& path, std::string& text, std::string& error) {
 int runRender(const std::vector<std::string>& args) {
   fivebar::platform::RenderOptions opt;
   std::string scenarioPath, lessonId;
+  bool panelGiven = false, themeGiven = false;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     const bool hasValue = i + 1 < args.size();
@@ -71,6 +76,24 @@ int runRender(const std::vector<std::string>& args) {
       opt.pngPath = args[++i];
     } else if (a == "--state" && hasValue) {
       opt.statePath = args[++i];
+    } else if (a == "--svg" && hasValue) {
+      opt.svgPath = args[++i];
+    } else if (a == "--svg-panel" && hasValue) {
+      fivebar::ui::FigurePanel p{};
+      if (!fivebar::ui::parseFigurePanel(args[++i], p)) {
+        std::fprintf(stderr, "render: --svg-panel must be mechanism, joint or plots (not '%s')\n", args[i].c_str());
+        return 2;
+      }
+      opt.svgPanels = fivebar::ui::figureBit(p);
+      panelGiven = true;
+    } else if (a == "--svg-theme" && hasValue) {
+      const std::string& t = args[++i];
+      if (t != "print" && t != "screen") {
+        std::fprintf(stderr, "render: --svg-theme must be print or screen (not '%s')\n", t.c_str());
+        return 2;
+      }
+      opt.svgPrint = t == "print";
+      themeGiven = true;
     } else if (a == "--scenario" && hasValue) {
       scenarioPath = args[++i];
     } else if (a == "--lesson" && hasValue) {
@@ -91,8 +114,12 @@ int runRender(const std::vector<std::string>& args) {
       return 2;
     }
   }
-  if (opt.pngPath.empty()) {
-    std::fprintf(stderr, "render: --png OUT.png is required\n");
+  if (opt.pngPath.empty() && opt.svgPath.empty()) {
+    std::fprintf(stderr, "render: --png OUT.png or --svg OUT.svg is required\n");
+    return 2;
+  }
+  if ((panelGiven || themeGiven) && opt.svgPath.empty()) {
+    std::fprintf(stderr, "render: --svg-panel and --svg-theme need --svg OUT.svg\n");
     return 2;
   }
   std::string error;

@@ -63,6 +63,7 @@ bool renderToPng(const RenderOptions& opt, std::string& error) {
     }
     app.lab().pause();  // the picture shows time T: the drawn frames do not advance it
     for (long f = 0; ok && f < opt.frames; ++f) {
+      if (f + 1 == opt.frames && !opt.svgPath.empty()) app.requestSvg(opt.svgPanels, opt.svgPrint);
       const auto t0 = std::chrono::steady_clock::now();
       ImGui_ImplOpenGL3_NewFrame();
       ImGui::NewFrame();
@@ -82,6 +83,17 @@ bool renderToPng(const RenderOptions& opt, std::string& error) {
       if (!out) { error = "cannot write " + opt.statePath; ok = false; }
       else { std::fputs(app.stateJson().c_str(), out); std::fputc('\n', out); std::fclose(out); }
     }
+    if (ok && !opt.svgPath.empty()) {
+      FILE* out = std::fopen(opt.svgPath.c_str(), "wb");
+      const std::string& svg = app.lastSvg();
+      if (!out) { error = "cannot write " + opt.svgPath; ok = false; }
+      else if (svg.empty()) { std::fclose(out); error = "no panel was drawn: nothing to write to " + opt.svgPath; ok = false; }
+      else {
+        std::fwrite(svg.data(), 1, svg.size(), out);
+        std::fclose(out);
+        std::printf("render: %s (SVG, %zu bytes)\n", opt.svgPath.c_str(), svg.size());
+      }
+    }
     std::vector<std::uint8_t> rgba(buffer.size());
     glReadPixels(0, 0, opt.width, opt.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
     // GL rows run bottom-up, PNG rows top-down.
@@ -90,8 +102,8 @@ bool renderToPng(const RenderOptions& opt, std::string& error) {
     for (int y = 0; y < opt.height; ++y)
       std::copy_n(rgba.data() + (opt.height - 1 - y) * stride, stride, flipped.data() + y * stride);
     for (size_t i = 3; i < flipped.size(); i += 4) flipped[i] = 255;  // opaque
-    if (!ok) {
-      // error already set
+    if (!ok || opt.pngPath.empty()) {
+      // error already set, or no PNG asked for (an SVG only)
     } else if (!stbi_write_png(opt.pngPath.c_str(), opt.width, opt.height, 4, flipped.data(),
                         static_cast<int>(stride))) {
       error = "cannot write " + opt.pngPath;

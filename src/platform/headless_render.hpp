@@ -15,9 +15,13 @@ struct RenderOptions {
   std::string lessonId;      // or a built-in lesson (its banner and live check shown too)
   double time = 0.0;         // s of simulated time to run the scenario before the capture
   std::string statePath;     // if set, the app state JSON is written there too
+  // issue 17: a vector figure of the last frame (the same drawing code as the PNG)
+  std::string svgPath;       // "" = none; pngPath may then be empty
+  unsigned svgPanels = 0b111u;  // ui::figureBit mask: mechanism, joint, plots
+  bool svgPrint = true;      // light print colours (false: the screen's theme)
 };
 
-// Renders opt.frames frames at 60 Hz app time and writes the last one as PNG.
+// Renders opt.frames frames at 60 Hz app time and writes the last one as PNG (and/or SVG).
 bool renderToPng(const RenderOptions& opt, std::string& error);
 
 }  // namespace fivebar::platform

@@ -83,7 +83,17 @@ void App::frame(double elapsedSeconds) {
   }
   handleKeyboard();
   widgets_.clear();
+  figure_.beginFrame(opt_.theme, SvgFont{ImGui::GetFontSize(), ImGui::GetFont()->Ascent *
+                                         (ImGui::GetFontSize() / ImGui::GetFont()->FontSize)});
   layoutAndDraw();
+  if (std::string svg = figure_.endFrame("Five-Bar Lab"); !svg.empty()) {
+    lastSvg_ = std::move(svg);
+    if (!figure_.fileName().empty() && services_) {
+      const std::string where = services_->saveText(figure_.fileName(), "image/svg+xml", lastSvg_);
+      lab_.post(where.empty() ? "could not export the SVG" : "vector figure exported: " + where,
+                where.empty() ? Severity::Error : Severity::Info);
+    }
+  }
   if (pendingViews_ && mechFitted_ && jointFitted_) {
     applyDisplay(*pendingViews_, true);  // views in a scenario need the panels' rectangles first
     pendingViews_.reset();
@@ -93,6 +103,14 @@ void App::frame(double elapsedSeconds) {
   stats_.lastFrameCpuMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   stats_.recentCpuMs.push(stats_.lastFrameCpuMs);
+}
+
+void App::requestSvg(unsigned panels, bool print, const std::string& fileName) {
+  figure_.arm(panels, print, fileName);
+}
+
+DrawSink* App::panelSink(FigurePanel p, const Rect& rect) {
+  return figure_.sinkFor(p, ImGui::GetWindowDrawList(), rect);
 }
 
 void App::mark(const std::string& name) {

@@ -10,6 +10,7 @@
 #include "io/lab_settings.hpp"
 #include "io/lessons.hpp"
 #include "session/session.hpp"
+#include "ui/figure_export.hpp"
 #include "ui/history.hpp"
 #include "ui/plot_window.hpp"
 #include "ui/proximity_shading.hpp"
@@ -109,6 +110,10 @@ class App {
   // Proximity-map cost of the last recomputation, ms (both planes).
   double mapCostMs() const { return mapCostMs_; }
   bool welcomeOpen() const { return welcomeOpen_; }
+  // ---- issue 17: vector figures. Captures the next frame's panels (figureBit mask) as SVG,
+  // `print`: light print colours; a non-empty fileName offers the file through the platform.
+  void requestSvg(unsigned panels, bool print, const std::string& fileName = "");
+  const std::string& lastSvg() const { return lastSvg_; }  // the last captured figure
 
  private:
   void handleKeyboard();
@@ -144,6 +149,8 @@ class App {
   // Records the screen rectangle of the last widget under a stable name, published in the
   // state JSON ("widgets") so browser tests can click real widgets like a student.
   void mark(const std::string& name);
+  // issue 17: where a panel draws this frame (the screen, teed to SVG during a capture).
+  DrawSink* panelSink(FigurePanel p, const Rect& rect);
 
   Session lab_;
   UiOptions opt_;
@@ -180,6 +187,10 @@ class App {
   Branch mapBranch_{Sign::Zero, Sign::Zero, Sign::Zero};
   double mapCostMs_ = 0.0;
   bool welcomeOpen_ = false, welcomeChecked_ = false;
+  // issue 17: vector figures
+  FigureCapture figure_;
+  std::string lastSvg_;
+  DrawSink* planeSink_ = nullptr;  // the sink of the plane panel being drawn (legend, scale)
 };
 
 }  // namespace fivebar::ui

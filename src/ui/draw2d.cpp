@@ -9,75 +9,6 @@ namespace fivebar::ui {
 
 namespace {
 
-// Dash pattern (on, off) in screen px for a style, scaled for HiDPI.
-void pattern(LineStyle s, float scale, float& on, float& off) {
-  switch (s) {
-    case LineStyle::Solid: on = 1e9f; off = 0.0f; break;
-    case LineStyle::Dashed: on = 9.0f * scale; off = 6.0f * scale; break;
-    case LineStyle::Dotted: on = 2.0f * scale; off = 4.0f * scale; break;
-  }
-}
-
-// Clips the segment [a, b] to the rectangle (Liang–Barsky); false when it misses it.
-bool clipSegment(ImVec2& a, ImVec2& b, const ImVec4& r) {
-  double t0 = 0.0, t1 = 1.0;
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  const double p[4] = {-dx, dx, -dy, dy};
-  const double q[4] = {a.x - r.x, r.z - a.x, a.y - r.y, r.w - a.y};
-  for (int i = 0; i < 4; ++i) {
-    if (p[i] == 0.0) {
-      if (q[i] < 0.0) return false;
-    } else {
-      const double t = q[i] / p[i];
-      if (p[i] < 0.0) t0 = std::max(t0, t);
-      else t1 = std::min(t1, t);
-    }
-  }
-  if (t0 > t1) return false;
-  const ImVec2 a0 = a;
-  a = ImVec2(static_cast<float>(a0.x + t0 * dx), static_cast<float>(a0.y + t0 * dy));
-  b = ImVec2(static_cast<float>(a0.x + t1 * dx), static_cast<float>(a0.y + t1 * dy));
-  return true;
-}
-
-// Screen-space polyline with a dash pattern that continues across vertices. Dashes are
-// cut only inside the draw list's clip rectangle: zoomed far in, a locus segment can be
-// a million pixels long, and dashing all of it would cost millions of primitives.
-void strokeScreen(ImDrawList* dl, const std::vector<ImVec2>& p, ImU32 col, float width, LineStyle style,
-                  float scale) {
-  if (p.size() < 2) return;
-  if (style == LineStyle::Solid) {
-    dl->AddPolyline(p.data(), static_cast<int>(p.size()), col, ImDrawFlags_None, width);
-    return;
-  }
-  float on = 0, off = 0;
-  pattern(style, scale, on, off);
-  bool drawing = true;
-  float left = on;
-  const ImVec2 cmin = dl->GetClipRectMin(), cmax = dl->GetClipRectMax();
-  const ImVec4 clip(cmin.x - 2.0f, cmin.y - 2.0f, cmax.x + 2.0f, cmax.y + 2.0f);
-  for (size_t i = 1; i < p.size(); ++i) {
-    ImVec2 a = p[i - 1];
-    ImVec2 b = p[i];
-    if (!clipSegment(a, b, clip)) continue;
-    float segLen = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
-    if (!(segLen > 0.0f)) continue;
-    const ImVec2 dir((b.x - a.x) / segLen, (b.y - a.y) / segLen);
-    while (segLen > 0.0f) {
-      const float run = std::min(left, segLen);
-      const ImVec2 e(a.x + dir.x * run, a.y + dir.y * run);
-      if (drawing) dl->AddLine(a, e, col, width);
-      a = e;
-      segLen -= run;
-      left -= run;
-      if (left <= 0.0f) {
-        drawing = !drawing;
-        left = drawing ? on : off;
-      }
-    }
-  }
-}
-
 bool finiteV(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
 
 }  // namespace
@@ -99,12 +30,13 @@ void drawPolyline(const Canvas& c, const Vec2* pts, int n, ImU32 col, float widt
     s.push_back(toIm(c.toScreen(pts[i])));
   }
   if (closed && !s.empty()) s.push_back(s.front());
-  strokeScreen(c.dl, s, col, width, style, c.scale);
+  c.dl->strokePolyline(s.data(), static_cast<int>(s.size()), col, width, style, c.scale);
 }
 
-void strokeScreenSegment(ImDrawList* dl, const ImVec2& a, const ImVec2& b, ImU32 col, float width,
+void strokeScreenSegment(DrawSink* dl, const ImVec2& a, const ImVec2& b, ImU32 col, float width,
                          LineStyle style, float scale) {
-  strokeScreen(dl, {a, b}, col, width, style, scale);
+  const ImVec2 p[2] = {a, b};
+  dl->strokePolyline(p, 2, col, width, style, scale);
 }
 
 void drawSegment(const Canvas& c, const Vec2& a, const Vec2& b, ImU32 col, float width, LineStyle style) {

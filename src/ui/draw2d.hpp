@@ -1,9 +1,10 @@
-// Drawing primitives of the two plane panels, on an ImDrawList through a View2D:
-// dashed polylines, ellipses (also degenerate and unbounded), arrows, grids, labels.
-// Drawing only: nothing here changes the lab.
+// Drawing primitives of the two plane panels, on a DrawSink (the screen's ImDrawList or an
+// SVG figure, draw_sink.hpp) through a View2D: dashed polylines, ellipses (also degenerate
+// and unbounded), arrows, grids, labels. Drawing only: nothing here changes the lab.
 #pragma once
 
 #include "fivebar/ellipses.hpp"
+#include "ui/draw_sink.hpp"
 #include "ui/theme.hpp"
 #include "ui/view.hpp"
 
@@ -17,7 +18,7 @@ inline ImVec2 toIm(const Vec2& v) { return ImVec2(static_cast<float>(v.x()), sta
 inline Vec2 fromIm(const ImVec2& v) { return Vec2(v.x, v.y); }
 
 struct Canvas {
-  ImDrawList* dl = nullptr;
+  DrawSink* dl = nullptr;  // where it draws (the name of the ImDrawList it replaced)
   Rect rect;          // screen px
   const View2D* view = nullptr;
   float scale = 1.0f; // UI scale (HiDPI)
@@ -29,7 +30,7 @@ struct Canvas {
 void drawPolyline(const Canvas& c, const Vec2* pts, int n, ImU32 col, float width, LineStyle style,
                   bool closed = false);
 // A screen-space segment with a line style (legends, markers).
-void strokeScreenSegment(ImDrawList* dl, const ImVec2& a, const ImVec2& b, ImU32 col, float width,
+void strokeScreenSegment(DrawSink* dl, const ImVec2& a, const ImVec2& b, ImU32 col, float width,
                          LineStyle style, float scale);
 void drawSegment(const Canvas& c, const Vec2& a, const Vec2& b, ImU32 col, float width, LineStyle style);
 

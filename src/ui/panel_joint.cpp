@@ -88,7 +88,8 @@ void App::drawJointPanel() {
   if (hovered && settingSetpoint) ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
 
   // ---- drawing
-  Canvas c{ImGui::GetWindowDrawList(), r, &jointView_, scale_, (pal.canvas & 0x00FFFFFFu) | 0xB4000000u};
+  Canvas c{panelSink(FigurePanel::Joint, r), r, &jointView_, scale_, (pal.canvas & 0x00FFFFFFu) | 0xB4000000u};
+  planeSink_ = c.dl;
   c.dl->PushClipRect(toIm(r.min), toIm(r.max), true);
   c.dl->AddRectFilled(toIm(r.min), toIm(r.max), pal.canvas);
   if (opt_.showMap) {

@@ -128,6 +128,29 @@ void App::drawFileSection() {
   ImGui::EndDisabled();
   mark("edit.redo");
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("Redo (Ctrl+Shift+Z or Ctrl+Y)");
+  // The exports (time series, picture, vector figure) on the Undo row: the file row below is
+  // full at 1280 px. issue 17: SVG (plain English text: the string table comes at the merge).
+  ImGui::BeginDisabled(services_ == nullptr);
+  ImGui::SameLine(0.0f, ImGui::GetFontSize() * 1.5f);
+  ImGui::TextDisabled("export");
+  ImGui::SameLine();
+  if (ImGui::SmallButton("CSV")) {
+    const std::string where = services_->saveText(withExtension(filePath_, ".csv"), "text/csv", csvText());
+    lab_.post(where.empty() ? "could not export the CSV" : "time series exported: " + where,
+              where.empty() ? Severity::Error : Severity::Info);
+  }
+  mark("file.csv");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("The recorded time series, same columns as the command line");
+  ImGui::SameLine();
+  if (ImGui::SmallButton("PNG")) services_->requestPng(withExtension(filePath_, ".png"));
+  mark("file.png");
+  ImGui::SameLine();
+  if (ImGui::SmallButton("SVG")) requestSvg(kAllFigurePanels, true, withExtension(filePath_, ".svg"));
+  mark("file.svg");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("The mechanism, joint and plot panels as one vector figure (SVG, light print colours) "
+                      "for slides and handouts");
+  ImGui::EndDisabled();
   // The file row below on a line of its own: it already fills a narrow panel.
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 9);
   ImGui::InputText("##path", filePath_, sizeof filePath_);
@@ -158,17 +181,6 @@ void App::drawFileSection() {
   }
   mark("file.link");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Copy a link that restores this exact lab state");
-  ImGui::SameLine();
-  if (ImGui::SmallButton("CSV")) {
-    const std::string where = services_->saveText(withExtension(filePath_, ".csv"), "text/csv", csvText());
-    lab_.post(where.empty() ? "could not export the CSV" : "time series exported: " + where,
-              where.empty() ? Severity::Error : Severity::Info);
-  }
-  mark("file.csv");
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("The recorded time series, same columns as the command line");
-  ImGui::SameLine();
-  if (ImGui::SmallButton("PNG")) services_->requestPng(withExtension(filePath_, ".png"));
-  mark("file.png");
   ImGui::EndDisabled();
 }
 

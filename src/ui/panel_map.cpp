@@ -37,7 +37,7 @@ void App::refreshProximityMaps() {
 // A vertical colour bar 0 … 1 at the right edge of a panel, labelled.
 void App::drawProximityScale(const Rect& r) {
   const Palette& pal = palette(opt_.theme);
-  ImDrawList* dl = ImGui::GetWindowDrawList();
+  DrawSink* dl = planeSink_;  // the panel's own sink: the scale is part of its figure
   const float s = scale_;
   const float th = ImGui::GetTextLineHeight();
   const float w = 12.0f * s, h = std::min(160.0f * s, static_cast<float>(r.size().y()) * 0.4f);

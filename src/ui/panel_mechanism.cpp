@@ -104,7 +104,8 @@ void App::drawMechanismPanel() {
     ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
 
   // ---- drawing
-  Canvas c{ImGui::GetWindowDrawList(), r, &mechView_, scale_, (pal.canvas & 0x00FFFFFFu) | 0xB4000000u};
+  Canvas c{panelSink(FigurePanel::Mechanism, r), r, &mechView_, scale_, (pal.canvas & 0x00FFFFFFu) | 0xB4000000u};
+  planeSink_ = c.dl;
   c.dl->PushClipRect(toIm(r.min), toIm(r.max), true);
   c.dl->AddRectFilled(toIm(r.min), toIm(r.max), pal.canvas);
   const Design& d = lab_.design();
@@ -196,7 +197,7 @@ void App::drawMechanismPanel() {
 
 void App::drawLegend(bool mechanism, const Rect& r) {
   const Palette& pal = palette(opt_.theme);
-  ImDrawList* dl = ImGui::GetWindowDrawList();
+  DrawSink* dl = planeSink_;  // the panel's own sink: the legend is part of its figure
   struct Entry { ImU32 col; LineStyle style; const char* name; const char* tip; bool fill; };
   const Entry mech[] = {
       {pal.serial, kSerialStyle, "serial locus (det B = 0)", help::kSerial, false},

@@ -39,7 +39,7 @@ struct PlotInput {
   const std::vector<PlotEvent>* events;
 };
 
-void drawOnePlot(ImDrawList* dl, const Palette& pal, const PlotInput& in, int joint, Series series, const Rect& r,
+void drawOnePlot(DrawSink* dl, const Palette& pal, const PlotInput& in, int joint, Series series, const Rect& r,
                  double t0, double t1, float scale, const char* title, bool degrees, double hoverT, bool timeLabels) {
   dl->AddRectFilled(toIm(r.min), toIm(r.max), pal.canvas);
   dl->AddRect(toIm(r.min), toIm(r.max), pal.gridMajor);
@@ -195,7 +195,7 @@ void App::drawPlotsWindow() {
     if (b.force[0] != tail->force[0] || b.force[1] != tail->force[1]) events.push_back({tail->t, PlotEventKind::Force});
   }
   const PlotInput in{&ring, first, last, shownTail, &events};
-  ImDrawList* dl = ImGui::GetWindowDrawList();
+  DrawSink* dl = panelSink(FigurePanel::Plots, plotsRect_);
   double hoverT = NAN;
   if (hovered) hoverT = timeAt(tr, mouse.x());
   const char* titles[2][2] = {{"θ1d, θ1", "θ2d, θ2"}, {"τ1 [N·m]", "τ2 [N·m]"}};

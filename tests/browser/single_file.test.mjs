@@ -1,7 +1,7 @@
 // The single-file lab (build/web/five-bar-lab.html, scripts/make_single_html.py): opened from
 // file:// with the network off, it makes no request but data: / blob: (the page itself aside),
 // registers no service worker, violates no CSP, runs (finite state), loads a lesson, and its
-// link (the same file + #v2= fragment) opens to the same state; Save, Load, CSV and PNG work.
+// link (the same file + #v2= fragment) opens to the same state; Save, Load, CSV, PNG and SVG work.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile, stat, writeFile, mkdtemp, rm } from 'node:fs/promises';
@@ -95,7 +95,7 @@ test('from file:// with the network off: no request, no worker, the lab runs, a 
   await context.close();
 });
 
-test('from file://: Save, Load, CSV and PNG work offline', { timeout: 120000 }, async () => {
+test('from file://: Save, Load, CSV, PNG and SVG work offline', { timeout: 120000 }, async () => {
   const { context, page, log } = await openOffline(fileUrl);
   await typeKey(page, '4');
   await clickWidget(page, 'force.along_Ef');
@@ -108,6 +108,15 @@ test('from file://: Save, Load, CSV and PNG work offline', { timeout: 120000 }, 
   assert.match(csv.body.toString('utf8').split('\n')[0], /^t,theta1,theta2,/);
   const png = await download(page, 'file.png');
   assert.deepEqual([...png.body.subarray(1, 4)].map((c) => String.fromCharCode(c)).join(''), 'PNG');
+  // SVG (issue 17): the three panels as a vector figure, print colours, the robot's labels
+  const svg = await download(page, 'file.svg');
+  assert.match(svg.name, /\.svg$/);
+  const text = svg.body.toString('utf8');
+  console.log(`# SVG from the app (file://, 1280×800, print theme): ${svg.body.length} bytes`);
+  assert.match(text, /^<\?xml[^>]*>\n<svg xmlns="http:\/\/www.w3.org\/2000\/svg"/);
+  for (const g of ['mechanism', 'joint', 'plots']) assert.ok(text.includes(`<g id="${g}">`), g);
+  for (const label of ['A1', 'A2', 'B1', 'B2', 'P', 'ROBOT']) assert.ok(text.includes(`>${label}</text>`), label);
+  assert.match((await state(page)).message, /vector figure exported/);
 
   // Load: a fresh page, the saved file through the picker, the same design and force.
   const dir = await mkdtemp(join(tmpdir(), 'fivebar-single-'));

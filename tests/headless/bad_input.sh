@@ -59,6 +59,12 @@ row until_not_a_time 2 "simulate: --until must be a time in s" -- simulate --sce
 row until_off_grid 1 "simulate: --until 0.0005 s is not a multiple of dt" -- simulate --scenario "$here/tests/scenarios/default.json" --until 0.0005 --csv "$work/out.csv"
 row until_after_end 1 "simulate: --until 99 s is after the end" -- simulate --scenario "$here/tests/scenarios/default.json" --until 99 --csv "$work/out.csv"
 
+# render's vector figures and frames (issue 17): usage errors exit 2, nothing written.
+row svg_panel_unknown 2 "render: --svg-panel must be mechanism, joint or plots (not 'robot')" -- render --svg "$work/out.csv" --svg-panel robot
+row svg_theme_unknown 2 "render: --svg-theme must be print or screen (not 'pink')" -- render --svg "$work/out.csv" --svg-theme pink
+row svg_panel_without_svg 2 "render: --svg-panel and --svg-theme need --svg OUT.svg" -- render --png "$work/out.csv" --svg-panel joint
+row render_no_output 2 "render: --png OUT.png or --svg OUT.svg is required" -- render --lesson fig3-parallel-inverse
+
 # Control: a good scenario does write the CSV (so the checks above can fail).
 "$bin" simulate --scenario "$here/tests/scenarios/default.json" --csv "$work/out.csv" 2>"$work/stderr"
 if [ $? = 0 ] && [ -s "$work/out.csv" ]; then echo "ok good scenario writes a CSV"
