@@ -5,6 +5,11 @@
 //            renders the whole UI offscreen with OSMesa (llvmpipe) and writes a PNG; with a
 //            scenario or lesson, the lab is loaded from it and simulated to time T first;
 //            --svg also (or only) writes the panels of the last frame as a vector figure
+//   render   --scenario FILE.json | --lesson ID --frames DIR [--from T0] [--to T1] [--fps N]
+//            [--video OUT.mp4|OUT.webm] [--width W] [--height H] [--scale S]
+//            numbered PNG frames of the whole UI (DIR/frame-00000.png …), the run stepped by
+//            the Session to t = T0 + k/N; --video encodes them with ffmpeg (optional
+//            dependency; without --frames the frames go to a temporary folder)
 //   simulate --scenario FILE.json | --lesson ID [--csv OUT.csv|-]   runs it, writes the CSV
 //   lessons  lists the built-in lessons: "ID<TAB>title" per line
 //   fuzz     [--frames N] [--seed S]   drives the whole UI with random input (no GL)
@@ -17,6 +22,8 @@
 #include "platform/headless_fuzz.hpp"
 #include "platform/headless_render.hpp"
 #include "ui/figure_export.hpp"
+
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -32,10 +39,19 @@ void usage(FILE* to) {
                "usage: fivebar-headless render --png OUT.png [--width W] [--height H] [--scale S] [--frames N]\n"
                "                               [--scenario FILE.json | --lesson ID] [--time T] [--state OUT.json]\n"
                "                               [--svg OUT.svg [--svg-panel mechanism|joint|plots] [--svg-theme print|screen]]\n"
+               "       fivebar-headless render --scenario FILE.json | --lesson ID --frames DIR [--from T0] [--to T1] [--fps N]\n"
+               "                               [--video OUT.mp4|OUT.webm] [--width W] [--height H] [--scale S]\n"
                "       fivebar-headless simulate --scenario FILE.json | --lesson ID [--csv OUT.csv|-]\n"
                "       fivebar-headless lessons\n"
                "       fivebar-headless fuzz [--frames N] [--seed S] [--check-every K]\n"
                "       fivebar-headless fk --scenario FILE.json | ik --scenario FILE.json\n");
+}
+
+constexpr double kMaxFps = 120.0;
+constexpr long kMaxFrames = 100000;  // about an hour at 30 fps
+
+bool endsWith(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
 bool parseNumber(const std::string& text, double lo, double hi, double& out) {
@@ -67,7 +83,7 @@ bool readFile(const std::string& path, std::string& text, std::string& error) {
 int runRender(const std::vector<std::string>& args) {
   fivebar::platform::RenderOptions opt;
   std::string scenarioPath, lessonId;
-  bool panelGiven = false, themeGiven = false;
+  bool panelGiven = false, themeGiven = false, timeGiven = false, rangeGiven = false;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     const bool hasValue = i + 1 < args.size();
@@ -100,6 +116,36 @@ int runRender(const std::vector<std::string>& args) {
       lessonId = args[++i];
     } else if (a == "--time" && hasValue && parseNumber(args[++i], 0, fivebar::kMaxDuration, v)) {
       opt.time = v;
+      timeGiven = true;
+    } else if (a == "--from" && hasValue) {
+      if (!parseNumber(args[++i], 0, fivebar::kMaxDuration, v)) {
+        std::fprintf(stderr, "render: --from must be a time in s in [0, %g] (not '%s')\n", fivebar::kMaxDuration, args[i].c_str());
+        return 2;
+      }
+      opt.from = v;
+      rangeGiven = true;
+    } else if (a == "--to" && hasValue) {
+      if (!parseNumber(args[++i], 0, fivebar::kMaxDuration, v)) {
+        std::fprintf(stderr, "render: --to must be a time in s in [0, %g] (not '%s')\n", fivebar::kMaxDuration, args[i].c_str());
+        return 2;
+      }
+      opt.to = v;
+      rangeGiven = true;
+    } else if (a == "--fps" && hasValue) {
+      if (!parseNumber(args[++i], 1, kMaxFps, v)) {
+        std::fprintf(stderr, "render: --fps must be a frame rate in [1, %g] (not '%s')\n", kMaxFps, args[i].c_str());
+        return 2;
+      }
+      opt.fps = v;
+      rangeGiven = true;
+    } else if (a == "--video" && hasValue) {
+      opt.videoPath = args[++i];
+      if (!endsWith(opt.videoPath, ".mp4") && !endsWith(opt.videoPath, ".webm")) {
+        std::fprintf(stderr, "render: --video must end in .mp4 or .webm (not '%s')\n", opt.videoPath.c_str());
+        return 2;
+      }
+    } else if (a == "--frames" && hasValue && !parseNumber(args[i + 1], -1e300, 1e300, v)) {
+      opt.framesDir = args[++i];  // a folder: the frames of a run (a number: frames before the capture)
     } else if (a == "--width" && hasValue && parseNumber(args[++i], 64, 8192, v)) {
       opt.width = static_cast<int>(v);
     } else if (a == "--height" && hasValue && parseNumber(args[++i], 64, 8192, v)) {
@@ -114,7 +160,29 @@ int runRender(const std::vector<std::string>& args) {
       return 2;
     }
   }
-  if (opt.pngPath.empty() && opt.svgPath.empty()) {
+  const bool movie = !opt.framesDir.empty() || !opt.videoPath.empty();
+  if (movie && (!opt.pngPath.empty() || !opt.svgPath.empty())) {
+    std::fprintf(stderr, "render: give --png / --svg (one picture) or --frames DIR / --video (a run), not both\n");
+    return 2;
+  }
+  if (movie && timeGiven) {
+    std::fprintf(stderr, "render: with --frames or --video give the times as --from T0 --to T1, not --time\n");
+    return 2;
+  }
+  if (!movie && rangeGiven) {
+    std::fprintf(stderr, "render: --from, --to and --fps need --frames DIR or --video OUT.mp4\n");
+    return 2;
+  }
+  if (movie && opt.to >= 0.0 && opt.to < opt.from) {
+    std::fprintf(stderr, "render: --to %g s is before --from %g s\n", opt.to, opt.from);
+    return 2;
+  }
+  if (movie && opt.to >= 0.0 && fivebar::platform::frameCount(opt.from, opt.to, opt.fps) > kMaxFrames) {
+    std::fprintf(stderr, "render: %ld frames is too many (at most %ld: shorten the run or lower --fps)\n",
+                 fivebar::platform::frameCount(opt.from, opt.to, opt.fps), kMaxFrames);
+    return 2;
+  }
+  if (!movie && opt.pngPath.empty() && opt.svgPath.empty()) {
     std::fprintf(stderr, "render: --png OUT.png or --svg OUT.svg is required\n");
     return 2;
   }
@@ -147,6 +215,34 @@ int runRender(const std::vector<std::string>& args) {
       std::fprintf(stderr, "render: %s: %s\n", scenarioPath.c_str(), parsed.message.c_str());
       return 1;
     }
+  }
+  if (movie) {
+    if (!opt.videoPath.empty() && fivebar::platform::findFfmpeg().empty()) {  // say it before rendering
+      std::fprintf(stderr, "render: --video needs ffmpeg, which is not installed. On Debian: sudo apt-get install "
+                           "ffmpeg (scripts/setup.sh installs it for the tests), or write PNG frames with "
+                           "--frames DIR and encode them elsewhere\n");
+      return 1;
+    }
+    std::string tmp;
+    if (opt.framesDir.empty()) {  // --video alone: the frames in a temporary folder, removed after
+      char templ[] = "/tmp/fivebar-frames-XXXXXX";
+      if (!mkdtemp(templ)) { std::fprintf(stderr, "render: cannot create a temporary folder\n"); return 1; }
+      tmp = opt.framesDir = templ;
+    }
+    const bool ok = fivebar::platform::renderFrames(opt, error);
+    if (!tmp.empty()) {
+      for (long k = 0;; ++k) {
+        char name[32];
+        std::snprintf(name, sizeof name, "/frame-%05ld.png", k);
+        if (std::remove((tmp + name).c_str()) != 0) break;
+      }
+      rmdir(tmp.c_str());
+    }
+    if (!ok) {
+      std::fprintf(stderr, "render: %s\n", error.c_str());
+      return 1;
+    }
+    return 0;
   }
   if (!fivebar::platform::renderToPng(opt, error)) {
     std::fprintf(stderr, "render: %s\n", error.c_str());

@@ -100,7 +100,7 @@ void App::frame(double elapsedSeconds) {
   }
   gestures_.clear();
   ++stats_.frames;
-  stats_.lastFrameCpuMs =
+  stats_.lastFrameCpuMs = deterministic_ ? 0.0 :
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   stats_.recentCpuMs.push(stats_.lastFrameCpuMs);
 }

@@ -114,6 +114,9 @@ class App {
   // `print`: light print colours; a non-empty fileName offers the file through the platform.
   void requestSvg(unsigned panels, bool print, const std::string& fileName = "");
   const std::string& lastSvg() const { return lastSvg_; }  // the last captured figure
+  // issue 17: frames for a video are the same run to run: the status line then shows no
+  // wall-clock CPU time (the frame rate shown is the nominal one of the elapsed times).
+  void setDeterministic(bool on) { deterministic_ = on; }
 
  private:
   void handleKeyboard();
@@ -191,6 +194,7 @@ class App {
   FigureCapture figure_;
   std::string lastSvg_;
   DrawSink* planeSink_ = nullptr;  // the sink of the plane panel being drawn (legend, scale)
+  bool deterministic_ = false;
 };
 
 }  // namespace fivebar::ui

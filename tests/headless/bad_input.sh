@@ -64,6 +64,16 @@ row svg_panel_unknown 2 "render: --svg-panel must be mechanism, joint or plots (
 row svg_theme_unknown 2 "render: --svg-theme must be print or screen (not 'pink')" -- render --svg "$work/out.csv" --svg-theme pink
 row svg_panel_without_svg 2 "render: --svg-panel and --svg-theme need --svg OUT.svg" -- render --png "$work/out.csv" --svg-panel joint
 row render_no_output 2 "render: --png OUT.png or --svg OUT.svg is required" -- render --lesson fig3-parallel-inverse
+row fps_zero 2 "render: --fps must be a frame rate in [1, 120] (not '0')" -- render --lesson fig6-serial-force --frames "$work/frames" --fps 0
+row from_not_time 2 "render: --from must be a time in s" -- render --lesson fig6-serial-force --frames "$work/frames" --from soon
+row to_before_from 2 "render: --to 1 s is before --from 2 s" -- render --lesson fig6-serial-force --frames "$work/frames" --from 2 --to 1
+row video_format 2 "render: --video must end in .mp4 or .webm (not '$work/out.avi')" -- render --lesson fig6-serial-force --video "$work/out.avi"
+row frames_and_png 2 "render: give --png / --svg (one picture) or --frames DIR / --video (a run), not both" -- render --frames "$work/frames" --png "$work/out.csv"
+row frames_and_time 2 "give the times as --from T0 --to T1, not --time" -- render --frames "$work/frames" --time 3
+row range_without_frames 2 "render: --from, --to and --fps need --frames DIR or --video OUT.mp4" -- render --png "$work/out.csv" --fps 10
+row too_many_frames 2 "render: 3600001 frames is too many" -- render --lesson fig6-serial-force --frames "$work/frames" --to 30000 --fps 120
+row frames_after_end 1 "render: --from 0 / --to 500 s: the run lasts" -- render --lesson fig6-serial-force --frames "$work/frames" --to 500 --fps 1
+[ ! -e "$work/frames/frame-00000.png" ] || { echo "FAIL: a bad frames request wrote a frame"; fails=$((fails + 1)); }
 
 # Control: a good scenario does write the CSV (so the checks above can fail).
 "$bin" simulate --scenario "$here/tests/scenarios/default.json" --csv "$work/out.csv" 2>"$work/stderr"

@@ -51,6 +51,40 @@ if "$bin/fivebar-headless" render --lesson no-such-lesson --png "$out/bad.png" 2
   echo "FAIL: an unknown lesson was accepted"; exit 1
 fi
 
+# Frames of a run (issue 17): numbered PNGs of the whole UI, byte-identical run to run; the
+# video through ffmpeg has one frame per PNG at the asked rate; without ffmpeg, a clear message.
+frames_args=(render --lesson fig6-serial-force --from 59 --to 61 --fps 5 --width 640 --height 400)
+rm -rf "$out/frames-a" "$out/frames-b"
+"$bin/fivebar-headless" "${frames_args[@]}" --frames "$out/frames-a" | tee "$out/frames.log"
+"$bin/fivebar-headless" "${frames_args[@]}" --frames "$out/frames-b" >/dev/null
+n=$(find "$out/frames-a" -name 'frame-*.png' | wc -l)
+[ "$n" = 11 ] || { echo "FAIL: $n frames for 2 s at 5 fps, expected 11"; exit 1; }
+[ -f "$out/frames-a/frame-00000.png" ] && [ -f "$out/frames-a/frame-00010.png" ] || { echo "FAIL: frame names"; exit 1; }
+(cd "$out/frames-a" && sha256sum frame-*.png) >"$out/frames-a.sha"
+(cd "$out/frames-b" && sha256sum frame-*.png) >"$out/frames-b.sha"
+cmp -s "$out/frames-a.sha" "$out/frames-b.sha" || { echo "FAIL: two runs gave different frames"; exit 1; }
+[ "$(cut -d' ' -f1 "$out/frames-a.sha" | sort -u | wc -l)" -ge 2 ] || { echo "FAIL: the frames do not change over the run"; exit 1; }
+$check "$out/frames-a/frame-00005.png" 640 400 >/dev/null
+echo "ok frames: 11 PNG frames, byte-identical in two runs"
+if command -v ffmpeg >/dev/null && command -v ffprobe >/dev/null; then
+  for ext in mp4 webm; do
+    "$bin/fivebar-headless" "${frames_args[@]}" --video "$out/fig6.$ext" | tee -a "$out/frames.log"
+    got=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames,r_frame_rate,width,height \
+          -of default=noprint_wrappers=1 "$out/fig6.$ext" | tr '\n' ' ')
+    echo "$got" | grep -q "nb_read_frames=11" && echo "$got" | grep -q "r_frame_rate=5/1" \
+      && echo "$got" | grep -q "width=640" || { echo "FAIL: $ext video: $got"; exit 1; }
+    echo "ok video $ext: $got"
+  done
+else
+  echo "FAIL: ffmpeg is not installed (scripts/setup.sh installs it for the tests)"; exit 1
+fi
+if env PATH=/nonexistent "$bin/fivebar-headless" "${frames_args[@]}" --video "$out/none.mp4" 2>"$out/noffmpeg.err"; then
+  echo "FAIL: --video without ffmpeg succeeded"; exit 1
+fi
+grep -q "apt-get install ffmpeg" "$out/noffmpeg.err" || { echo "FAIL: no install hint: $(cat "$out/noffmpeg.err")"; exit 1; }
+[ ! -e "$out/none.mp4" ] || { echo "FAIL: a video was written without ffmpeg"; exit 1; }
+echo "ok --video without ffmpeg says how to install it"
+
 xvfb-run -a -s "-screen 0 1280x800x24" "$bin/fivebar" --frames 30 | tee "$out/desktop.log"
 grep -q "30 frames" "$out/desktop.log" || { echo "FAIL: the desktop window did not draw 30 frames"; exit 1; }
 echo "ok desktop window under Xvfb"
