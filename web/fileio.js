@@ -15,6 +15,11 @@
 //                                                  no hashchange event
 //   fivebarLinkForFragment(fragment)               → string the page URL with that fragment
 //   fivebarSetFragmentHandler(handler)             who gets hashchange fragments
+//   fivebarRecorderSupport()                       → string '' when the canvas can be recorded
+//                                                  (MediaRecorder, WebM), else why not
+//   fivebarStartRecording(fps)                     → bool  record the canvas as WebM
+//   fivebarStopRecording(fileName)                 stop; the video is offered as a download
+//                                                  (fivebarLastRecording: name, size, type, seconds)
 // A callback/handler is a JS function or the name of an exported C function
 // (EXPORTED_FUNCTIONS "_name"), called as Module.ccall(name, null, [types], [args]):
 //   picker: (string fileName, string text, string error); copy: (number ok); fragment: (string).
@@ -190,4 +195,58 @@
   };
 
   window.addEventListener('hashchange', function () { deliver(location.hash || ''); });
+
+  // ---- recording the canvas (issue 17): the browser's own MediaRecorder, no library -----
+  var kRecordBitsPerSecond = 6000000;  // sharp text and thin loci at 1280×800
+  var recorder = null, chunks = [], recordStart = 0;
+  window.fivebarLastRecording = null;
+
+  function recorderType() {
+    var types = ['video/webm;codecs=vp8', 'video/webm;codecs=vp9', 'video/webm'];  // VP8 first: cheaper to encode live
+    for (var i = 0; i < types.length; i++) {
+      try { if (MediaRecorder.isTypeSupported(types[i])) return types[i]; } catch (e) { /* next */ }
+    }
+    return '';
+  }
+
+  window.fivebarRecorderSupport = function () {
+    var canvas = document.getElementById('canvas');
+    if (typeof window.MediaRecorder !== 'function') return 'this browser cannot record video (no MediaRecorder)';
+    if (!canvas || typeof canvas.captureStream !== 'function') return 'this browser cannot record the canvas (no captureStream)';
+    if (!recorderType()) return 'this browser cannot record WebM video';
+    return '';
+  };
+
+  window.fivebarStartRecording = function (fps) {
+    if (window.fivebarRecorderSupport() !== '' || (recorder && recorder.state !== 'inactive')) return false;
+    try {
+      var stream = document.getElementById('canvas').captureStream(Number(fps) > 0 ? Number(fps) : 30);
+      recorder = new MediaRecorder(stream, { mimeType: recorderType(), videoBitsPerSecond: kRecordBitsPerSecond });
+      chunks = [];
+      recorder.ondataavailable = function (e) { if (e.data && e.data.size > 0) chunks.push(e.data); };
+      recorder.start(1000);  // a chunk a second: a long recording does not wait in one buffer
+      recordStart = performance.now();
+      return true;
+    } catch (e) {
+      console.warn('fivebar: recording failed to start: ' + e);
+      recorder = null;
+      return false;
+    }
+  };
+
+  window.fivebarStopRecording = function (fileName) {
+    if (!recorder || recorder.state === 'inactive') return false;
+    var r = recorder, name = safeName(fileName, 'five-bar-lab.webm');
+    recorder = null;
+    r.onstop = function () {
+      var blob = new Blob(chunks, { type: 'video/webm' });
+      chunks = [];
+      r.stream.getTracks().forEach(function (t) { t.stop(); });
+      window.fivebarLastRecording = { name: name, size: blob.size, type: blob.type,
+                                      seconds: (performance.now() - recordStart) / 1000, blob: blob };
+      downloadBlob(name, blob);
+    };
+    r.stop();
+    return true;
+  };
 })();

@@ -170,6 +170,21 @@ EM_JS(void, jsSaveCanvasPng, (const char* name), {
   if (typeof window.fivebarSaveCanvasPng === 'function') window.fivebarSaveCanvasPng(UTF8ToString(name));
 });
 
+// Recording the canvas (web/fileio.js, MediaRecorder).
+EM_JS(char*, jsRecorderSupport, (), {
+  var s = typeof window.fivebarRecorderSupport === 'function' ? window.fivebarRecorderSupport()
+                                                              : 'the page has no recorder (fileio.js)';
+  var n = lengthBytesUTF8(s) + 1, p = _malloc(n);
+  stringToUTF8(s, p, n);
+  return p;
+});
+EM_JS(int, jsStartRecording, (double fps), {
+  return typeof window.fivebarStartRecording === 'function' && window.fivebarStartRecording(fps) ? 1 : 0;
+});
+EM_JS(void, jsStopRecording, (const char* name), {
+  if (typeof window.fivebarStopRecording === 'function') window.fivebarStopRecording(UTF8ToString(name));
+});
+
 namespace {
 std::string takeString(char* p) {
   std::string s = p ? p : "";
@@ -208,6 +223,9 @@ class WebServices final : public ui::PlatformServices {
   void saveSetting(const std::string& key, const std::string& value) override {
     jsSaveSetting(key.c_str(), value.c_str());
   }
+  std::string recordingUnsupported() const override { return takeString(jsRecorderSupport()); }
+  bool startRecording(double fps) override { return jsStartRecording(fps) != 0; }
+  void stopRecording(const std::string& name) override { jsStopRecording(name.c_str()); }
   std::string pendingPng;
 };
 WebServices g_services;

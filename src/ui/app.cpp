@@ -74,6 +74,7 @@ void App::frame(double elapsedSeconds) {
     stats_.fps = stats_.frames == 0 ? fps : 0.95 * stats_.fps + 0.05 * fps;
   }
   // Update, then draw: the simulation advances here, on its fixed step, before any panel.
+  updatePlayback(elapsedSeconds);  // a lesson played to its end stops there exactly (issue 17)
   lab_.advance(elapsedSeconds);
   trackGesture();
   updateClassification();
@@ -380,6 +381,10 @@ std::string App::stateJson() const {
   else
     j["lesson"] = nullptr;
   j["undo"] = {{"undo", lab_.undoCount()}, {"redo", lab_.redoCount()}};
+  j["recording"] = {{"active", recording_}, {"playing", playback_ ? playback_->id : std::string()},
+                    {"progress", playback_ && playback_->end > 0.0 ? std::min(1.0, lab_.simTime() / playback_->end) : 0.0},
+                    {"record", playback_ && playback_->record},
+                    {"unsupported", recordSupport_ ? *recordSupport_ : std::string()}};
   const std::string link = encodePermalink(currentScenario());
   j["link"] = permalinkFits(link) ? link : "";
   const Message* m = lab_.lastMessage();

@@ -117,6 +117,13 @@ class App {
   // issue 17: frames for a video are the same run to run: the status line then shows no
   // wall-clock CPU time (the frame rate shown is the nominal one of the elapsed times).
   void setDeterministic(bool on) { deterministic_ = on; }
+  // issue 17: recording what the screen shows (panel_record.cpp). By hand: start / stop. Or a
+  // lesson played from t = 0 to its end at `speed`, recorded when `record` (else only played:
+  // the run is the same either way), the video then offered as "<lesson id>.webm".
+  bool startRecording();
+  void stopRecording();
+  bool playLessonToEnd(const std::string& id, double speed, bool record);
+  bool recording() const { return recording_; }
 
  private:
   void handleKeyboard();
@@ -154,6 +161,13 @@ class App {
   void mark(const std::string& name);
   // issue 17: where a panel draws this frame (the screen, teed to SVG during a capture).
   DrawSink* panelSink(FigurePanel p, const Rect& rect);
+  // issue 17: recording (panel_record.cpp)
+  void updatePlayback(double elapsedSeconds);  // before the lab advances: stop at the lesson's end
+  void drawRecordButton();                     // Rec / Stop, beside the exports
+  void drawRecordProgress();                   // while recording: time, lesson progress, Stop
+  void drawRecordLessonRow(const std::string& id);
+  const std::string& recordingUnsupported();   // "" when the platform can record
+  std::string exportName(const char* ext) const;  // the file field's name with this extension
 
   Session lab_;
   UiOptions opt_;
@@ -195,6 +209,17 @@ class App {
   std::string lastSvg_;
   DrawSink* planeSink_ = nullptr;  // the sink of the plane panel being drawn (legend, scale)
   bool deterministic_ = false;
+  struct LessonPlayback {
+    std::string id;
+    double end = 0.0;   // s: the lesson's duration
+    bool record = false;
+    int stopIn = -1;    // frames left before the recording stops (the last picture is drawn)
+  };
+  std::optional<LessonPlayback> playback_;
+  bool recording_ = false;
+  double recordStartWall_ = 0.0;
+  int recordSpeedIndex_ = 2;  // kRecordSpeeds[2] = 1×
+  std::optional<std::string> recordSupport_;
 };
 
 }  // namespace fivebar::ui

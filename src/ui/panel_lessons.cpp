@@ -22,6 +22,8 @@ std::string withExtension(const std::string& path, const char* ext) {
 }
 }  // namespace
 
+std::string App::exportName(const char* ext) const { return withExtension(filePath_, ext); }
+
 Scenario App::currentScenario() const { return lab_.save(displaySettings()); }
 
 std::string App::currentScenarioJson() const { return serialiseScenario(currentScenario()); }
@@ -114,6 +116,7 @@ void App::drawLessonsTab() {
   ImGui::TextWrapped("Watch: %s", sel->watch.c_str());
   if (ImGui::Button("Start this lesson")) loadLesson(sel->id);
   mark("lesson.start");
+  drawRecordLessonRow(sel->id);  // issue 17
 }
 
 void App::drawFileSection() {
@@ -151,6 +154,7 @@ void App::drawFileSection() {
     ImGui::SetTooltip("The mechanism, joint and plot panels as one vector figure (SVG, light print colours) "
                       "for slides and handouts");
   ImGui::EndDisabled();
+  drawRecordButton();  // issue 17
   // The file row below on a line of its own: it already fills a narrow panel.
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 9);
   ImGui::InputText("##path", filePath_, sizeof filePath_);
@@ -182,6 +186,7 @@ void App::drawFileSection() {
   mark("file.link");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Copy a link that restores this exact lab state");
   ImGui::EndDisabled();
+  drawRecordProgress();  // issue 17
 }
 
 }  // namespace fivebar::ui

@@ -29,6 +29,14 @@ class PlatformServices {
   virtual bool remembersSettings() const { return false; }
   virtual std::string loadSetting(const std::string& /*key*/, const std::string& fallback) { return fallback; }
   virtual void saveSetting(const std::string& /*key*/, const std::string& /*value*/) {}
+  // issue 17: recording what the screen shows as a video (web: MediaRecorder on the canvas).
+  // "" when it can record, else a short reason shown to the user.
+  virtual std::string recordingUnsupported() const {
+    return "video recording is in the browser (headless: render --video)";
+  }
+  virtual bool startRecording(double /*fps*/) { return false; }
+  // Stops; the video is offered as a file named `fileName`.
+  virtual void stopRecording(const std::string& /*fileName*/) {}
 };
 
 }  // namespace fivebar::ui

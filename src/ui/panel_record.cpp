@@ -1,0 +1,155 @@
+// Recording what the screen shows (issue 17): a Rec button beside the exports (start / stop by
+// hand), "Record this lesson" in the Lessons tab — the lesson played from t = 0 to its end at
+// a chosen speed, with a progress bar, then offered as "<lesson id>.webm". The platform records
+// (web: MediaRecorder on the canvas, web/fileio.js); the lab only starts and stops it, so the
+// simulation is the same recorded or not: a played lesson stops exactly at its end through
+// Session::runUntil either way. Visible texts are plain English here (the string table routes
+// them at the merge with issue 12).
+#include "ui/app.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+
+namespace fivebar::ui {
+
+namespace {
+constexpr double kRecordSpeeds[] = {0.25, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0};
+constexpr const char* kRecordSpeedNames[] = {"0.25×", "0.5×", "1×", "2×", "5×", "10×", "20×"};
+constexpr int kRecordSpeedCount = 7;
+constexpr double kRecordFps = 30.0;      // frames per second asked of the canvas stream
+constexpr int kFramesAfterEnd = 3;       // the final picture is drawn (and captured) before the stop
+}  // namespace
+
+const std::string& App::recordingUnsupported() {
+  if (!recordSupport_) recordSupport_ = services_ ? services_->recordingUnsupported() : "no platform to record with";
+  return *recordSupport_;
+}
+
+bool App::startRecording() {
+  if (recording_) return true;
+  if (!recordingUnsupported().empty()) {
+    lab_.post("cannot record: " + recordingUnsupported(), Severity::Error);
+    return false;
+  }
+  if (!services_->startRecording(kRecordFps)) {
+    lab_.post("the recording did not start", Severity::Error);
+    return false;
+  }
+  recording_ = true;
+  recordStartWall_ = ImGui::GetTime();
+  lab_.post("recording the screen: Stop offers the video (WebM)");
+  return true;
+}
+
+void App::stopRecording() {
+  if (!recording_) return;
+  const std::string name = playback_ && playback_->record ? playback_->id + ".webm"
+                                                          : exportName(".webm");
+  services_->stopRecording(name);
+  recording_ = false;
+  lab_.post("video recorded: " + name + " (offered as a download)");
+}
+
+bool App::playLessonToEnd(const std::string& id, double speed, bool record) {
+  if (record && !recordingUnsupported().empty()) {
+    lab_.post("cannot record: " + recordingUnsupported(), Severity::Error);
+    return false;
+  }
+  if (recording_) stopRecording();
+  if (!loadLesson(id)) return false;  // from t = 0, its check attached
+  if (!lab_.setSpeed(speed)) return false;
+  playback_ = LessonPlayback{id, lab_.document().setup.duration, record, -1};
+  if (record && !startRecording()) {
+    playback_.reset();
+    return false;
+  }
+  lab_.start();
+  return true;
+}
+
+void App::updatePlayback(double elapsedSeconds) {
+  if (!playback_) return;
+  LessonPlayback& p = *playback_;
+  if (p.stopIn >= 0) {
+    if (p.stopIn-- == 0) {
+      if (p.record) stopRecording();
+      else lab_.post("lesson played to its end (t = " + std::to_string(p.end) + " s)");
+      playback_.reset();
+    }
+    return;
+  }
+  const Lesson* l = lab_.lesson();
+  if (!l || l->id != p.id) {  // closed, or another lesson or file loaded: the playback ends here
+    if (p.record) stopRecording();
+    playback_.reset();
+    return;
+  }
+  // The frame that would pass the end runs to it exactly (the same steps as any other run).
+  const double dt = lab_.document().setup.model.dt;
+  if (lab_.running() && lab_.simTime() + std::max(0.0, elapsedSeconds) * lab_.speed() >= p.end - 0.5 * dt) {
+    lab_.runUntil(p.end);
+    p.stopIn = kFramesAfterEnd;
+  }
+}
+
+void App::drawRecordButton() {
+  const std::string& why = recordingUnsupported();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!why.empty() && !recording_);
+  if (ImGui::SmallButton(recording_ ? "Stop##rec" : "Rec")) {
+    if (recording_) { playback_.reset(); stopRecording(); }
+    else startRecording();
+  }
+  ImGui::EndDisabled();
+  mark("record.toggle");
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+    if (!why.empty() && !recording_) ImGui::SetTooltip("Cannot record here: %s", why.c_str());
+    else if (recording_) ImGui::SetTooltip("Stop the recording and download the video (WebM)");
+    else ImGui::SetTooltip("Record what the screen shows as a video (WebM), until Stop. To record a whole "
+                           "lesson, use Record this lesson in the Lessons tab");
+  }
+}
+
+void App::drawRecordProgress() {
+  if (!recording_ && !playback_) return;
+  char buf[96];
+  if (playback_) {
+    const double f = playback_->end > 0.0 ? std::clamp(lab_.simTime() / playback_->end, 0.0, 1.0) : 1.0;
+    std::snprintf(buf, sizeof buf, "%s %s: t = %.1f / %.0f s", playback_->record ? "recording" : "playing",
+                  playback_->id.c_str(), lab_.simTime(), playback_->end);
+    ImGui::ProgressBar(static_cast<float>(f), ImVec2(ImGui::GetFontSize() * 16, 0), buf);
+    mark("record.progress");
+  } else {
+    std::snprintf(buf, sizeof buf, "● recording %.0f s", ImGui::GetTime() - recordStartWall_);
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(palette(opt_.theme).error), "%s", buf);
+  }
+  ImGui::SameLine();
+  if (ImGui::SmallButton("Stop recording")) {
+    if (playback_ && !playback_->record) playback_.reset();
+    else { stopRecording(); playback_.reset(); }
+  }
+  mark("record.stop");
+}
+
+void App::drawRecordLessonRow(const std::string& id) {
+  const std::string& why = recordingUnsupported();
+  ImGui::BeginDisabled(!why.empty() || recording_);
+  if (ImGui::Button("Record this lesson")) playLessonToEnd(id, kRecordSpeeds[recordSpeedIndex_], true);
+  ImGui::EndDisabled();
+  mark("lesson.record");
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+    if (!why.empty()) ImGui::SetTooltip("Cannot record here: %s", why.c_str());
+    else ImGui::SetTooltip("Play this lesson from t = 0 to its end at the chosen speed and record it; the "
+                           "video (WebM) is then offered, named after the lesson");
+  }
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 5);
+  ImGui::Combo("speed##record", &recordSpeedIndex_, kRecordSpeedNames, kRecordSpeedCount);
+  mark("lesson.record_speed");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Simulated seconds per second of video");
+  if (!why.empty()) ImGui::TextDisabled("Recording: %s", why.c_str());
+}
+
+}  // namespace fivebar::ui
