@@ -139,6 +139,7 @@ void App::frame(double elapsedSeconds) {
     stats_.fps = stats_.frames == 0 ? fps : 0.95 * stats_.fps + 0.05 * fps;
   }
   // Update, then draw: the simulation advances here, on its fixed step, before any panel.
+  updatePlayback(elapsedSeconds);  // a lesson played to its end stops there exactly (issue 17)
   lab_.advance(elapsedSeconds);
   trackGesture();
   updateClassification();
@@ -148,16 +149,34 @@ void App::frame(double elapsedSeconds) {
   }
   handleKeyboard();
   widgets_.clear();
+  figure_.beginFrame(opt_.theme, SvgFont{ImGui::GetFontSize(), ImGui::GetFont()->Ascent *
+                                         (ImGui::GetFontSize() / ImGui::GetFont()->FontSize)});
   layoutAndDraw();
+  if (std::string svg = figure_.endFrame("Five-Bar Lab"); !svg.empty()) {
+    lastSvg_ = std::move(svg);
+    if (!figure_.fileName().empty() && services_) {
+      const std::string where = services_->saveText(figure_.fileName(), "image/svg+xml", lastSvg_);
+      lab_.post(where.empty() ? "could not export the SVG" : "vector figure exported: " + where,
+                where.empty() ? Severity::Error : Severity::Info);
+    }
+  }
   if (pendingViews_ && mechFitted_ && jointFitted_) {
     applyDisplay(*pendingViews_, true);  // views in a scenario need the panels' rectangles first
     pendingViews_.reset();
   }
   gestures_.clear();
   ++stats_.frames;
-  stats_.lastFrameCpuMs =
+  stats_.lastFrameCpuMs = deterministic_ ? 0.0 :
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   stats_.recentCpuMs.push(stats_.lastFrameCpuMs);
+}
+
+void App::requestSvg(unsigned panels, bool print, const std::string& fileName) {
+  figure_.arm(panels, print, fileName);
+}
+
+DrawSink* App::panelSink(FigurePanel p, const Rect& rect) {
+  return figure_.sinkFor(p, ImGui::GetWindowDrawList(), rect);
 }
 
 void App::mark(const std::string& name) {
@@ -434,6 +453,10 @@ std::string App::stateJson() const {
   j["robot"] = robotName(lab_.robot());
   j["rrr"] = rrrStateJson(lab_);
   j["rrr"]["views"] = {{"mechanism", viewJson(rrrMechView_)}, {"joint", viewJson(rrrJointView_)}};
+  j["recording"] = {{"active", recording_}, {"playing", playback_ ? playback_->id : std::string()},
+                    {"progress", playback_ && playback_->end > 0.0 ? std::min(1.0, lab_.simTime() / playback_->end) : 0.0},
+                    {"record", playback_ && playback_->record},
+                    {"unsupported", recordSupport_ ? *recordSupport_ : std::string()}};
   const std::string link = encodePermalink(currentScenario());
   j["link"] = permalinkFits(link) ? link : "";
   const Message* m = lab_.lastMessage();

@@ -48,7 +48,7 @@ void drawRrrRobot(const Canvas& c, const rrr::Design& d, const rrr::Pose& s, ImU
   ImVec2 pc[3];
   for (int i = 0; i < 3; ++i) pc[i] = toIm(c.toScreen(s.c[static_cast<std::size_t>(i)]));
   if (plate) c.dl->AddTriangleFilled(pc[0], pc[1], pc[2], plate);
-  c.dl->AddTriangle(pc[0], pc[1], pc[2], link, width * 0.8f);
+  for (int k = 0; k < 3; ++k) c.dl->AddLine(pc[k], pc[(k + 1) % 3], link, width * 0.8f);
   for (std::size_t i = 0; i < 3; ++i) {
     const ImVec2 pa = toIm(c.toScreen(d.base[i])), pb = toIm(c.toScreen(s.b[i]));
     c.dl->AddLine(pa, pb, link, width);
@@ -140,7 +140,8 @@ void App::drawRrrMechanismPanel() {
   if ((hit != RrrHandle::None && hovered) || dragging) ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
 
   // ---- drawing
-  Canvas c{ImGui::GetWindowDrawList(), r, &rrrMechView_, scale_, (pal.canvas & 0x00FFFFFFu) | 0xB4000000u};
+  Canvas c{panelSink(FigurePanel::Mechanism, r), r, &rrrMechView_, scale_, (pal.canvas & 0x00FFFFFFu) | 0xB4000000u};
+  planeSink_ = c.dl;
   c.dl->PushClipRect(toIm(r.min), toIm(r.max), true);
   c.dl->AddRectFilled(toIm(r.min), toIm(r.max), pal.canvas);
   drawGrid(c, pal, 1.0, "");
@@ -261,7 +262,8 @@ void App::drawRrrJointPanel() {
   }
   if ((nearRobot && forward && hovered) || drag_ == Drag::Robot) ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
 
-  Canvas c{ImGui::GetWindowDrawList(), r, &rrrJointView_, scale_, (pal.canvas & 0x00FFFFFFu) | 0xB4000000u};
+  Canvas c{panelSink(FigurePanel::Joint, r), r, &rrrJointView_, scale_, (pal.canvas & 0x00FFFFFFu) | 0xB4000000u};
+  planeSink_ = c.dl;
   c.dl->PushClipRect(toIm(r.min), toIm(r.max), true);
   c.dl->AddRectFilled(toIm(r.min), toIm(r.max), pal.canvas);
   const double valueScale = opt_.degrees ? 180.0 / kPi : 1.0;
@@ -292,7 +294,7 @@ void App::drawRrrJointPanel() {
 
 void App::drawRrrLegend(bool mechanism, const Rect& r) {
   const Palette& pal = palette(opt_.theme);
-  ImDrawList* dl = ImGui::GetWindowDrawList();
+  DrawSink* dl = planeSink_;  // the panel's own sink: the legend is part of its figure
   struct Entry { ImU32 col; LineStyle style; const char* name; };
   const Entry mech[] = {
       {pal.serial, kSerialStyle, "serial curve (det B = 0)"},
