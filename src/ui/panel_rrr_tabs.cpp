@@ -91,7 +91,7 @@ void App::drawRrrKinematicsTab() {
   ImGui::BeginDisabled(lab_.mode() != KinematicsMode::Forward);
   bool et = false;
   for (int i = 0; i < 3; ++i) {
-    char label[16];
+    char label[32];  // "θ" is 2 bytes in UTF-8; %d of an int up to 11
     std::snprintf(label, sizeof label, "θ%d##rk", i + 1);
     et = numberField(label, t[i], "%.6f") || et;
     mark(std::string("rrr.theta") + std::to_string(i + 1));
