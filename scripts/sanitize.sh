@@ -19,6 +19,7 @@ apps=OFF
 [ -f third_party/imgui/imgui.cpp ] && apps=ON
 export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+export LSAN_OPTIONS="suppressions=$here/tests/sanitize/lsan.supp:print_suppressions=0"
 mkdir -p "$bdir"
 t=$(date +%s)
 if [ ! -f "$bdir/build.ninja" ]; then

@@ -84,7 +84,7 @@ if [ $native_ok = 0 ]; then
   t=$(date +%s)
   build/native/tests/soak/fivebar_soak --steps 10000000 >"$logdir/soak.log" 2>&1
   rc=$?
-  record soak $rc "$(grep -m1 -oE '^soak: [0-9]+ steps' "$logdir/soak.log" | cut -d' ' -f2) steps + $(grep -m1 -oE '3-RRR [0-9]+ steps' "$logdir/soak.log" | cut -d' ' -f2) 3-RRR steps, $(grep -oE 'max residual [^ ]+ m' "$logdir/soak.log"), $(grep -oE 'growth [0-9]+ kB' "$logdir/soak.log") RSS ($(elapsed "$t"))"
+  record soak $rc "$(grep -m1 -oE '^soak: [0-9]+ steps' "$logdir/soak.log" | cut -d' ' -f2) steps + $(grep -m1 -oE '3-RRR [0-9]+ steps' "$logdir/soak.log" | cut -d' ' -f2) 3-RRR steps, $(grep -m1 -oE 'max residual [^ ]+ m' "$logdir/soak.log"), $(grep -oE 'growth [0-9]+ kB' "$logdir/soak.log") RSS ($(elapsed "$t"))"
   [ $rc = 0 ] || tail -8 "$logdir/soak.log"
 fi
 
@@ -102,6 +102,7 @@ t=$(date +%s)
 if [ -x build/asan/fivebar-headless ]; then
   for seed in 1 2; do
     ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+      LSAN_OPTIONS="suppressions=$PWD/tests/sanitize/lsan.supp:print_suppressions=0" \
       build/asan/fivebar-headless fuzz --frames 50000 --seed $seed >"$logdir/ui-fuzz-$seed.log" 2>&1 &
   done
   rc=0

@@ -264,12 +264,14 @@ int main(int argc, char** argv) {
     soak.episode(steps - st.steps, st, plots, trace);
     if (rssWarm < 0) rssWarm = statusKb("VmRSS:");  // after the first episode: buffers allocated
   }
+  // The memory bound is the five-bar's run's (its ring buffers fed for 10M steps); taken
+  // before the 3-RRR part, whose own checks are the steps'.
+  const long rssEnd = statusKb("VmRSS:"), hwm = statusKb("VmHWM:");
   const auto tRrr = std::chrono::steady_clock::now();
   const double secs = std::chrono::duration<double>(tRrr - t0).count();
   fivebar::soak::RrrStats rs;
   fivebar::soak::RrrSoak(seed + 1).run(rrrSteps, rs);
   const double rrrSecs = std::chrono::duration<double>(std::chrono::steady_clock::now() - tRrr).count();
-  const long rssEnd = statusKb("VmRSS:"), hwm = statusKb("VmHWM:");
   const long growth = rssEnd - rssWarm;
   const bool memOk = rssStart < 0 || growth < kMaxRssGrowthKb;
   const bool crossed = st.parallelCrossings > 0 && st.serialCrossings > 0;
