@@ -22,6 +22,8 @@ bool Session::edit(const char* label, EditKind kind, const char* refusal, F&& ch
     undo_.push({label, kind, doc_, run_, runId_});
     redo_.clear();
     gestureRecorded_ = gestureOpen_;
+  } else {
+    undo_.raiseNewestKind(kind);
   }
   const bool detached = doc_.lessonAttached && !d.lessonAttached && d.lesson == doc_.lesson;
   commit(std::move(d), std::move(r), kind);

@@ -38,6 +38,12 @@ class UndoStack {
   std::size_t size() const { return entries_.size(); }
   std::size_t bytes() const { return bytes_; }
   UndoEntry pop();          // newest; precondition !empty()
+  // A gesture records one entry for all its edits: a later edit that touches more (a mode
+  // switch, then a design drag in the same gesture) raises the entry's kind, so that undo
+  // restores the run with the document (EditKind's order: Setting < Live < Restart).
+  void raiseNewestKind(EditKind k) {
+    if (!entries_.empty() && static_cast<int>(k) > static_cast<int>(entries_.back().kind)) entries_.back().kind = k;
+  }
   void clear();
 
  private:
