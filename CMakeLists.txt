@@ -55,6 +55,11 @@ if(FIVEBAR_IO_SOURCES)
   add_library(fivebar_io STATIC ${FIVEBAR_IO_SOURCES})
   target_include_directories(fivebar_io PUBLIC src)
   target_link_libraries(fivebar_io PUBLIC fivebar_core fivebar::json PRIVATE fivebar_flags)
+  if(NOT EMSCRIPTEN)
+    # the command line's row pipeline (io/row_pipeline.hpp) runs a second thread
+    find_package(Threads REQUIRED)
+    target_link_libraries(fivebar_io PUBLIC Threads::Threads)
+  endif()
 endif()
 
 # ---- session: one lab session (document, run, undo) over io; no UI ----

@@ -63,12 +63,16 @@ step "wasm benchmarks (node)"
 # fivebar_bench.js writes --json into emscripten's in-memory file system: read its table.
 $FIVEBAR_NODE build/web/fivebar_bench.js >"$out/wasm.txt"
 step "command line end to end: 20 s PI-D at 1 kHz output, vs Simbody"
-# best wall time of N whole processes (start to last byte written), in ms
+# best wall time of N whole processes (start to last byte written), in ms. Both sides run
+# at a real-time priority when allowed (root), so that other work on the machine (a build, a
+# second test run) does not decide the ratio; `priority` says which was used.
+prio=()
+if chrt -f 50 true 2>/dev/null; then prio=(chrt -f 50); fi
 best_ms() {
   local n=$1 best=""; shift
   for _ in $(seq "$n"); do
     local t0 t1 ms
-    t0=$(date +%s%N); "$@" >/dev/null; t1=$(date +%s%N)
+    t0=$(date +%s%N); "${prio[@]}" "$@" >/dev/null; t1=$(date +%s%N)
     ms=$(( (t1 - t0) / 1000 ))
     if [ -z "$best" ] || [ "$ms" -lt "$best" ]; then best=$ms; fi
   done
@@ -81,6 +85,11 @@ cli_scn=tests/bench/pid_20s_1khz.json
   echo "gl_startup_ms $(best_ms 7 build/native/fivebar-headless-gl --help)"
   echo "simbody_ms $(best_ms 3 build/validation/tests/validation/fivebar_simbody --scenario $cli_scn --csv "$out/cli-simbody.csv")"
   echo "csv_rows $(($(wc -l <"$out/cli.csv") - 1))"
+  # CPU of one run, both threads (the stepping and the CSV pipeline overlap in wall time)
+  TIMEFORMAT='%U %S'
+  echo "cli_cpu_ms $( { time build/native/fivebar-headless simulate --scenario $cli_scn --csv "$out/cli.csv" \
+      >/dev/null 2>&1; } 2>&1 | awk '{print ($1 + $2) * 1000}')"
+  echo "realtime_priority $((${#prio[@]} > 0))"
 } >"$out/cli.txt"
 step "headless OSMesa render, 1280x800"
 build/native/fivebar-headless render --png "$out/render.png" --width 1280 --height 800 --frames 120 \

@@ -5,6 +5,7 @@
 #include "io/csv.hpp"
 #include "io/lab_settings.hpp"
 #include "io/lessons.hpp"
+#include "io/row_pipeline.hpp"
 #include "io/scenario.hpp"
 #include "io/timeline.hpp"
 
@@ -162,14 +163,21 @@ int runSimulateCommand(const std::vector<std::string>& args, std::ostream& out, 
   LessonCheck check;
   ScenarioRun finalRun;
   CsvRowWriter rows;
-  const Check run = runScenario(sc, [&](const Model& m, const State& s) {
-    if (lesson) check = watch.update(m, s);
-    rows.append(buf, observe(m, s));
-    if (buf.size() >= kFlushBytes) {
-      sink->write(buf.data(), static_cast<std::streamsize>(buf.size()));
-      buf.clear();
+  // Stepping here, observing + formatting + writing on the pipeline's thread (the model is
+  // the scenario's, constant during the run).
+  const Model& model = sc.model;
+  RowPipeline<State> pipe([&](const std::vector<State>& chunk) {
+    for (const State& s : chunk) {
+      if (lesson) check = watch.update(model, s);
+      rows.append(buf, observe(model, s));
+      if (buf.size() >= kFlushBytes) {
+        sink->write(buf.data(), static_cast<std::streamsize>(buf.size()));
+        buf.clear();
+      }
     }
-  }, untilStep, &finalRun);
+  });
+  const Check run = runScenario(sc, [&](const Model&, const State& s) { pipe.push(s); }, untilStep, &finalRun);
+  pipe.finish();
   sink->write(buf.data(), static_cast<std::streamsize>(buf.size()));
   sink->flush();
   if (!run.ok) {

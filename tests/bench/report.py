@@ -132,6 +132,9 @@ def main():
     sb = get(cli, "simbody_ms")
     row("cli", "simulate 20 s @ 1 kHz end to end, fivebar-headless", get(cli, "cli_headless_ms"), "ms",
         sb / 50.0 if sb else None, False, "Simbody, same run", sb)
+    row("cli", "simulate 20 s @ 1 kHz, CPU of both threads (user + sys)", get(cli, "cli_cpu_ms"), "ms", None, False,
+        "end to end wall time", get(cli, "cli_headless_ms"),
+        note="real-time priority" if get(cli, "realtime_priority") else "normal priority")
     row("cli", "fivebar-headless start-up (lessons, no GL)", get(cli, "headless_startup_ms"), "ms", None, False,
         "render start-up (fivebar-headless-gl --help)", get(cli, "gl_startup_ms"))
 
