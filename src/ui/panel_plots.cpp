@@ -6,6 +6,7 @@
 // values.
 #include "ui/app.hpp"
 #include "ui/draw2d.hpp"
+#include "ui/plot_decimate.hpp"
 #include "ui/plot_events.hpp"
 #include "ui/ticks.hpp"
 
@@ -14,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 namespace fivebar::ui {
 
@@ -94,16 +96,16 @@ void drawOnePlot(DrawSink* dl, const Palette& pal, const PlotInput& in, int join
     dl->AddText(ImVec2(static_cast<float>(top.x() + 3 * scale), static_cast<float>(r.min.y() + th + 3 * scale)), col,
                 label);
   }
+  // Through every sample in the window, the tail included, reduced to what each pixel column
+  // shows (plot_decimate.hpp: at 20× the window holds ~12,000 samples).
+  std::vector<ImVec2> pts, shown;
   auto line = [&](auto value, ImU32 col) {
-    ImVec2 prev{};
-    bool have = false;
-    for (std::size_t i = in.first; i < in.last; ++i) {
-      const ImVec2 p = toIm(a.toScreen(ring[i].t, value(ring[i])));
-      if (have) dl->AddLine(prev, p, col, 1.8f * scale);
-      prev = p;
-      have = true;
-    }
-    if (in.tail && have) dl->AddLine(prev, toIm(a.toScreen(in.tail->t, value(*in.tail))), col, 1.8f * scale);
+    pts.clear();
+    shown.clear();
+    for (std::size_t i = in.first; i < in.last; ++i) pts.push_back(toIm(a.toScreen(ring[i].t, value(ring[i]))));
+    if (in.tail && !pts.empty()) pts.push_back(toIm(a.toScreen(in.tail->t, value(*in.tail))));
+    decimateColumns(pts.data(), static_cast<int>(pts.size()), static_cast<float>(r.min.x()), 1.0f, shown);
+    for (std::size_t i = 1; i < shown.size(); ++i) dl->AddLine(shown[i - 1], shown[i], col, 1.8f * scale);
   };
   if (series == Series::Angle) {
     line([&](const PlotSample& s) { return s.thetaD[joint] * k; }, pal.plotSetpoint);
