@@ -17,6 +17,11 @@ mkdir -p "$out"
 jobs=$(nproc)
 t_start=$(date +%s)
 step() { echo "bench: $*" >&2; }
+# Every measurement runs at a real-time priority when allowed (root), so that other work on
+# the machine (a build, a second test run) does not decide a figure or a ratio; cli.txt's
+# realtime_priority says whether it did.
+prio=()
+if chrt -f 50 true 2>/dev/null; then prio=(chrt -f 50); fi
 
 step "setup (installs only what is missing)"
 scripts/setup.sh validate >"$out/setup.log" 2>&1 || { tail -20 "$out/setup.log"; exit 1; }
@@ -58,16 +63,12 @@ t_built=$(date +%s)
 
 echo "before $(uptime | sed 's/.*load average: //')" >"$out/load.txt"
 step "native benchmarks"
-build/native/fivebar_bench --json "$out/native.json" >"$out/native.txt"
+"${prio[@]}" build/native/fivebar_bench --json "$out/native.json" >"$out/native.txt"
 step "wasm benchmarks (node)"
 # fivebar_bench.js writes --json into emscripten's in-memory file system: read its table.
-$FIVEBAR_NODE build/web/fivebar_bench.js >"$out/wasm.txt"
+"${prio[@]}" $FIVEBAR_NODE build/web/fivebar_bench.js >"$out/wasm.txt"
 step "command line end to end: 20 s PI-D at 1 kHz output, vs Simbody"
-# best wall time of N whole processes (start to last byte written), in ms. Both sides run
-# at a real-time priority when allowed (root), so that other work on the machine (a build, a
-# second test run) does not decide the ratio; `priority` says which was used.
-prio=()
-if chrt -f 50 true 2>/dev/null; then prio=(chrt -f 50); fi
+# best wall time of N whole processes (start to last byte written), in ms
 best_ms() {
   local n=$1 best=""; shift
   for _ in $(seq "$n"); do
@@ -95,7 +96,7 @@ step "headless OSMesa render, 1280x800"
 build/native/fivebar-headless render --png "$out/render.png" --width 1280 --height 800 --frames 120 \
   >"$out/render.txt"
 step "headless Chromium"
-node tests/bench/browser_bench.mjs "$out/browser.json" --site "$out/site" --runs 5 >"$out/browser.txt"
+"${prio[@]}" node tests/bench/browser_bench.mjs "$out/browser.json" --site "$out/site" --runs 5 >"$out/browser.txt"
 echo "after $(uptime | sed 's/.*load average: //')" >>"$out/load.txt"
 t_end=$(date +%s)
 

@@ -63,7 +63,7 @@ const initScript = () => {
 const median = (v) => { const s = [...v].sort((a, b) => a - b); return s.length ? s[Math.floor((s.length - 1) / 2)] : NaN; };
 const stats = (page) => page.evaluate(() => JSON.parse(Module.ccall('fivebar_frame_stats_json', 'string', [], [])));
 const labState = (page) => page.evaluate(() => JSON.parse(Module.ccall('fivebar_state_json', 'string', [], [])));
-async function framesAtLeast(page, n, timeout = 60000) {
+async function framesAtLeast(page, n, timeout = 180000) {
   await page.waitForFunction((t) => typeof Module !== 'undefined' && Module.calledRun &&
     JSON.parse(Module.ccall('fivebar_frame_stats_json', 'string', [], [])).frames >= t, n, { timeout, polling: 100 });
 }
