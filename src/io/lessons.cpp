@@ -265,6 +265,8 @@ void LessonWatch::reset() {
 
 LessonCheck LessonWatch::update(const Model& m, const State& s, const Pose* shownPose) {
   if (!lesson_) return {false, "no lesson"};
+  if (lesson_->scenario.robot != Robot::FiveBar || lesson_->goal == LessonGoal::UnitsLength)
+    return {false, "a 3-RRR lesson: its check reads the 3-RRR's run"};
   if (started_ && s.t < lastT_) reset();
   const Outputs o = observe(m, s);
   const Design& d = m.design;
@@ -411,6 +413,9 @@ LessonCheck LessonWatch::update(const Model& m, const State& s, const Pose* show
       return {false, "working modes " + modes + ", det B = " + fmt(o.detB) + " m⁴/rad²; sin∠ legs = " +
                          fmt(k.serialProximity[0], 3) + ", " + fmt(k.serialProximity[1], 3)};
     }
+
+    case LessonGoal::UnitsLength:
+      break;  // 3-RRR only, answered above
   }
   return {false, "unknown lesson goal"};
 }

@@ -48,6 +48,7 @@ enum class LessonGoal : std::uint8_t {
   TorqueGrows,      // under the force, |τ| keeps growing, θd never reached
   AssemblyChange,   // the assembly mode changes while moving (a parallel crossing)
   WorkingChange,    // a working mode changes while moving (a serial crossing)
+  UnitsLength,      // 3-RRR (rrr_lessons.hpp): the proximity depends on L, det A does not
 };
 
 struct Lesson {
@@ -98,7 +99,8 @@ class LessonWatch {
 
   // Feeds the current simulation and returns the check. `shownPose`: the pose the lab shows
   // (the dragged configuration in the kinematics tabs); nullptr = observe(m, s).pose.
-  // Kinematic lessons judge only the pose; control lessons only (m, s).
+  // Kinematic lessons judge only the pose; control lessons only (m, s). A 3-RRR lesson
+  // (scenario.robot == Robot::Rrr) is judged by RrrLessonWatch (rrr_lessons.hpp): false here.
   LessonCheck update(const Model& m, const State& s, const Pose* shownPose = nullptr);
   void reset();
 

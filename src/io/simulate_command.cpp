@@ -1,10 +1,12 @@
 // simulate --scenario FILE | --lesson ID, --csv OUT, --until T, --save OUT.json: parse +
 // validate, then run on the timeline (timeline.hpp), stream the CSV, save the session at T.
+// Either robot: a 3-RRR file or lesson (rrr_lessons.hpp) writes the 23-column CSV.
 #include "io/simulate_command.hpp"
 
 #include "io/csv.hpp"
 #include "io/lab_settings.hpp"
 #include "io/lessons.hpp"
+#include "io/rrr_lessons.hpp"
 #include "io/scenario.hpp"
 #include "io/timeline.hpp"
 
@@ -32,9 +34,15 @@ bool parseTime(const std::string& text, double& out) {
   return !text.empty() && end && *end == '\0' && std::isfinite(out) && out >= 0.0;
 }
 
-// The 3-RRR (issue 16): its timeline and CSV; no run snapshot yet, so no --until / --save.
+// The line a lesson's run ends with, on standard error (both robots).
+void reportLesson(std::ostream& err, const Lesson& lesson, const LessonCheck& check) {
+  err << "lesson " << lesson.id << ": " << (check.holds ? "holds" : "does not hold") << ": " << check.text << "\n";
+}
+
+// The 3-RRR (issue 16): its timeline and CSV, and a 3-RRR lesson's check (fed every output
+// sample, as the five-bar's); no run snapshot yet, so no --until / --save.
 int simulateRrr(const RrrScenario& sc, const std::string& csvPath, const std::string& untilText,
-                const std::string& savePath, std::ostream& out, std::ostream& err) {
+                const std::string& savePath, const Lesson* lesson, std::ostream& out, std::ostream& err) {
   if (!untilText.empty() || !savePath.empty()) {
     err << "simulate: --until and --save are not available for the 3-RRR yet (its run snapshot comes later); "
            "simulate the whole scenario\n";
@@ -53,7 +61,10 @@ int simulateRrr(const RrrScenario& sc, const std::string& csvPath, const std::st
   std::string buf = std::string(kRrrCsvHeader) + "\n";
   constexpr std::size_t kFlushBytes = 1u << 16;
   RrrCsvRowWriter rows;
+  RrrLessonWatch watch = lesson ? RrrLessonWatch(*lesson) : RrrLessonWatch();
+  LessonCheck check;
   const Check run = runRrrScenario(sc, [&](const rrr::Model& m, const rrr::State& s) {
+    if (lesson) check = watch.update(m, s);
     rows.append(buf, rrr::observe(m, s));
     if (buf.size() >= kFlushBytes) {
       sink->write(buf.data(), static_cast<std::streamsize>(buf.size()));
@@ -66,6 +77,7 @@ int simulateRrr(const RrrScenario& sc, const std::string& csvPath, const std::st
     err << "simulate: " << run.message << "\n";
     return 1;
   }
+  if (lesson) reportLesson(err, *lesson, check);
   if (!*sink) {
     err << "simulate: error writing " << (csvPath == "-" ? std::string("standard output") : csvPath) << "\n";
     return 1;
@@ -108,9 +120,9 @@ int runSimulateCommand(const std::vector<std::string>& args, std::ostream& out, 
   const Lesson* lesson = nullptr;
   ScenarioParse parsed;
   if (!lessonId.empty()) {
-    lesson = findLesson(lessonId);
+    lesson = findAnyLesson(lessonId);
     if (!lesson) {
-      err << "simulate: unknown lesson '" << lessonId << "' (lessons: " << lessonIds() << ")\n";
+      err << "simulate: unknown lesson '" << lessonId << "' (lessons: " << allLessonIds() << ")\n";
       return 2;
     }
     parsed.ok = true;
@@ -123,7 +135,7 @@ int runSimulateCommand(const std::vector<std::string>& args, std::ostream& out, 
     return 1;
   }
   const Scenario& sc = parsed.scenario;
-  if (sc.robot == Robot::Rrr) return simulateRrr(sc.rrr, csvPath, untilText, savePath, out, err);
+  if (sc.robot == Robot::Rrr) return simulateRrr(sc.rrr, csvPath, untilText, savePath, lesson, out, err);
   std::int64_t untilStep = totalSteps(sc);
   if (!untilText.empty()) {
     double t = 0.0;
@@ -194,8 +206,7 @@ int runSimulateCommand(const std::vector<std::string>& args, std::ostream& out, 
       return 1;
     }
   }
-  if (lesson) err << "lesson " << lesson->id << ": " << (check.holds ? "holds" : "does not hold") << ": "
-                  << check.text << "\n";
+  if (lesson) reportLesson(err, *lesson, check);
   if (!*sink) {
     err << "simulate: error writing " << (csvPath == "-" ? std::string("standard output") : csvPath) << "\n";
     return 1;

@@ -6,6 +6,7 @@
 // arguments, so both spell one interface.
 #include "io/kinematics_command.hpp"
 #include "io/lessons.hpp"
+#include "io/rrr_lessons.hpp"
 #include "io/simulate_command.hpp"
 
 #include <unistd.h>
@@ -51,7 +52,7 @@ int main(int argc, char** argv) {
     if (cmd == "simulate") return fivebar::runSimulateCommand(args, std::cout, std::cerr);
     if (cmd == "fk" || cmd == "ik") return fivebar::runKinematicsCommand(cmd, args, std::cout, std::cerr);
     if (cmd == "lessons" && args.empty()) {
-      for (const fivebar::Lesson& l : fivebar::lessons()) std::printf("%s\t%s\n", l.id.c_str(), l.title.c_str());
+      for (const fivebar::Lesson* l : fivebar::allLessons()) std::printf("%s\t%s\n", l->id.c_str(), l->title.c_str());
       return 0;
     }
   }

@@ -17,6 +17,7 @@
 // Exit status: 0 ok, 1 runtime failure or invalid input file, 2 bad command line.
 #include "io/kinematics_command.hpp"
 #include "io/lessons.hpp"
+#include "io/rrr_lessons.hpp"
 #include "io/scenario.hpp"
 #include "io/simulate_command.hpp"
 #include "platform/headless_fuzz.hpp"
@@ -196,14 +197,15 @@ int runRender(const std::vector<std::string>& args) {
     return 2;
   }
   if (!lessonId.empty()) {
-    const fivebar::Lesson* lesson = fivebar::findLesson(lessonId);
+    const fivebar::Lesson* lesson = fivebar::findAnyLesson(lessonId);
     if (!lesson) {
       std::fprintf(stderr, "render: unknown lesson '%s' (lessons: %s)\n", lessonId.c_str(),
-                   fivebar::lessonIds().c_str());
+                   fivebar::allLessonIds().c_str());
       return 2;
     }
     opt.scenarioText = fivebar::serialiseScenario(lesson->scenario);
-    opt.lessonId = lesson->id;
+    // A 3-RRR lesson renders as its scenario: the lab's Lessons tab runs only the five-bar's yet.
+    if (lesson->scenario.robot == fivebar::Robot::FiveBar) opt.lessonId = lesson->id;
   }
   if (!scenarioPath.empty()) {
     if (!readFile(scenarioPath, opt.scenarioText, error)) {
@@ -275,7 +277,7 @@ int main(int argc, char** argv) {
   if (cmd == "simulate") return fivebar::runSimulateCommand(args, std::cout, std::cerr);
   if (cmd == "fk" || cmd == "ik") return fivebar::runKinematicsCommand(cmd, args, std::cout, std::cerr);
   if (cmd == "lessons" && args.empty()) {
-    for (const fivebar::Lesson& l : fivebar::lessons()) std::printf("%s\t%s\n", l.id.c_str(), l.title.c_str());
+    for (const fivebar::Lesson* l : fivebar::allLessons()) std::printf("%s\t%s\n", l->id.c_str(), l->title.c_str());
     return 0;
   }
   if (cmd == "--help" || cmd == "-h" || cmd == "help") {
