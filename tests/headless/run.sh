@@ -37,13 +37,21 @@ grep -q '"classification":"serial"' "$out/fig4_serial_forward.json" || { echo "F
 echo "ok fig4 is a serial singularity"
 
 # Every built-in lesson renders (briefly simulated) and simulates to its end with its check holding.
+# The 3-RRR's (rrr-*, issue 16) render at t = 0 (the lab runs no 3-RRR simulation yet) and write
+# the 23-column CSV.
 lessons=$("$bin/fivebar-headless" lessons | cut -f1)
-[ "$(echo "$lessons" | wc -l)" -ge 8 ] || { echo "FAIL: fewer than 8 lessons"; exit 1; }
+[ "$(echo "$lessons" | wc -l)" -ge 12 ] || { echo "FAIL: fewer than 12 lessons"; exit 1; }
+[ "$(echo "$lessons" | grep -c '^rrr-')" -eq 4 ] || { echo "FAIL: not 4 3-RRR lessons"; exit 1; }
+rrr_header='t,theta1,theta2,theta3,theta1_d,theta2_d,theta3_d,omega1,omega2,omega3,x,y,phi,tau1,tau2,tau3,fx,fy,mz,detA,detB,energy,constraint_error'
 for id in $lessons; do
-  "$bin/fivebar-headless" render --lesson "$id" --png "$out/lesson-$id.png" --time 0.5 --width 640 --height 400 >/dev/null
+  case "$id" in
+    rrr-*) when=(); header="^$rrr_header\$" ;;
+    *) when=(--time 0.5); header='^t,theta1,theta2,' ;;
+  esac
+  "$bin/fivebar-headless" render --lesson "$id" --png "$out/lesson-$id.png" "${when[@]}" --width 640 --height 400 >/dev/null
   $check "$out/lesson-$id.png" 640 400 >/dev/null
   "$bin/fivebar-headless" simulate --lesson "$id" --csv "$out/lesson-$id.csv" 2>"$out/lesson-$id.check"
-  head -1 "$out/lesson-$id.csv" | grep -q '^t,theta1,theta2,' || { echo "FAIL: $id CSV header"; exit 1; }
+  head -1 "$out/lesson-$id.csv" | grep -q "$header" || { echo "FAIL: $id CSV header"; exit 1; }
   grep -q "^lesson $id: holds: .* ✓$" "$out/lesson-$id.check" || { echo "FAIL: $id: $(cat "$out/lesson-$id.check")"; exit 1; }
 done
 echo "ok $(echo "$lessons" | wc -l) lessons render and simulate, every check holds at the end"
