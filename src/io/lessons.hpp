@@ -13,6 +13,7 @@
 //                                    50 s windows and θ never reached θd
 //   cross-parallel          —        the assembly mode changed (det A changed sign)
 //   cross-serial            —        a working mode changed (det B changed sign)
+// The 3-RRR's four lessons (the same struct, their own catalogue and watch): rrr_lessons.hpp.
 //
 // Nothing is hard-coded that the core computes: singular setpoints come from
 // singularTheta2 (loci.hpp), φ of eq. (12) from barAngle (kinetostatics.hpp), the torque
