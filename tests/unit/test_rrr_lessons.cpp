@@ -32,6 +32,7 @@ namespace {
 constexpr double kMeasuredZeroTau = 1e-12;        // N·m, (a) |τ| at the end (measured 6.4e-14)
 constexpr double kMeasuredZeroErr = 1e-12;        // rad, (a) |θ − θd| at the end (7.4e-15)
 constexpr double kMeasuredSetDistance = 2e-5;     // N·m, (b) distance to the torque set (6.1e-6)
+constexpr double kMeasuredBalance = 5e-5;         // (b) |Aᵀ B⁻ᵀ τ − w| / |w| at the end (1.2e-5)
 constexpr double kMeasuredHeldTau = 0.2;          // N·m, (b) |τ| at the end (0.211): torque is taken
 constexpr double kMeasuredGrowth = 1.05;          // (c) |τ| ratio per 10 s window from 30 s (≥ 1.07)
 constexpr double kMeasuredUnitsShort = 0.09;      // (d) σmin/σmax at 5 mm (0.081)
@@ -113,7 +114,7 @@ rrr::Statics staticsAtStart(const Lesson& l, const Vec3& w) {
 
 }  // namespace
 
-TEST_CASE("3-RRR lessons: ids stable and unique, texts present, every scenario a valid round-tripping 3-RRR file") {
+TEST_CASE("3-RRR lessons: ids stable and unique with texts and every scenario a valid round-tripping 3-RRR file") {
   const std::vector<Lesson>& all = rrrLessons();
   REQUIRE(all.size() == 4);
   const char* ids[] = {"rrr-a-serial-force", "rrr-b-parallel-held", "rrr-c-parallel-unbalanced", "rrr-d-units"};
@@ -187,7 +188,7 @@ TEST_CASE("3-RRR lessons: the singular poses and the forces come out of the core
   CHECK(std::fabs(forceOf(c).z() - forceOf(b).z()) == Approx(forceOf(b).head<2>().norm() * kRrrLessonOffLine).epsilon(1e-12));
 }
 
-TEST_CASE("3-RRR lesson rrr-a-serial-force: tau -> 0 and theta at the setpoint; a force off the leg takes torque") {
+TEST_CASE("3-RRR lesson rrr-a-serial-force: tau -> 0 and theta at the setpoint - a force off the leg takes torque") {
   const Lesson& l = lesson("rrr-a-serial-force");
   const RunResult r = runLesson(l);
   INFO(r.last.text);
@@ -212,7 +213,7 @@ TEST_CASE("3-RRR lesson rrr-a-serial-force: tau -> 0 and theta at the setpoint; 
   WARN("rrr-a perturbed end: " << p.last.text);
 }
 
-TEST_CASE("3-RRR lesson rrr-b-parallel-held: tau settles on the torque set of eq. 16 generalised; a wrench beside O does not") {
+TEST_CASE("3-RRR lesson rrr-b-parallel-held: tau settles on the torque set of eq. 16 generalised - a wrench beside O does not") {
   const Lesson& l = lesson("rrr-b-parallel-held");
   const RunResult r = runLesson(l);
   INFO(r.last.text);
@@ -234,6 +235,12 @@ TEST_CASE("3-RRR lesson rrr-b-parallel-held: tau settles on the torque set of eq
   const double dist = (dv - st.s.basis.col(0).dot(dv) * st.s.basis.col(0)).norm();
   CHECK(dist < kMeasuredSetDistance);
   CHECK(r.end.tau.norm() > kMeasuredHeldTau);  // unlike (a) it does take torque
+  // and without solveStatics: B is regular there, so λ = B⁻ᵀτ and the statics say Aᵀλ = w
+  const rrr::VelocityMatrices vm = rrr::computeVelocityMatrices(l.scenario.rrr.design, l.scenario.rrr.start);
+  const Vec3 lambda = vm.B.transpose().fullPivLu().solve(r.end.tau);
+  const double balance = (vm.A.transpose() * lambda - r.end.wrench).norm() / r.end.wrench.norm();
+  CHECK(balance < kMeasuredBalance);
+  WARN("rrr-b: |Aᵀ B⁻ᵀ τ − w| / |w| = " << balance);
   WARN("rrr-b end: " << r.last.text << " (holds from t = " << firstHolds << " s)");
   // perturbed: (c)'s wrench in (b)'s lesson: no torque balances it, the check says so
   const Lesson across = withForce(l, forceOf(lesson("rrr-c-parallel-unbalanced")));
@@ -244,7 +251,7 @@ TEST_CASE("3-RRR lesson rrr-b-parallel-held: tau settles on the torque set of eq
   WARN("rrr-b perturbed end: " << p.last.text);
 }
 
-TEST_CASE("3-RRR lesson rrr-c-parallel-unbalanced: |tau| keeps growing and theta_d is not reached; the held wrench settles") {
+TEST_CASE("3-RRR lesson rrr-c-parallel-unbalanced: |tau| keeps growing and theta_d is not reached - the held wrench settles") {
   const Lesson& l = lesson("rrr-c-parallel-unbalanced");
   const RunResult r = runLesson(l);
   INFO(r.last.text);
@@ -275,7 +282,7 @@ TEST_CASE("3-RRR lesson rrr-c-parallel-unbalanced: |tau| keeps growing and theta
   WARN("rrr-c perturbed end: " << p.last.text);
 }
 
-TEST_CASE("3-RRR lesson rrr-d-units: the proximity depends on L while det A does not; a singular pose or a bad L fails") {
+TEST_CASE("3-RRR lesson rrr-d-units: the proximity depends on L while det A does not - a singular pose or a bad L fails") {
   const Lesson& l = lesson("rrr-d-units");
   REQUIRE(l.kinematic);
   const RrrScenario& sc = l.scenario.rrr;
@@ -317,7 +324,7 @@ TEST_CASE("3-RRR lesson rrr-d-units: the proximity depends on L while det A does
   CHECK_FALSE(longL.holds);
 }
 
-TEST_CASE("3-RRR lesson watch: rewinding restarts it, a five-bar watch refuses it, no nan") {
+TEST_CASE("3-RRR lesson watch: rewinding restarts it and a five-bar watch refuses it - never nan") {
   const Lesson& c = lesson("rrr-c-parallel-unbalanced");
   const rrr::Model m = rrrModel(c.scenario.rrr);
   rrr::State s;
