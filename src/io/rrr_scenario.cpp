@@ -58,6 +58,8 @@ bool operator==(const RrrScenario& a, const RrrScenario& b) {
   return same && sameV(a.pose, b.pose) && a.working == b.working;
 }
 
+bool operator==(const RrrRun& a, const RrrRun& b) { return a.state == b.state && a.nextEvent == b.nextEvent; }
+
 rrr::Model rrrModel(const RrrScenario& s) {
   rrr::Model m;
   m.design = s.design;
@@ -114,13 +116,11 @@ Check rrrStartState(const RrrScenario& s, rrr::State& out, std::size_t& nextEven
   if (!c.ok) return {false, "initial: " + c.message};
   c = rrr::setWrench(m, st, s.wrench);
   if (!c.ok) return {false, "wrench: " + c.message};
-  nextEvent = 0;
-  while (nextEvent < s.events.size() && s.events[nextEvent].t <= 0.0) {
-    const RrrEvent& e = s.events[nextEvent++];
-    if (e.hasSetpoint && !(c = rrr::setSetpoint(m, st, e.setpoint)).ok) return c;
-    if (e.hasForce && !(c = rrr::setWrench(m, st, e.force)).ok) return c;
-  }
-  out = st;
+  RrrRun run{st, 0};
+  c = applyRrrDueEvents(s, m, run);  // the timeline's one rule for events (timeline.hpp)
+  if (!c.ok) return c;
+  out = run.state;
+  nextEvent = run.nextEvent;
   return {};
 }
 
@@ -240,7 +240,8 @@ void readRrrDynamics(json::Reader& r, const Json& j, RrrScenario& s) {
 
 void readRrrScenario(json::Reader& r, const Json& j, RrrScenario& s) {
   if (!r.object(j, "", {"version", "robot", "design", "initial", "characteristic_length", "wrench", "dynamics",
-                        "control", "events", "dt", "integrator", "tolerance", "duration", "output_dt", "lab"}))
+                        "control", "events", "dt", "integrator", "tolerance", "duration", "output_dt", "lab",
+                        "run"}))  // "run": read by scenario.cpp, the one reader of the run snapshot
     return;
   readRrrDynamics(r, j, s);
   if (!r.error.empty()) return;

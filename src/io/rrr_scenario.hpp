@@ -16,6 +16,10 @@
 //    "initial": {..., "omega": [w1,w2,w3]}       (input rates, rad/s)
 //    "events": [{"t": s, "setpoint": [t1,t2,t3], "force": [fx,fy,mz]}, ...],
 //    "dt", "integrator", "tolerance", "duration", "output_dt"   (as the five-bar's)
+//    "run": {"step", "t", "q" (9: θ1..3, β1..3, x, y, φ), "qd" (9), "integral", "setpoint",
+//            "force" (the wrench), "tau" (3 each), "h_next", "next_event"}   (version 2: the
+//            five-bar's run snapshot format with the 3-RRR's sizes; saved mid-run, it continues
+//            bit for bit)
 //    "lab": {...}}
 // in m and rad, platform points in the platform frame. Every key but "robot" is optional
 // (defaults: rrr/design.hpp's design, initial pose [0, 0, 0] with working ["+","+","+"]).
@@ -73,6 +77,15 @@ struct RrrScenario {
 // Exact (bitwise on numbers) on every field but `start`, which the others determine.
 bool operator==(const RrrScenario& a, const RrrScenario& b);
 inline bool operator!=(const RrrScenario& a, const RrrScenario& b) { return !(a == b); }
+
+// A 3-RRR scenario being played (the five-bar's ScenarioRun, scenario.hpp, carries one): the
+// core State and the timeline cursor, with the events due at state.step applied.
+struct RrrRun {
+  rrr::State state;
+  std::size_t nextEvent = 0;  // index of the first event not applied yet
+};
+bool operator==(const RrrRun& a, const RrrRun& b);  // bitwise on the State
+inline bool operator!=(const RrrRun& a, const RrrRun& b) { return !(a == b); }
 
 // Checks the design and resolves the initial configuration into s.start; the message starts
 // with the key path ("design: …", "initial.theta: cannot be assembled: …").

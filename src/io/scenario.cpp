@@ -157,29 +157,103 @@ bool readFixed(Reader& r, const Json& j, const std::string& path, double bound, 
   return r.vec<N>(j, path, -bound, bound, unit, out);
 }
 
-void readRun(Reader& r, const Json& j, std::optional<ScenarioRun>& out) {
-  if (!r.object(j, "run", {"step", "t", "q", "qd", "integral", "setpoint", "force", "tau", "h_next", "next_event"})) return;
-  for (const char* k : {"step", "t", "q", "qd", "integral", "setpoint", "force", "tau", "h_next", "next_event"})
-    if (!j.contains(k)) { r.fail(std::string("run.") + k, "missing (a run snapshot is written whole)"); return; }
-  ScenarioRun run;
-  State& st = run.state;
+// The "run" snapshot of either robot: one format, one reader, one writer. The robot's State
+// gives the sizes (q, qd: 4 for the five-bar, 9 for the 3-RRR; integral, setpoint, force, tau:
+// 2 or 3); "force" is the five-bar's force at P or the 3-RRR's wrench (f_x, f_y, m_z).
+const char* const kRunKeys[] = {"step", "t", "q", "qd", "integral", "setpoint", "force", "tau", "h_next", "next_event"};
+Vec2& forceOf(State& s) { return s.force; }
+const Vec2& forceOf(const State& s) { return s.force; }
+rrr::Vec3& forceOf(rrr::State& s) { return s.wrench; }
+const rrr::Vec3& forceOf(const rrr::State& s) { return s.wrench; }
+
+template <class St>
+bool readRunSnapshot(Reader& r, const Json& j, double setpointBound, double forceBound, const char* forceUnit, St& st,
+                     std::size_t& nextEvent) {
+  if (!r.object(j, "run", {"step", "t", "q", "qd", "integral", "setpoint", "force", "tau", "h_next", "next_event"}))
+    return false;
+  for (const char* k : kRunKeys)
+    if (!j.contains(k)) return r.fail(std::string("run.") + k, "missing (a run snapshot is written whole)");
+  St out;
   const Json& n = j["step"];
-  if (!n.is_number_integer() || n.get<long long>() < 0) { r.fail("run.step", "must be an integer ≥ 0"); return; }
-  st.step = n.get<std::int64_t>();
-  if (!r.number(j["t"], "run.t", 0.0, kMaxDuration, "s", st.t)) return;
-  if (!readFixed<4>(r, j["q"], "run.q", kMaxRunAngle, "rad", st.q)) return;
-  if (!readFixed<4>(r, j["qd"], "run.qd", kMaxRunRate, "rad/s", st.qd)) return;
-  if (!readFixed<2>(r, j["integral"], "run.integral", kMaxRunIntegral, "rad·s", st.integral)) return;
-  if (!r.vec2(j["setpoint"], "run.setpoint", -kMaxSetpoint, kMaxSetpoint, "rad", st.setpoint)) return;
-  if (!r.vec2(j["force"], "run.force", -kMaxForce, kMaxForce, "N", st.force)) return;
-  if (!r.vec2(j["tau"], "run.tau", -kMaxRunIntegral, kMaxRunIntegral, "N·m", st.tau)) return;
+  if (!n.is_number_integer() || n.get<long long>() < 0) return r.fail("run.step", "must be an integer ≥ 0");
+  out.step = n.get<std::int64_t>();
+  if (!r.number(j["t"], "run.t", 0.0, kMaxDuration, "s", out.t)) return false;
+  if (!readFixed(r, j["q"], "run.q", kMaxRunAngle, "rad", out.q)) return false;
+  if (!readFixed(r, j["qd"], "run.qd", kMaxRunRate, "rad/s", out.qd)) return false;
+  if (!readFixed(r, j["integral"], "run.integral", kMaxRunIntegral, "rad·s", out.integral)) return false;
+  if (!readFixed(r, j["setpoint"], "run.setpoint", setpointBound, "rad", out.setpoint)) return false;
+  if (!readFixed(r, j["force"], "run.force", forceBound, forceUnit, forceOf(out))) return false;
+  if (!readFixed(r, j["tau"], "run.tau", kMaxRunIntegral, "N·m", out.tau)) return false;
   // The adaptive integrator's proposed substep (0 = start from dt), so a continued run
   // takes the very substeps the uninterrupted one takes.
-  if (!r.number(j["h_next"], "run.h_next", 0.0, kMaxDt, "s", st.hNext)) return;
+  if (!r.number(j["h_next"], "run.h_next", 0.0, kMaxDt, "s", out.hNext)) return false;
   const Json& e = j["next_event"];
-  if (!e.is_number_integer() || e.get<long long>() < 0) { r.fail("run.next_event", "must be an integer ≥ 0"); return; }
-  run.nextEvent = e.get<std::size_t>();
-  out = run;
+  if (!e.is_number_integer() || e.get<long long>() < 0) return r.fail("run.next_event", "must be an integer ≥ 0");
+  nextEvent = e.get<std::size_t>();
+  st = out;
+  return true;
+}
+
+template <class V>
+Json arrN(const V& v) {
+  Json a = Json::array();
+  for (int i = 0; i < v.size(); ++i) a.push_back(v[i]);
+  return a;
+}
+
+template <class St>
+Json runSnapshotJson(const St& st, std::size_t nextEvent) {
+  return {{"step", st.step}, {"t", st.t}, {"q", arrN(st.q)}, {"qd", arrN(st.qd)}, {"integral", arrN(st.integral)},
+          {"setpoint", arrN(st.setpoint)}, {"force", arrN(forceOf(st))}, {"tau", arrN(st.tau)},
+          {"h_next", st.hNext}, {"next_event", nextEvent}};
+}
+
+void readRun(Reader& r, const Json& j, std::optional<ScenarioRun>& out) {
+  ScenarioRun run;
+  if (readRunSnapshot(r, j, kMaxSetpoint, kMaxForce, "N", run.state, run.nextEvent)) out = run;
+}
+
+void readRrrRun(Reader& r, const Json& j, std::optional<ScenarioRun>& out) {
+  ScenarioRun run;
+  if (readRunSnapshot(r, j, kMaxRrrAngle, rrr::kMaxWrench, "N, N, N·m", run.rrr.state, run.rrr.nextEvent)) out = run;
+}
+
+// The timeline cursor where the timeline puts it: events[i] is applied iff it is due at or
+// before the run's step (eventStep: its step index).
+template <class Ev, class StepOf>
+void validateCursor(Reader& r, const std::vector<Ev>& events, std::size_t nextEvent, std::int64_t step, double t,
+                    StepOf eventStepOf) {
+  if (nextEvent > events.size()) {
+    r.fail("run.next_event", "must be ≤ the number of events (" + std::to_string(events.size()) + ")");
+    return;
+  }
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    const bool applied = i < nextEvent, due = eventStepOf(events[i]) <= step;
+    if (applied != due) {
+      r.fail("run.next_event", "events[" + std::to_string(i) + "] at t = " + num(events[i].t) + " s " +
+                                   (applied ? "is after" : "is due at or before") + " the run's t = " + num(t) + " s");
+      return;
+    }
+  }
+}
+
+// The 3-RRR's snapshot against its scenario, as validateRun does the five-bar's.
+void validateRrrRun(Reader& r, const RrrScenario& s, const RrrRun& run) {
+  const rrr::State& st = run.state;
+  const std::int64_t last = totalRrrSteps(s);
+  if (st.step > last) { r.fail("run.step", "after the end (duration / dt = " + std::to_string(last) + ")"); return; }
+  const double t = static_cast<double>(st.step) * s.dt;
+  if (std::fabs(st.t - t) > 1e-9 * std::max(1.0, t)) { r.fail("run.t", "must be step · dt = " + num(t) + " s"); return; }
+  validateCursor(r, s.events, run.nextEvent, st.step, t, [&](const RrrEvent& e) { return rrrEventStep(s, e); });
+  if (!r.error.empty()) return;
+  const rrr::Model m = rrrModel(s);
+  const Check c = rrr::checkState(m, st);
+  if (!c.ok) { r.fail("run", c.message); return; }
+  rrr::State probe = st;
+  const Check sp = rrr::setSetpoint(m, probe, st.setpoint);
+  if (!sp.ok) { r.fail("run.setpoint", sp.message); return; }
+  const Check w = rrr::setWrench(m, probe, st.wrench);
+  if (!w.ok) r.fail("run.force", w.message);
 }
 
 // The snapshot against the rest of the scenario: on the step grid, within the duration,
@@ -191,18 +265,8 @@ void validateRun(Reader& r, const Scenario& s) {
   if (st.step > last) { r.fail("run.step", "after the end (duration / dt = " + std::to_string(last) + ")"); return; }
   const double t = static_cast<double>(st.step) * s.model.dt;
   if (std::fabs(st.t - t) > 1e-9 * std::max(1.0, t)) { r.fail("run.t", "must be step · dt = " + num(t) + " s"); return; }
-  if (run.nextEvent > s.events.size()) {
-    r.fail("run.next_event", "must be ≤ the number of events (" + std::to_string(s.events.size()) + ")");
-    return;
-  }
-  for (std::size_t i = 0; i < s.events.size(); ++i) {
-    const bool applied = i < run.nextEvent, due = eventStep(s, s.events[i]) <= st.step;
-    if (applied != due) {
-      r.fail("run.next_event", "events[" + std::to_string(i) + "] at t = " + num(s.events[i].t) + " s " +
-                                   (applied ? "is after" : "is due at or before") + " the run's t = " + num(t) + " s");
-      return;
-    }
-  }
+  validateCursor(r, s.events, run.nextEvent, st.step, t, [&](const Event& e) { return eventStep(s, e); });
+  if (!r.error.empty()) return;
   const Check c = checkState(s.model, st);
   if (!c.ok) { r.fail("run", c.message); return; }
   State probe = st;
@@ -272,7 +336,9 @@ bool initialPose(const Scenario& s, Pose& out) {
   return false;
 }
 
-bool operator==(const ScenarioRun& a, const ScenarioRun& b) { return a.state == b.state && a.nextEvent == b.nextEvent; }
+bool operator==(const ScenarioRun& a, const ScenarioRun& b) {
+  return a.state == b.state && a.nextEvent == b.nextEvent && a.rrr == b.rrr;
+}
 
 const char* robotName(Robot r) { return r == Robot::Rrr ? "3-RRR" : "five-bar"; }
 
@@ -285,7 +351,11 @@ bool parseRobot(const std::string& text, Robot& out) {
 Check validateScenario(const Scenario& s) {
   if (s.robot == Robot::Rrr) {
     RrrScenario copy = s.rrr;
-    return resolveRrrStart(copy);
+    const Check c = resolveRrrStart(copy);
+    if (!c.ok || !s.run) return c;
+    Reader r;
+    validateRrrRun(r, copy, s.run->rrr);
+    return r.error.empty() ? Check{} : Check{false, r.error};
   }
   Reader r;
   validate(r, s);
@@ -336,11 +406,18 @@ ScenarioParse parseScenario(const std::string& text) {
   if (j.contains("robot") && (!j["robot"].is_string() || !parseRobot(j["robot"].get<std::string>(), s.robot)))
     r.fail("robot", "must be \"five-bar\" or \"3-RRR\"");
   if (r.error.empty() && s.robot == Robot::Rrr) {
-    // The 3-RRR's keys (rrr_scenario.hpp): no dynamics, control or timeline yet (issue 16).
+    // The 3-RRR's keys (rrr_scenario.hpp), then its run snapshot in the one "run" format.
     readRrrScenario(r, j, s.rrr);
     if (r.error.empty() && j.contains("lab")) {
       if (!j["lab"].is_object()) r.fail("lab", "must be an object");
       else s.lab = j["lab"].dump();
+    }
+    if (r.error.empty() && j.contains("run")) {
+      if (version < 2) r.fail("run", "needs \"version\": 2 (version 1 files have no run snapshot)");
+      else readRrrRun(r, j["run"], s.run);
+      if (r.error.empty()) validateRrrRun(r, s.rrr, s.run->rrr);
+      // The core keeps t = step · dt exactly; a hand-written t within round-off takes that value.
+      if (r.error.empty()) s.run->rrr.state.t = static_cast<double>(s.run->rrr.state.step) * s.rrr.dt;
     }
     if (!r.error.empty()) { out.message = r.error; return out; }
     out.ok = true;
@@ -426,6 +503,7 @@ std::string serialiseScenario(const Scenario& s) {
     j["robot"] = robotName(s.robot);
     writeRrrScenario(s.rrr, j);
     if (!s.lab.empty()) j["lab"] = Json::parse(s.lab);
+    if (s.run) j["run"] = runSnapshotJson(s.run->rrr.state, s.run->rrr.nextEvent);
     return j.dump(2) + "\n";
   }
   j["design"] = {{"l1", m.design.l1}, {"l2", m.design.l2}, {"l3", m.design.l3},
@@ -459,14 +537,7 @@ std::string serialiseScenario(const Scenario& s) {
   j["duration"] = s.duration;
   j["output_dt"] = s.outputDt;
   if (!s.lab.empty()) j["lab"] = Json::parse(s.lab);
-  if (s.run) {
-    const State& st = s.run->state;
-    Json q = Json::array(), qd = Json::array();
-    for (int i = 0; i < 4; ++i) { q.push_back(st.q[i]); qd.push_back(st.qd[i]); }
-    j["run"] = {{"step", st.step}, {"t", st.t}, {"q", q}, {"qd", qd}, {"integral", arr(st.integral)},
-                {"setpoint", arr(st.setpoint)}, {"force", arr(st.force)}, {"tau", arr(st.tau)},
-                {"h_next", st.hNext}, {"next_event", s.run->nextEvent}};
-  }
+  if (s.run) j["run"] = runSnapshotJson(s.run->state, s.run->nextEvent);
   // Indented for people; compact when indenting would push an accepted scenario (e.g. one
   // with tens of thousands of events) past kMaxScenarioBytes, so that it still loads back.
   std::string text = j.dump(2) + "\n";

@@ -54,11 +54,15 @@ struct Event {
 // A scenario being played (MuJoCo's mjData): the core State and the timeline cursor.
 // Invariant: the events due at state.step are applied (nextEvent is past them), so a ScenarioRun
 // saved at any step continues exactly like the uninterrupted one.
+// Each robot has its run, side by side as in Scenario: the five-bar's (state, nextEvent) and
+// the 3-RRR's (rrr, issue 16). A file's "run" holds the part of the robot it is for (the
+// other part keeps its defaults); the lab session keeps both robots' runs going.
 struct ScenarioRun {
   State state;
   std::size_t nextEvent = 0;  // index of the first event not applied yet
+  RrrRun rrr;                 // the 3-RRR's run
 };
-bool operator==(const ScenarioRun& a, const ScenarioRun& b);  // bitwise on the State
+bool operator==(const ScenarioRun& a, const ScenarioRun& b);  // bitwise on both robots' States
 inline bool operator!=(const ScenarioRun& a, const ScenarioRun& b) { return !(a == b); }
 
 enum class Robot : std::uint8_t { FiveBar, Rrr };
@@ -74,7 +78,8 @@ struct Scenario {
   double duration = 20.0;     // s, a multiple of dt
   double outputDt = 0.01;     // s, a multiple of dt: one CSV row every outputDt (and t = 0)
   std::string lab;            // raw JSON text of the optional "lab" object (UI state), "" = absent
-  std::optional<ScenarioRun> run;     // version 2: where the run is (absent: at the initial state, t = 0)
+  std::optional<ScenarioRun> run;     // version 2: where the run is (absent: at the initial state, t = 0);
+                                      // the part of `robot` (state/nextEvent, or rrr)
 };
 bool operator==(const Scenario& a, const Scenario& b);  // exact, every field
 inline bool operator!=(const Scenario& a, const Scenario& b) { return !(a == b); }

@@ -32,14 +32,10 @@ bool parseTime(const std::string& text, double& out) {
   return !text.empty() && end && *end == '\0' && std::isfinite(out) && out >= 0.0;
 }
 
-// The 3-RRR (issue 16): its timeline and CSV; no run snapshot yet, so no --until / --save.
-int simulateRrr(const RrrScenario& sc, const std::string& csvPath, const std::string& untilText,
-                const std::string& savePath, std::ostream& out, std::ostream& err) {
-  if (!untilText.empty() || !savePath.empty()) {
-    err << "simulate: --until and --save are not available for the 3-RRR yet (its run snapshot comes later); "
-           "simulate the whole scenario\n";
-    return 1;
-  }
+// The 3-RRR (issue 16): its timeline and CSV, up to untilStep; with --save, the scenario with
+// its run snapshot there (the 3-RRR's part of Scenario::run).
+int simulateRrr(const Scenario& sc, const std::string& csvPath, std::int64_t untilStep, const std::string& savePath,
+                std::ostream& out, std::ostream& err) {
   std::ofstream file;
   std::ostream* sink = &out;
   if (csvPath != "-") {
@@ -53,18 +49,31 @@ int simulateRrr(const RrrScenario& sc, const std::string& csvPath, const std::st
   std::string buf = std::string(kRrrCsvHeader) + "\n";
   constexpr std::size_t kFlushBytes = 1u << 16;
   RrrCsvRowWriter rows;
-  const Check run = runRrrScenario(sc, [&](const rrr::Model& m, const rrr::State& s) {
+  RrrRun finalRun;
+  const Check run = runRrrScenario(sc.rrr, [&](const rrr::Model& m, const rrr::State& s) {
     rows.append(buf, rrr::observe(m, s));
     if (buf.size() >= kFlushBytes) {
       sink->write(buf.data(), static_cast<std::streamsize>(buf.size()));
       buf.clear();
     }
-  });
+  }, untilStep, &finalRun, sc.run ? &sc.run->rrr : nullptr);
   sink->write(buf.data(), static_cast<std::streamsize>(buf.size()));
   sink->flush();
   if (!run.ok) {
     err << "simulate: " << run.message << "\n";
     return 1;
+  }
+  if (!savePath.empty()) {
+    Scenario saved = sc;
+    saved.run = ScenarioRun{};
+    saved.run->rrr = finalRun;
+    std::ofstream f(savePath, std::ios::binary | std::ios::trunc);
+    f << serialiseScenario(saved);
+    f.flush();
+    if (!f) {
+      err << "simulate: cannot write " << savePath << "\n";
+      return 1;
+    }
   }
   if (!*sink) {
     err << "simulate: error writing " << (csvPath == "-" ? std::string("standard output") : csvPath) << "\n";
@@ -123,29 +132,36 @@ int runSimulateCommand(const std::vector<std::string>& args, std::ostream& out, 
     return 1;
   }
   const Scenario& sc = parsed.scenario;
-  if (sc.robot == Robot::Rrr) return simulateRrr(sc.rrr, csvPath, untilText, savePath, out, err);
-  std::int64_t untilStep = totalSteps(sc);
+  // --until against the grid, the end and the run snapshot of the file's robot.
+  const bool rrrRobot = sc.robot == Robot::Rrr;
+  const double dt = rrrRobot ? sc.rrr.dt : sc.model.dt;
+  const double duration = rrrRobot ? sc.rrr.duration : sc.duration;
+  const std::int64_t total = rrrRobot ? totalRrrSteps(sc.rrr) : totalSteps(sc);
+  std::int64_t untilStep = total;
   if (!untilText.empty()) {
     double t = 0.0;
     if (!parseTime(untilText, t)) {
       err << "simulate: --until must be a time in s (a number ≥ 0), got '" << untilText << "'\n";
       return 2;
     }
-    const double n = std::round(t / sc.model.dt);
-    if (std::fabs(n * sc.model.dt - t) > 1e-9 * std::max(1.0, t)) {
-      err << "simulate: --until " << untilText << " s is not a multiple of dt = " << sc.model.dt << " s\n";
+    const double n = std::round(t / dt);
+    if (std::fabs(n * dt - t) > 1e-9 * std::max(1.0, t)) {
+      err << "simulate: --until " << untilText << " s is not a multiple of dt = " << dt << " s\n";
       return 1;
     }
     untilStep = static_cast<std::int64_t>(n);
-    if (untilStep > totalSteps(sc)) {
-      err << "simulate: --until " << untilText << " s is after the end (duration = " << sc.duration << " s)\n";
+    if (untilStep > total) {
+      err << "simulate: --until " << untilText << " s is after the end (duration = " << duration << " s)\n";
       return 1;
     }
-    if (sc.run && untilStep < sc.run->state.step) {
-      err << "simulate: --until " << untilText << " s is before the run's t = " << sc.run->state.t << " s\n";
+    const std::int64_t runStep = !sc.run ? 0 : rrrRobot ? sc.run->rrr.state.step : sc.run->state.step;
+    const double runT = !sc.run ? 0.0 : rrrRobot ? sc.run->rrr.state.t : sc.run->state.t;
+    if (sc.run && untilStep < runStep) {
+      err << "simulate: --until " << untilText << " s is before the run's t = " << runT << " s\n";
       return 1;
     }
   }
+  if (rrrRobot) return simulateRrr(sc, csvPath, untilStep, savePath, out, err);
   std::ofstream file;
   std::ostream* sink = &out;
   if (csvPath != "-") {

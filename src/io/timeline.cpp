@@ -90,35 +90,73 @@ Check runScenario(const Scenario& s, const SampleFn& onSample, std::int64_t unti
   return {};
 }
 
-Check runRrrScenario(const RrrScenario& s, const RrrSampleFn& onSample) {
-  rrr::State st;
-  std::size_t next = 0;
-  const Check start = rrrStartState(s, st, next);
-  if (!start.ok) return start;
-  const rrr::Model m = rrrModel(s);
-  std::int64_t total = 0, every = 1;
-  onStepGrid(s.duration, s.dt, total);
-  onStepGrid(s.outputDt, s.dt, every);
-  every = std::max<std::int64_t>(1, every);
-  onSample(m, st);
-  while (st.step < total) {
-    const StepResult r = rrr::step(m, st);
-    if (!r.ok) {
-      char buf[64];
-      std::snprintf(buf, sizeof buf, "at t = %g s: ", st.t);
-      return {false, buf + std::string(r.reason)};
+std::int64_t rrrEventStep(const RrrScenario& s, const RrrEvent& e) {
+  return static_cast<std::int64_t>(std::llround(e.t / s.dt));
+}
+
+std::int64_t totalRrrSteps(const RrrScenario& s) { return std::llround(s.duration / s.dt); }
+
+std::int64_t rrrOutputEvery(const RrrScenario& s) { return std::max<std::int64_t>(1, std::llround(s.outputDt / s.dt)); }
+
+Check startRrrFromInitial(const RrrScenario& s, RrrRun& run) {
+  RrrScenario resolved = s;
+  const Check c = resolveRrrStart(resolved);
+  if (!c.ok) return c;
+  RrrRun r;
+  const Check st = rrrStartState(resolved, r.state, r.nextEvent);
+  if (!st.ok) return st;
+  run = r;
+  return {};
+}
+
+Check applyRrrDueEvents(const RrrScenario& s, const rrr::Model& m, RrrRun& run) {
+  while (run.nextEvent < s.events.size() && rrrEventStep(s, s.events[run.nextEvent]) <= run.state.step) {
+    const RrrEvent& e = s.events[run.nextEvent++];
+    if (e.hasSetpoint) {
+      const Check c = rrr::setSetpoint(m, run.state, e.setpoint);
+      if (!c.ok) return c;
     }
-    while (next < s.events.size()) {
-      std::int64_t n = 0;
-      onStepGrid(s.events[next].t, s.dt, n);
-      if (n > st.step) break;
-      const RrrEvent& e = s.events[next++];
-      Check c;
-      if (e.hasSetpoint && !(c = rrr::setSetpoint(m, st, e.setpoint)).ok) return c;
-      if (e.hasForce && !(c = rrr::setWrench(m, st, e.force)).ok) return c;
+    if (e.hasForce) {
+      const Check c = rrr::setWrench(m, run.state, e.force);
+      if (!c.ok) return c;
     }
-    if (st.step % every == 0) onSample(m, st);
   }
+  return {};
+}
+
+Check stepRrrRun(const RrrScenario& s, const rrr::Model& m, RrrRun& run) {
+  RrrRun next = run;
+  const StepResult r = rrr::step(m, next.state);
+  if (!r.ok) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "at t = %.6g s: ", run.state.t);
+    return {false, std::string(buf) + r.reason};
+  }
+  const Check c = applyRrrDueEvents(s, m, next);
+  if (!c.ok) return c;
+  run = next;
+  return {};
+}
+
+Check runRrrScenario(const RrrScenario& s, const RrrSampleFn& onSample, std::int64_t untilStep, RrrRun* finalRun,
+                     const RrrRun* from) {
+  RrrRun run;
+  if (from) {
+    run = *from;
+  } else {
+    const Check c = startRrrFromInitial(s, run);
+    if (!c.ok) return c;
+  }
+  const rrr::Model m = rrrModel(s);
+  const std::int64_t last = untilStep < 0 ? totalRrrSteps(s) : std::min(untilStep, totalRrrSteps(s));
+  const std::int64_t every = rrrOutputEvery(s);
+  for (;;) {
+    if (run.state.step % every == 0) onSample(m, run.state);
+    if (run.state.step >= last) break;
+    const Check c = stepRrrRun(s, m, run);
+    if (!c.ok) return c;
+  }
+  if (finalRun) *finalRun = run;
   return {};
 }
 

@@ -43,10 +43,26 @@ using SampleFn = std::function<void(const Model&, const State&)>;
 Check runScenario(const Scenario& s, const SampleFn& onSample, std::int64_t untilStep = -1,
                   ScenarioRun* finalRun = nullptr);
 
-// The 3-RRR's timeline (issue 16), the same rules: the start state with the events due at
-// step 0, then one step of dt and the events due at the new step; a sample at every multiple
-// of output_dt / dt from 0 to duration / dt.
+// The 3-RRR's timeline (issue 16), the same rules on its part of the scenario (RrrScenario,
+// RrrRun): the start state with the events due at step 0, then one step of dt and the events
+// due at the new step; a sample at every multiple of output_dt / dt.
+std::int64_t rrrEventStep(const RrrScenario& s, const RrrEvent& e);
+std::int64_t totalRrrSteps(const RrrScenario& s);   // duration / dt
+std::int64_t rrrOutputEvery(const RrrScenario& s);  // output_dt / dt (≥ 1)
+// The initial state with the events due at step 0 (what Reset returns to); resolves the
+// initial configuration of a copy of s (s.start need not be current).
+Check startRrrFromInitial(const RrrScenario& s, RrrRun& run);
+// Applies the events due at run.state.step, in file order (m = rrrModel(s)).
+Check applyRrrDueEvents(const RrrScenario& s, const rrr::Model& m, RrrRun& run);
+// One step of dt, then the events due at the new step. On failure the message says when and
+// why, and `run` is unchanged.
+Check stepRrrRun(const RrrScenario& s, const rrr::Model& m, RrrRun& run);
+// Plays the 3-RRR part of a scenario from `from` (a run snapshot, e.g. Scenario::run's rrr)
+// or, without it, from the start: a sample at every step n that is a multiple of
+// output_dt / dt, up to `untilStep` (default: the end). `finalRun`, if given, receives the run
+// at untilStep (to save and continue later).
 using RrrSampleFn = std::function<void(const rrr::Model&, const rrr::State&)>;
-Check runRrrScenario(const RrrScenario& s, const RrrSampleFn& onSample);
+Check runRrrScenario(const RrrScenario& s, const RrrSampleFn& onSample, std::int64_t untilStep = -1,
+                     RrrRun* finalRun = nullptr, const RrrRun* from = nullptr);
 
 }  // namespace fivebar

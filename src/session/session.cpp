@@ -100,6 +100,8 @@ Session::Session() {
   completeInitialLabels(doc_.setup);
   ScenarioRun r;
   if (startFromInitial(doc_.setup, r).ok) run_ = r;
+  RrrRun rr;
+  if (startRrrFromInitial(doc_.setup.rrr, rr).ok) run_.rrr = rr;  // the 3-RRR's, ready for a switch
   recordSample();
   refresh();
 }
@@ -118,9 +120,18 @@ const Lesson* Session::lesson() const { return doc_.lesson.empty() ? nullptr : f
 // ---- the edit machinery ------------------------------------------------------------------
 
 Check Session::restartFrom(Document& d, ScenarioRun& r) const {
+  if (d.setup.robot == Robot::Rrr) {
+    RrrRun fresh;
+    const Check c = startRrrFromInitial(d.setup.rrr, fresh);
+    if (c.ok) r.rrr = fresh;
+    return c;
+  }
   ScenarioRun fresh;
   const Check c = startFromInitial(d.setup, fresh);
-  if (c.ok) r = fresh;
+  if (c.ok) {
+    r.state = fresh.state;
+    r.nextEvent = fresh.nextEvent;
+  }
   return c;
 }
 
@@ -156,6 +167,17 @@ void Session::restore(const UndoEntry& e) {
   doc_ = e.document;
   if (e.kind != EditKind::Setting) {
     running_ = false;
+    if (e.runId == runId_ && e.run.rrr.state.step <= run_.rrr.state.step) {
+      const double t = e.run.rrr.state.t;  // the 3-RRR's samples up to the restored moment
+      Ring<rrr::Outputs> sm(rrrSamples_.capacity());
+      for (std::size_t i = 0; i < rrrSamples_.size(); ++i)
+        if (rrrSamples_[i].t <= t) sm.push(rrrSamples_[i]);
+      rrrSamples_ = std::move(sm);
+      lastRrrSampleStep_ = rrrSamples_.empty() ? -1 : std::llround(rrrSamples_.back().t / doc_.setup.rrr.dt);
+    } else {
+      rrrSamples_.clear();
+      lastRrrSampleStep_ = -1;
+    }
     if (e.runId == runId_ && e.run.state.step <= run_.state.step) {
       // An earlier moment of the plotted run: keep the plots up to it.
       const double t = e.run.state.t;
@@ -173,11 +195,14 @@ void Session::restore(const UndoEntry& e) {
       samples_ = std::move(sm);
       lastSampleStep_ = plots_.empty() ? -1 : std::llround(plots_.back().t / doc_.setup.model.dt);
     } else {
-      clearPlots();
+      plots_.clear();
+      trace_.clear();
+      samples_.clear();
+      lastSampleStep_ = -1;
     }
     run_ = e.run;
     ++runId_;
-    if (plots_.empty()) recordSample();
+    if (doc_.setup.robot == Robot::Rrr ? rrrSamples_.empty() : plots_.empty()) recordSample();
   }
   if (lessonChanged || e.kind == EditKind::Restart) {
     const Lesson* l = lesson();
@@ -236,14 +261,29 @@ void Session::refresh() {
   if (doc_.setup.robot == Robot::Rrr) refreshRrr();
 }
 
-void Session::clearPlots() {
+void Session::clearPlots() {  // both robots' records: a restart may restart both runs (a load)
   plots_.clear();
   trace_.clear();
   samples_.clear();
   lastSampleStep_ = -1;
+  rrrSamples_.clear();
+  lastRrrSampleStep_ = -1;
+}
+
+void Session::recordRrrSample() {
+  const RrrScenario& sc = doc_.setup.rrr;
+  const rrr::State& s = run_.rrr.state;
+  const std::int64_t every = std::max<std::int64_t>(1, std::llround(ui::kPlotPeriod / sc.dt));
+  if (lastRrrSampleStep_ >= 0 && s.step - lastRrrSampleStep_ < every && s.step >= lastRrrSampleStep_) return;
+  lastRrrSampleStep_ = s.step;
+  rrrSamples_.push(rrr::observe(rrrModel(sc), s));
 }
 
 void Session::recordSample() {
+  if (doc_.setup.robot == Robot::Rrr) {
+    recordRrrSample();
+    return;
+  }
   const Model& m = doc_.setup.model;
   const State& s = run_.state;
   const std::int64_t every = std::max<std::int64_t>(1, std::llround(ui::kPlotPeriod / m.dt));
@@ -267,7 +307,31 @@ void Session::recordSample() {
 
 // ---- the run -----------------------------------------------------------------------------
 
+bool Session::stepOnceRrr() {
+  RrrScenario& sc = doc_.setup.rrr;
+  if (run_.rrr.state.t >= kMaxDuration) {
+    post("the run reached the longest duration a scenario holds (1e5 s): Reset to run again", Severity::Warning);
+    running_ = false;
+    return false;
+  }
+  const Check c = stepRrrRun(sc, rrrModel(sc), run_.rrr);
+  if (!c.ok) {
+    post("simulation stopped: " + c.message, Severity::Error);
+    running_ = false;
+    return false;
+  }
+  if (run_.rrr.state.step > totalRrrSteps(sc)) {  // the experiment is as long as it has run
+    const std::int64_t every = rrrOutputEvery(sc);
+    const std::int64_t n = (run_.rrr.state.step + every - 1) / every * every;
+    sc.duration = std::min(kMaxDuration, static_cast<double>(n) * sc.dt);
+  }
+  ++stepsTaken_;
+  recordRrrSample();
+  return true;
+}
+
 bool Session::stepOnce() {
+  if (doc_.setup.robot == Robot::Rrr) return stepOnceRrr();
   Scenario& sc = doc_.setup;
   if (run_.state.t >= kMaxDuration) {
     post("the run reached the longest duration a scenario holds (1e5 s): Reset to run again", Severity::Warning);
@@ -292,10 +356,6 @@ bool Session::stepOnce() {
 }
 
 void Session::start() {
-  if (doc_.setup.robot == Robot::Rrr) {
-    post(kRrrNoDynamicsNote, Severity::Warning);
-    return;
-  }
   running_ = true;
   stepDebt_ = 0.0;
 }
@@ -304,8 +364,8 @@ void Session::pause() { running_ = false; }
 
 void Session::reset() {
   running_ = false;
-  ScenarioRun r;
-  if (!startFromInitial(doc_.setup, r).ok) return;  // the document is valid: cannot happen
+  ScenarioRun r = run_;  // the other robot's run stays
+  if (!restartFrom(doc_, r).ok) return;  // the document is valid: cannot happen
   run_ = r;
   clearPlots();
   ++runId_;
@@ -319,7 +379,7 @@ void Session::advance(double wallSeconds) {
   if (!(wallSeconds >= 0.0) || !std::isfinite(wallSeconds)) wallSeconds = 0.0;
   wall_ += wallSeconds;
   if (!running_) return;
-  const double dt = doc_.setup.model.dt;
+  const double dt = robotDt();
   stepDebt_ += std::min(wallSeconds, kMaxFrameSeconds) * doc_.speed;
   long n = static_cast<long>(std::floor(stepDebt_ / dt));
   if (n > kMaxStepsPerFrame) { n = kMaxStepsPerFrame; stepDebt_ = 0.0; }
@@ -330,11 +390,10 @@ void Session::advance(double wallSeconds) {
 
 bool Session::runUntil(double t) {
   if (!std::isfinite(t) || t < 0.0 || t > kMaxDuration) return false;
-  if (doc_.setup.robot == Robot::Rrr) { post(kRrrNoDynamicsNote, Severity::Warning); return false; }
-  const std::int64_t target = std::llround(t / doc_.setup.model.dt);
+  const std::int64_t target = std::llround(t / robotDt());
   running_ = true;
   bool ok = true;
-  while (ok && run_.state.step < target) ok = stepOnce();
+  while (ok && robotStep() < target) ok = stepOnce();
   running_ = false;
   refresh();
   return ok;
@@ -580,14 +639,23 @@ bool Session::load(const Scenario& s, const std::string& label, LabSettings* dis
     if (lab.speed) doc.speed = *lab.speed;
     doc.lesson = lab.lesson.value_or("");
     doc.lessonAttached = !doc.lesson.empty() && lab.lessonAttached.value_or(true);
-    if (s.run) {
-      r = *s.run;
-      return Check{};
+    // Both robots start from the file's setup (the other robot's part has its defaults); the
+    // file's run snapshot, if any, is the run of its robot.
+    ScenarioRun fresh;
+    Check c = startFromInitial(doc.setup, fresh);
+    if (!c.ok) return c;
+    c = startRrrFromInitial(doc.setup.rrr, fresh.rrr);
+    if (!c.ok) return c;
+    if (s.run && s.robot == Robot::Rrr) fresh.rrr = s.run->rrr;
+    if (s.run && s.robot == Robot::FiveBar) {
+      fresh.state = s.run->state;
+      fresh.nextEvent = s.run->nextEvent;
     }
-    return restartFrom(doc, r);
+    r = fresh;
+    return Check{};
   });
   if (!ok) return false;
-  running_ = lab.running.value_or(false) && s.robot == Robot::FiveBar;  // the 3-RRR has no run yet
+  running_ = lab.running.value_or(false);
   stepDebt_ = 0.0;
   if (display) *display = lab;
   return true;
@@ -604,8 +672,19 @@ Scenario Session::save(const LabSettings& display) const {
     lab.lessonAttached = doc_.lessonAttached;
   }
   s.lab = writeLabSettings(lab);
-  ScenarioRun start;
-  if (!startFromInitial(doc_.setup, start).ok || start != run_) s.run = run_;
+  // The run snapshot of the robot the file holds, when that run is not at its start.
+  ScenarioRun snapshot;  // the other robot's part keeps its defaults, as a parsed file's does
+  if (doc_.setup.robot == Robot::Rrr) {
+    RrrRun start;
+    snapshot.rrr = run_.rrr;
+    if (!startRrrFromInitial(doc_.setup.rrr, start).ok || start != run_.rrr) s.run = snapshot;
+  } else {
+    ScenarioRun start;
+    snapshot.state = run_.state;
+    snapshot.nextEvent = run_.nextEvent;
+    if (!startFromInitial(doc_.setup, start).ok || start.state != run_.state || start.nextEvent != run_.nextEvent)
+      s.run = snapshot;
+  }
   return s;
 }
 

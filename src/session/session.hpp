@@ -18,10 +18,15 @@
 //
 // The robot (issue 15): the document holds either robot (Scenario::robot; the five-bar part
 // and the 3-RRR part, RrrScenario, side by side). Switching is an edit (undoable) that keeps the
-// other robot's setup in memory; a saved file or link holds the robot in use. The 3-RRR has
-// no dynamics yet (issue 16): its setup is kinematic (design, initial pose, L, wrench), Start
-// is refused for it, and its derived results (pose, FK/IK solutions, Jacobians, ellipsoids at
-// L, statics for the wrench, the two slices) are computed in refresh() as the five-bar's are.
+// other robot's setup in memory; a saved file or link holds the robot in use. Each robot has
+// its run (ScenarioRun's two parts, issue 16): Start, Stop, Reset, a step, the speed and
+// runUntil run the robot in use on its timeline (io/timeline.hpp), the other's run waits in
+// memory; a saved file or link holds the run of its robot. The 3-RRR follows the five-bar's
+// lifecycle rules above: its setpoint and wrench are live edits (the document's at t = 0),
+// its gains and masses act at once, its design, drags and choices of solution restart its
+// run; L is a setting. Its derived results (pose — the run's once it has moved —, FK/IK
+// solutions, Jacobians, ellipsoids at L, statics for the run's wrench, the two slices, the
+// controller's status) are computed in refresh() as the five-bar's are.
 #pragma once
 
 #include "fivebar/continuation.hpp"
@@ -63,7 +68,8 @@ constexpr double kMaxFrameSeconds = 0.25;  // wall time taken into account per f
 constexpr const char* kLessonDetachedNote =
     "you changed the setup: the check is off; Restart lesson runs it again";
 
-// Dynamics and Control for the 3-RRR (and Start): one line until issue 16.
+// Dynamics and Control tabs of the 3-RRR: one line until the UI has them (issue 16, part 5);
+// the session runs the 3-RRR (Start works) and no longer posts it.
 constexpr const char* kRrrNoDynamicsNote =
     "the 3-RRR's dynamics and control come with the dynamics (issue 16): it has kinematics, Jacobians and statics for now";
 
@@ -106,7 +112,10 @@ class Session {
   bool selectRrrWorking(const rrr::Working& w);     // the IK branch w at the current pose
   bool setCharacteristicLength(double L);           // m, [kMinCharacteristicLength, kMax…]
   bool resetCharacteristicLength();                 // back to the platform's circumradius
-  bool setRrrWrench(const rrr::Vec3& w);            // (f_x, f_y, m_z): N, N, N·m
+  bool setRrrWrench(const rrr::Vec3& w);            // (f_x, f_y, m_z): N, N, N·m; live (t = 0: the document's)
+  bool setRrrSetpoint(const rrr::Vec3& thetaD);     // θd, rad, FK-reachable; live (t = 0: the document's)
+  bool setRrrDynamics(const rrr::DynamicsParams& p);  // masses, inertia, friction: act at once
+  bool setRrrControl(const rrr::ControlParams& c);    // gains, law, torque limits: act at once
 
   const RrrScenario& rrrSetup() const { return doc_.setup.rrr; }
   const rrr::Design& rrrDesign() const { return doc_.setup.rrr.design; }
@@ -126,6 +135,12 @@ class Session {
   // σ(J_h) at L/2, L, 2L (how the singular values change with L; decreasing, 0 for +∞).
   static constexpr std::array<double, 3> kRrrLScan{0.5, 1.0, 2.0};
   const std::array<rrr::Vec3, 3>& rrrSigmaScan() const { return rrrSigmaScan_; }
+  // The 3-RRR's run (issue 16): state, timeline cursor, observed outputs (controller status:
+  // torque limit active, computed torque regularised), samples at the plot period.
+  const RrrRun& rrrRun() const { return run_.rrr; }
+  const rrr::State& rrrSimState() const { return run_.rrr.state; }
+  const rrr::Outputs& rrrSimOutputs() const { return rrrOut_; }
+  const Ring<rrr::Outputs>& rrrSamples() const { return rrrSamples_; }
   long rrrSliceVersion() const { return rrrSliceVersion_; }
   double rrrSliceMs() const { return rrrSliceMs_; }  // wall time of the last slice update, ms
 
@@ -182,10 +197,11 @@ class Session {
   const State& simState() const { return run_.state; }
   const Outputs& simOutputs() const { return out_; }
   bool running() const { return running_; }
-  bool simulationActive() const { return running_ || run_.state.step > 0; }  // started, not reset
+  // Of the robot in use: started and not reset; simulated time.
+  bool simulationActive() const { return running_ || robotStep() > 0; }
   const Vec2& setpoint() const { return run_.state.setpoint; }
   const Vec2& force() const { return run_.state.force; }
-  double simTime() const { return run_.state.t; }
+  double simTime() const { return doc_.setup.robot == Robot::Rrr ? run_.rrr.state.t : run_.state.t; }
   const Ring<PlotSample>& plots() const { return plots_; }
   const Ring<Vec2>& trace() const { return trace_; }
   const Ring<Outputs>& samples() const { return samples_; }  // for the CSV export
@@ -213,7 +229,13 @@ class Session {
   void clearPlots();
   void detachLesson(Document& d);
   bool moveTo(const Vec2& target, DragMode how);
-  Check restartFrom(Document& d, ScenarioRun& r) const;  // r = the start of d
+  Check restartFrom(Document& d, ScenarioRun& r) const;  // r's part of d's robot = the start of d
+  std::int64_t robotStep() const { return doc_.setup.robot == Robot::Rrr ? run_.rrr.state.step : run_.state.step; }
+  double robotDt() const { return doc_.setup.robot == Robot::Rrr ? doc_.setup.rrr.dt : doc_.setup.model.dt; }
+  bool stepOnceRrr();
+  void recordRrrSample();
+  template <class F>
+  bool rrrLiveEdit(const char* label, const char* refusal, F&& change);
   void refreshRrr();
   bool rrrApplyDrag(const rrr::DragResult& r, bool forward, const char* label);
   bool rrrSetStart(const char* label, const rrr::Pose& next, bool byPose, const rrr::Working& w);
@@ -255,12 +277,15 @@ class Session {
   bool rrrWsValid_ = false, rrrJsValid_ = false;
   long rrrSliceVersion_ = 0;
   double rrrSliceMs_ = 0.0;
+  rrr::Outputs rrrOut_;
 
   // the record of the run (cleared by reset, design changes and restores to another run)
   Ring<PlotSample> plots_{ui::kPlotCapacity, ui::RingPolicy::Decimate};  // the whole run, thinned
   Ring<Vec2> trace_{ui::kTraceCapacity, ui::RingPolicy::Decimate};
   Ring<Outputs> samples_{ui::kCsvCapacity};
   std::int64_t lastSampleStep_ = -1;
+  Ring<rrr::Outputs> rrrSamples_{ui::kCsvCapacity};  // the 3-RRR's run, at the plot period
+  std::int64_t lastRrrSampleStep_ = -1;
 
   UndoStack undo_, redo_;
   bool gestureOpen_ = false, gestureRecorded_ = false;

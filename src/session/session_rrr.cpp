@@ -1,23 +1,28 @@
-// The 3-RRR in the lab session (session.hpp, issue 15): switching robots, the 3-RRR's edits
-// (design, drags, choice of solution, L, wrench), all validated through Session::edit so that
-// undo, save → load and links reproduce them exactly, and its derived results (refreshRrr).
+// The 3-RRR in the lab session (session.hpp, issues 15 and 16): switching robots, the 3-RRR's
+// edits (design, drags, choice of solution, L; setpoint, wrench, dynamics, control), all
+// validated through Session::edit so that undo, save → load and links reproduce them exactly
+// (the run with them), and its derived results (refreshRrr). Its run is stepped in session.cpp
+// on the one timeline (io/timeline.hpp), as the five-bar's.
 // The document stores the pose as a file does: inverse drags as "pose" + "working" (closed-form
 // IK gives it back bit for bit), forward drags as "theta" + "pose_guess" (the FK solution
 // nearest the continued pose: the same assembly mode).
 #include "session/session.hpp"
 
+#include "io/timeline.hpp"
 #include "session/session_edit.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <vector>
 
 namespace fivebar {
 
 namespace {
 
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool sameBits(const rrr::Vec3& a, const rrr::Vec3& b) { return std::memcmp(a.data(), b.data(), 3 * sizeof(double)) == 0; }
 
 rrr::Working keptLabels(const rrr::Working& labels, const rrr::Working& fallback) {
   rrr::Working w = labels;
@@ -56,6 +61,58 @@ bool findAnyRrrPose(const rrr::Design& d, double phiFirst, rrr::Pose& out, rrr::
   return false;
 }
 
+// Moving the robot by hand makes it hold the new position: no step-0 setpoint event (the
+// initial state's setpoint is its θ).
+void clearRrrStartSetpoint(RrrScenario& s) {
+  std::vector<RrrEvent> kept;
+  for (const RrrEvent& e : s.events) {
+    RrrEvent k = e;
+    if (rrrEventStep(s, e) <= 0) k.hasSetpoint = false;
+    if (k.hasSetpoint || k.hasForce) kept.push_back(k);
+  }
+  s.events = kept;
+}
+
+// Events whose setpoint the design cannot assemble are dropped; returns how many.
+std::size_t dropUnreachableRrrEvents(RrrScenario& s) {
+  std::vector<RrrEvent> kept;
+  for (const RrrEvent& e : s.events)
+    if (!e.hasSetpoint || rrr::solveForward(s.design, e.setpoint).count > 0) kept.push_back(e);
+  const std::size_t dropped = s.events.size() - kept.size();
+  s.events = kept;
+  return dropped;
+}
+
+// The last step-0 event that sets the setpoint (setpoint) or the wrench (!setpoint), or null.
+RrrEvent* lastStartEvent(RrrScenario& s, bool setpoint, std::size_t& end) {
+  RrrEvent* found = nullptr;
+  end = 0;
+  for (std::size_t i = 0; i < s.events.size() && rrrEventStep(s, s.events[i]) <= 0; ++i) {
+    end = i + 1;
+    if (setpoint ? s.events[i].hasSetpoint : s.events[i].hasForce) found = &s.events[i];
+  }
+  return found;
+}
+
+// θd at t = 0: the last step-0 setpoint event, or one added after the step-0 events.
+void setRrrStartSetpoint(RrrScenario& s, const rrr::Vec3& sp) {
+  std::size_t end = 0;
+  RrrEvent* e = lastStartEvent(s, true, end);
+  if (!e) {
+    RrrEvent fresh;
+    e = &*s.events.insert(s.events.begin() + static_cast<std::ptrdiff_t>(end), fresh);
+  }
+  e->hasSetpoint = true;
+  e->setpoint = sp;
+}
+
+// The wrench at t = 0: the last step-0 event that sets it, else the file's "wrench".
+void setRrrStartWrench(RrrScenario& s, const rrr::Vec3& w) {
+  std::size_t end = 0;
+  if (RrrEvent* e = lastStartEvent(s, false, end)) e->force = w;
+  else s.wrench = w;
+}
+
 void setPoseStart(RrrScenario& s, const rrr::Pose& p, bool byPose, const rrr::Working& w) {
   if (byPose) {
     s.initial = RrrScenario::Initial::Pose;
@@ -80,15 +137,15 @@ bool Session::setRobot(Robot r) {
     RrrScenario probe = doc.setup.rrr;
     return resolveRrrStart(probe);
   });
-  if (ok && r == Robot::Rrr) post("3-RRR: kinematics, Jacobians, singularities and statics; its dynamics come with issue 16");
+  if (ok && r == Robot::Rrr) post("3-RRR: kinematics, Jacobians, singularities, statics and its control simulation (Start)");
   return ok;
 }
 
 bool Session::rrrSetStart(const char* label, const rrr::Pose& next, bool byPose, const rrr::Working& w) {
-  return edit(label, EditKind::Setting, "", [&](Document& doc, ScenarioRun&) {
+  return edit(label, EditKind::Restart, "", [&](Document& doc, ScenarioRun& r) {
     setPoseStart(doc.setup.rrr, next, byPose, w);
-    RrrScenario probe = doc.setup.rrr;
-    return resolveRrrStart(probe);
+    clearRrrStartSetpoint(doc.setup.rrr);
+    return restartFrom(doc, r);  // resolves the new start
   });
 }
 
@@ -121,17 +178,27 @@ bool Session::setRrrDesign(const rrr::Design& d) {
     }
     byPose = true;
   }
-  return edit("design", EditKind::Setting, "design not applied: ", [&](Document& doc, ScenarioRun&) {
+  std::size_t dropped = 0;
+  const bool ok = edit("design", EditKind::Restart, "design not applied: ", [&](Document& doc, ScenarioRun& r) {
     doc.setup.rrr.design = d;
     setPoseStart(doc.setup.rrr, next, byPose, w);
-    RrrScenario probe = doc.setup.rrr;
-    return resolveRrrStart(probe);
+    clearRrrStartSetpoint(doc.setup.rrr);
+    dropped = dropUnreachableRrrEvents(doc.setup.rrr);
+    return restartFrom(doc, r);
   });
+  if (ok && dropped > 0)
+    post(std::to_string(dropped) + " event(s) of the timeline dropped: their setpoints are out of reach of this design",
+         Severity::Warning);
+  return ok;
 }
 
 void Session::resetRrrDesign() { setRrrDesign(rrr::Design{}); }
 
 bool Session::rrrApplyDrag(const rrr::DragResult& r, bool forward, const char* label) {
+  if (running_) {
+    post("pause the control simulation to move the robot by hand", Severity::Warning);
+    return false;
+  }
   if (r.step.status == StepStatus::Unreachable || (r.fraction <= 0.0 && !r.reachedTarget)) {
     const std::string why = r.why();
     post("drag stopped at the edge: " + (why.empty() ? rrr::describe(r.step.reach) : why), Severity::Warning);
@@ -183,6 +250,7 @@ bool Session::rrrMovePose(const rrr::Vec3& x) {
 }
 
 bool Session::selectRrrAssembly(int k) {
+  if (running_) { post("pause the control simulation first", Severity::Warning); return false; }
   if (k < 0 || k >= rrrFk_.count) {
     post("no such assembly mode here (" + std::to_string(rrrFk_.count) + " at these θ)", Severity::Warning);
     return false;
@@ -192,6 +260,7 @@ bool Session::selectRrrAssembly(int k) {
 }
 
 bool Session::selectRrrWorking(const rrr::Working& w) {
+  if (running_) { post("pause the control simulation first", Severity::Warning); return false; }
   for (int k = 0; k < rrrIk_.count; ++k) {
     if (!(keptLabels(rrrIk_.working[k], w) == w)) continue;
     return rrrSetStart("working modes", rrrIk_.pose[k], true, w);
@@ -219,24 +288,83 @@ bool Session::resetCharacteristicLength() {
   });
 }
 
+// An edit of the running experiment (Live): at t = 0 `change` edits the document and the run
+// restarts from it; later it edits the run's state only (Reset forgets it). change(scenario,
+// state, atStart) validates; the lesson rule does not apply (the lessons are the five-bar's).
+template <class F>
+bool Session::rrrLiveEdit(const char* label, const char* refusal, F&& change) {
+  return edit(label, EditKind::Live, refusal, [&](Document& doc, ScenarioRun& r) {
+    const bool atStart = r.rrr.state.step == 0;
+    rrr::State st = r.rrr.state;
+    const Check c = change(doc.setup.rrr, st, atStart);
+    if (!c.ok) return c;
+    if (atStart) return restartFrom(doc, r);
+    r.rrr.state = st;
+    return Check{};
+  });
+}
+
 bool Session::setRrrWrench(const rrr::Vec3& w) {
-  if (!w.allFinite() || w.cwiseAbs().maxCoeff() > kMaxRrrWrench) {
-    post("wrench not applied: each component must be a finite number within ±1e6 (N, N, N·m)", Severity::Error);
+  if (!w.allFinite() || w.cwiseAbs().maxCoeff() > rrr::kMaxWrench) {
+    post("wrench not applied: each component must be a finite number within ±1000 (N, N, N·m)", Severity::Error);
     return false;
   }
-  return edit("wrench", EditKind::Setting, "", [&](Document& doc, ScenarioRun&) {
-    doc.setup.rrr.wrench = w;
+  if (sameBits(w, run_.rrr.state.wrench)) return true;
+  return rrrLiveEdit("wrench", "wrench not applied: ", [&](RrrScenario& sc, rrr::State& st, bool atStart) {
+    if (atStart) {
+      setRrrStartWrench(sc, w);
+      return Check{};
+    }
+    return rrr::setWrench(rrrModel(sc), st, w);
+  });
+}
+
+bool Session::setRrrSetpoint(const rrr::Vec3& thetaD) {
+  if (sameBits(thetaD, run_.rrr.state.setpoint)) return true;
+  return rrrLiveEdit("setpoint", "setpoint not applied: ", [&](RrrScenario& sc, rrr::State& st, bool atStart) {
+    const Check c = rrr::setSetpoint(rrrModel(sc), st, thetaD);  // finite, in range, FK-reachable
+    if (c.ok && atStart) setRrrStartSetpoint(sc, thetaD);
+    return c;
+  });
+}
+
+bool Session::setRrrDynamics(const rrr::DynamicsParams& p) {
+  if (p == rrrSetup().dynamics) return true;
+  return rrrLiveEdit("dynamics", "dynamics not applied: ", [&](RrrScenario& sc, rrr::State& st, bool) {
+    rrr::Model m = rrrModel(sc);
+    m.dynamics = p;
+    const Check c = rrr::checkModel(m);
+    if (!c.ok) return c;
+    sc.dynamics = p;
+    st.tau = rrr::computeControlTorque(m, st.q, st.qd, st.integral, st.setpoint);  // τ of this state
+    return Check{};
+  });
+}
+
+bool Session::setRrrControl(const rrr::ControlParams& cp) {
+  if (cp == rrrSetup().control) return true;
+  return rrrLiveEdit("controller", "control not applied: ", [&](RrrScenario& sc, rrr::State& st, bool) {
+    rrr::Model m = rrrModel(sc);
+    m.control = cp;
+    const Check c = rrr::checkModel(m);  // the law, gain ranges, and gains too stiff for dt
+    if (!c.ok) return c;
+    sc.control = cp;
+    st.tau = rrr::computeControlTorque(m, st.q, st.qd, st.integral, st.setpoint);
     return Check{};
   });
 }
 
 void Session::refreshRrr() {
   RrrScenario s = doc_.setup.rrr;
-  if (resolveRrrStart(s).ok) rrrPose_ = s.start;  // the document is valid: always
+  const rrr::State& st = run_.rrr.state;
+  const bool moved = st.step != 0;  // at t = 0 the configuration is shown exactly as the document gives it
+  if (moved) rrrPose_ = rrr::makePose(s.design, st.q.head<3>(), st.q.tail<3>());
+  else if (resolveRrrStart(s).ok) rrrPose_ = s.start;  // the document is valid: always
+  rrrOut_ = rrr::observe(rrrModel(s), st);
   const rrr::Design& d = s.design;
   rrrLabels_ = rrr::workingOf(d, rrrPose_);
-  rrrWorking_ = s.initial == RrrScenario::Initial::Pose ? keptLabels(s.working, rrrWorking_)
-                                                        : keptLabels(rrrLabels_, rrrWorking_);
+  rrrWorking_ = s.initial == RrrScenario::Initial::Pose && !moved ? keptLabels(s.working, rrrWorking_)
+                                                                  : keptLabels(rrrLabels_, rrrWorking_);
   rrr::computeKinetostatics(d, rrrPose_, characteristicLength(s), rrrKin_);
   rrr::computeEllipsoids(rrrKin_, rrrEll_);
   for (std::size_t i = 0; i < kRrrLScan.size(); ++i) {
@@ -245,7 +373,7 @@ void Session::refreshRrr() {
     rrrSigmaScan_[i] = k.sigma;
   }
   rrr::computeTranslationalEllipses(rrrKin_, rrrTrans_);
-  rrr::solveStatics(rrrKin_, s.wrench, rrrStatics_);
+  rrr::solveStatics(rrrKin_, st.wrench, rrrStatics_);  // the run's wrench (the document's at t = 0)
   rrrFk_ = rrr::solveForward(d, rrrPose_.q);
   rrrIk_ = rrr::solveInverse(d, rrrPose_.x);
   rrrAssembly_ = -1;

@@ -297,12 +297,13 @@ TEST_CASE("session 3-RRR: switch, drags, L and wrench; save → load and links g
   CHECK_FALSE(s.rrrWorkspaceSlice().curves.empty());
   CHECK_FALSE(s.rrrJointSlice().curves.empty());
   CHECK(s.rrrL() == rrr::platformCircumradius(s.rrrDesign()));
-  // Start is refused with the note; nothing runs
+  // Start runs the 3-RRR (issue 16; its run: test_session_rrr.cpp); Reset brings it back
   s.start();
-  CHECK_FALSE(s.running());
-  REQUIRE(s.lastMessage() != nullptr);
-  CHECK(s.lastMessage()->text == kRrrNoDynamicsNote);
-  CHECK_FALSE(s.runUntil(0.1));
+  CHECK(s.running());
+  REQUIRE(s.runUntil(0.1));
+  CHECK(s.rrrSimState().step == 100);
+  s.reset();
+  CHECK(s.rrrSimState().step == 0);
 
   std::vector<Document> docs{s.document()};
   REQUIRE(s.rrrTranslate(Vec2(0.02, -0.01)));
@@ -380,16 +381,17 @@ TEST_CASE("session 3-RRR: switch, drags, L and wrench; save → load and links g
   CHECK(s.rrrPose().x.allFinite());
 }
 
-TEST_CASE("session 3-RRR: loading a 3-RRR file and then a five-bar file switches robot and never runs the 3-RRR") {
+TEST_CASE("session 3-RRR: loading a 3-RRR file and then a five-bar file switches robot; a running 3-RRR file runs") {
   Session s;
   const ScenarioParse p = parseScenario(R"({"robot": "3-RRR", "initial": {"pose": [0.01, 0.02, 0.1], "working": ["+", "-", "+"]}, "lab": {"running": true}})");
   REQUIRE(p.ok);
   REQUIRE(s.load(p.scenario, "load"));
   CHECK(s.robot() == Robot::Rrr);
-  CHECK_FALSE(s.running());
+  CHECK(s.running());
   CHECK((s.rrrPose().x - rrr::Vec3(0.01, 0.02, 0.1)).norm() == 0.0);
   s.advance(0.5);
-  CHECK(s.simTime() == 0.0);
+  CHECK(s.simTime() > 0.2);  // one frame counts at most kMaxFrameSeconds = 0.25 s
+  CHECK(s.simTime() <= kMaxFrameSeconds);
   const ScenarioParse f = parseScenario(R"({"version": 1, "design": {"l1": 0.2}})");
   REQUIRE(f.ok);
   REQUIRE(s.load(f.scenario, "load"));
