@@ -25,4 +25,9 @@ if(TARGET fivebar-headless)
   # The 3-RRR's headless renders (robot and curves drawn, finite state).
   add_test(NAME headless:rrr_render
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/headless/rrr.sh $<TARGET_FILE_DIR:fivebar-headless>)
+  # The 3-RRR's simulate --until T --save S.json, then simulate S.json: rows byte-identical to
+  # the uninterrupted run's (issue 16; the five-bar's and the lessons' run in headless/run.sh).
+  add_test(NAME headless:rrr_continuation
+           COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/headless/check_continuation.py $<TARGET_FILE:fivebar-headless>
+                   ${CMAKE_SOURCE_DIR}/tests/scenarios/rrr ${CMAKE_CURRENT_BINARY_DIR}/rrr_continuation --no-lessons)
 endif()

@@ -59,6 +59,28 @@ row until_not_a_time 2 "simulate: --until must be a time in s" -- simulate --sce
 row until_off_grid 1 "simulate: --until 0.0005 s is not a multiple of dt" -- simulate --scenario "$here/tests/scenarios/default.json" --until 0.0005 --csv "$work/out.csv"
 row until_after_end 1 "simulate: --until 99 s is after the end" -- simulate --scenario "$here/tests/scenarios/default.json" --until 99 --csv "$work/out.csv"
 
+# The 3-RRR's --until / --save and run snapshot (issue 16): the same rules, the same messages.
+rrr="$here/tests/scenarios/rrr/pid_wrench.json"
+row rrr_until_not_a_time 2 "simulate: --until must be a time in s" -- simulate --scenario "$rrr" --until soon --csv "$work/out.csv"
+row rrr_until_off_grid 1 "simulate: --until 0.0005 s is not a multiple of dt = 0.001 s" -- simulate --scenario "$rrr" --until 0.0005 --csv "$work/out.csv"
+row rrr_until_after_end 1 "simulate: --until 99 s is after the end (duration = 20 s)" -- simulate --scenario "$rrr" --until 99 --csv "$work/out.csv"
+"$bin" simulate --scenario "$rrr" --until 10.003 --save "$work/rrr-mid.json" --csv /dev/null 2>"$work/stderr" \
+  || { echo "FAIL rrr save at 10.003 s"; cat "$work/stderr"; fails=$((fails + 1)); }
+row rrr_until_before_run 1 "simulate: --until 5 s is before the run's t = 10.003 s" -- simulate --scenario "$work/rrr-mid.json" --until 5 --csv "$work/out.csv"
+# rrr_run FILE_NAME PYTHON_EDIT STDERR_SUBSTRING: the saved 3-RRR file with its run edited.
+rrr_run() {
+  python3 -c "import json, sys; j = json.load(open(sys.argv[1])); r = j['run']; $2; json.dump(j, open(sys.argv[2], 'w'))" \
+    "$work/rrr-mid.json" "$work/$1.json"
+  row "$1" 1 "$3" -- simulate --scenario "$work/$1.json" --csv "$work/out.csv"
+}
+rrr_run rrr_run_after_end "r['step'] = 30000; r['t'] = 30.0" "run.step: after the end (duration / dt = 20000)"
+rrr_run rrr_run_t_off "r['t'] = 11.0" "run.t: must be step · dt = 10.003 s"
+rrr_run rrr_run_cursor "r['next_event'] = 1" "run.next_event: events[1] at t = 10 s is due at or before the run's t = 10.003 s"
+rrr_run rrr_run_short_q "r['q'] = r['q'][:4]" "run.q: must be an array of 9 numbers"
+rrr_run rrr_run_open_loop "r['q'][6] += 0.01" "simulate: $work/rrr_run_open_loop.json: run: "
+rrr_run rrr_run_missing "del r['h_next']" "run.h_next: missing (a run snapshot is written whole)"
+rrr_run rrr_run_version1 "j['version'] = 1" 'run: needs "version": 2'
+
 # render's vector figures and frames (issue 17): usage errors exit 2, nothing written.
 row svg_panel_unknown 2 "render: --svg-panel must be mechanism, joint or plots (not 'robot')" -- render --svg "$work/out.csv" --svg-panel robot
 row svg_theme_unknown 2 "render: --svg-theme must be print or screen (not 'pink')" -- render --svg "$work/out.csv" --svg-theme pink

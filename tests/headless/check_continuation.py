@@ -3,7 +3,9 @@
 times T (before, at and after an event, and off the output grid),
   simulate --until T --save S.json   gives the rows t <= T of the uninterrupted run, and
   simulate --scenario S.json         gives its rows t >= T, byte for byte.
-Usage: check_continuation.py FIVEBAR_HEADLESS SCENARIO_DIR WORK_DIR
+Both robots: the 3-RRR's files (tests/scenarios/rrr, issue 16) continue from their run
+snapshot as the five-bar's do.
+Usage: check_continuation.py FIVEBAR_HEADLESS SCENARIO_DIR WORK_DIR [--no-lessons]
 Prints one 'ok' line per case; exits 1 at the first difference, naming it."""
 import json
 import os
@@ -12,6 +14,7 @@ import sys
 from fractions import Fraction
 
 binary, scenario_dir, work = sys.argv[1:4]
+with_lessons = '--no-lessons' not in sys.argv[4:]
 os.makedirs(work, exist_ok=True)
 
 
@@ -50,7 +53,7 @@ cases = []
 for name in sorted(os.listdir(scenario_dir)):
     if name.endswith('.json'):
         cases.append(('scenario', os.path.join(scenario_dir, name), name[:-5]))
-lessons = subprocess.run([binary, 'lessons'], capture_output=True, text=True, check=True).stdout
+lessons = subprocess.run([binary, 'lessons'], capture_output=True, text=True, check=True).stdout if with_lessons else ''
 for line in lessons.splitlines():
     cases.append(('lesson', line.split('\t')[0], line.split('\t')[0]))
 
@@ -86,4 +89,6 @@ for kind, ref, label in cases:
                      f'  want {want_cont[bad] if bad < len(want_cont) else "-"}')
         checked += 1
     print(f'ok continuation {label}: {len(ts)} times T, rows byte-identical')
+if checked == 0:
+    sys.exit(f'FAIL: no case checked in {scenario_dir}')
 print(f'ok continuation: {checked} cases over {len(cases)} scenarios and lessons')
