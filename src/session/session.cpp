@@ -360,7 +360,11 @@ void Session::start() {
   stepDebt_ = 0.0;
 }
 
-void Session::pause() { running_ = false; }
+void Session::pause() {
+  if (!running_) return;
+  running_ = false;
+  if (doc_.setup.robot == Robot::Rrr) refreshRrr();  // its slices exact for the paused state
+}
 
 void Session::reset() {
   running_ = false;

@@ -134,6 +134,9 @@ class Session {
   const rrr::SliceSet& rrrJointSlice() const { return rrrJs_; }      // at the pose's θ3
   // σ(J_h) at L/2, L, 2L (how the singular values change with L; decreasing, 0 for +∞).
   static constexpr std::array<double, 3> kRrrLScan{0.5, 1.0, 2.0};
+  // While the 3-RRR runs, its slices follow φ and θ3 once they moved this much (rad); paused,
+  // they are exact.
+  static constexpr double kRrrSliceFollow = 2e-3;
   const std::array<rrr::Vec3, 3>& rrrSigmaScan() const { return rrrSigmaScan_; }
   // The 3-RRR's run (issue 16): state, timeline cursor, observed outputs (controller status:
   // torque limit active, computed torque regularised), samples at the plot period.

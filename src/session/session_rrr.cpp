@@ -357,13 +357,13 @@ bool Session::setRrrControl(const rrr::ControlParams& cp) {
 void Session::refreshRrr() {
   RrrScenario s = doc_.setup.rrr;
   const rrr::State& st = run_.rrr.state;
-  const bool moved = st.step != 0;  // at t = 0 the configuration is shown exactly as the document gives it
-  if (moved) rrrPose_ = rrr::makePose(s.design, st.q.head<3>(), st.q.tail<3>());
+  const bool started = st.step != 0;  // at t = 0 the configuration is shown exactly as the document gives it
+  if (started) rrrPose_ = rrr::makePose(s.design, st.q.head<3>(), st.q.tail<3>());
   else if (resolveRrrStart(s).ok) rrrPose_ = s.start;  // the document is valid: always
   rrrOut_ = rrr::observe(rrrModel(s), st);
   const rrr::Design& d = s.design;
   rrrLabels_ = rrr::workingOf(d, rrrPose_);
-  rrrWorking_ = s.initial == RrrScenario::Initial::Pose && !moved ? keptLabels(s.working, rrrWorking_)
+  rrrWorking_ = s.initial == RrrScenario::Initial::Pose && !started ? keptLabels(s.working, rrrWorking_)
                                                                   : keptLabels(rrrLabels_, rrrWorking_);
   rrr::computeKinetostatics(d, rrrPose_, characteristicLength(s), rrrKin_);
   rrr::computeEllipsoids(rrrKin_, rrrEll_);
@@ -382,17 +382,22 @@ void Session::refreshRrr() {
     const double gap = (rrrFk_.pose[k].x - rrrPose_.x).norm();
     if (gap < best) { best = gap; rrrAssembly_ = k; }
   }
-  // The slices follow φ and θ3; recomputed only when they (or the design) change.
+  // The slices follow φ and θ3; recomputed only when they (or the design) change — while the
+  // run goes, only once they moved by kRrrSliceFollow (a few ms each: not at every frame);
+  // paused, exactly (pause() refreshes).
   const double phi = rrrPose_.x.z(), theta3 = rrrPose_.q.z();
+  auto moved = [&](double now, double then) {
+    return running_ ? !(std::fabs(now - then) < kRrrSliceFollow) : !sameBits(now, then);
+  };
   const auto t0 = std::chrono::steady_clock::now();
   bool changed = false;
-  if (!rrrWsValid_ || !(d == rrrWsDesign_) || !sameBits(phi, rrrWsPhi_)) {
+  if (!rrrWsValid_ || !(d == rrrWsDesign_) || moved(phi, rrrWsPhi_)) {
     rrr::computeWorkspaceSlice(d, phi, rrrWs_);
     rrrWsDesign_ = d;
     rrrWsPhi_ = phi;
     rrrWsValid_ = changed = true;
   }
-  if (!rrrJsValid_ || !(d == rrrJsDesign_) || !sameBits(theta3, rrrJsTheta3_)) {
+  if (!rrrJsValid_ || !(d == rrrJsDesign_) || moved(theta3, rrrJsTheta3_)) {
     rrr::computeJointSlice(d, theta3, rrrJs_);
     rrrJsDesign_ = d;
     rrrJsTheta3_ = theta3;

@@ -88,6 +88,12 @@ TEST_CASE("session 3-RRR run: runUntil and Start + advance step the 3-RRR exactl
   CHECK(f.running());
   for (int i = 0; i < 30; ++i) f.advance(1.0 / 60.0);
   f.pause();
+  // paused, the slices are exactly those at the run's φ and θ3 (running, they follow by kRrrSliceFollow)
+  rrr::SliceSet ws, js;
+  rrr::computeWorkspaceSlice(f.rrrDesign(), f.rrrPose().x.z(), ws);
+  rrr::computeJointSlice(f.rrrDesign(), f.rrrPose().q.z(), js);
+  CHECK(ws.points == f.rrrWorkspaceSlice().points);
+  CHECK(js.points == f.rrrJointSlice().points);
   const std::int64_t n = f.rrrSimState().step;
   CHECK(n >= 1400);  // 30 frames of 1/60 s at 3× ≈ 1.5 s
   CHECK(n <= 1510);
