@@ -1,10 +1,15 @@
 // fivebar-headless fuzz: the whole UI driven by random input for N frames, without GL
 // (ImGui builds its draw lists; nothing is rasterised), with random window sizes and frame
-// times. After every frame the lab must hold a finite, closed configuration; every
-// --check-every frames the exported state JSON must parse and hold only finite numbers.
+// times. After every frame the lab must hold a finite, closed configuration (of the 3-RRR too,
+// and a valid 3-RRR run state); every --check-every frames the exported state JSON must parse
+// and hold only finite numbers. On the 3-RRR the fuzzer also starts, stops and resets its run
+// and gives it random setpoints and wrenches (issue 16), some out of reach or out of range, as
+// its Control tab will.
 // Meant to run under ASan + UBSan (scripts/sanitize.sh builds it so).
 #include "platform/headless_fuzz.hpp"
 
+#include "fivebar/rrr/simulation.hpp"
+#include "io/rrr_scenario.hpp"
 #include "ui/app.hpp"
 #include "ui/ui_fuzzer.hpp"
 
@@ -41,6 +46,24 @@ bool allFinite(const nlohmann::json& j, std::string& where, const std::string& p
 bool finitePose(const Pose& p) {
   return p.q.allFinite() && p.p.allFinite() && p.b1.allFinite() && p.b2.allFinite();
 }
+
+// The 3-RRR's run as a student drives it: Start/Pause (as the space key does), Reset, a
+// setpoint near the current one (sometimes far, sometimes NaN), a wrench (sometimes too big).
+template <class Uni>
+void driveRrrRun(Session& lab, Uni& uni) {
+  const double r = uni(0.0, 1.0);
+  if (r < 0.010) lab.togglePause();
+  else if (r < 0.012) lab.reset();
+  else if (r < 0.017) {
+    const double far = uni(0.0, 1.0) < 0.1 ? 5.0 : 0.2;
+    rrr::Vec3 sp = lab.rrrSimState().setpoint + far * rrr::Vec3(uni(-1, 1), uni(-1, 1), uni(-1, 1));
+    if (uni(0.0, 1.0) < 0.02) sp.x() = std::nan("");
+    lab.setRrrSetpoint(sp);
+  } else if (r < 0.020) {
+    const double big = uni(0.0, 1.0) < 0.1 ? 5e3 : 0.5;
+    lab.setRrrWrench(big * rrr::Vec3(uni(-1, 1), uni(-1, 1), 0.05 * uni(-1, 1)));
+  }
+}
 }  // namespace
 
 int runUiFuzz(const FuzzOptions& opt) {
@@ -59,7 +82,7 @@ int runUiFuzz(const FuzzOptions& opt) {
     ui::UiFuzzer fuzzer(opt.seed);
     io.DisplaySize = ImVec2(1280, 800);
     const auto t0 = std::chrono::steady_clock::now();
-    long checks = 0;
+    long checks = 0, rrrRunning = 0;  // frames the 3-RRR ran
     for (long f = 0; f < opt.frames && failures < 5; ++f) {
       if (f % 500 == 0 && f > 0) {  // a random resize, sometimes tiny, sometimes portrait
         io.DisplaySize = ImVec2(static_cast<float>(uni(120, 2400)), static_cast<float>(uni(90, 1600)));
@@ -68,6 +91,7 @@ int runUiFuzz(const FuzzOptions& opt) {
       io.DeltaTime = static_cast<float>(dt);
       for (auto& k : io.KeysDown) k = false;
       fuzzer.inject(io, app);
+      if (app.lab().robot() == Robot::Rrr) driveRrrRun(app.lab(), uni);
       ImGui::NewFrame();
       app.frame(dt);
       ImGui::Render();
@@ -86,6 +110,19 @@ int runUiFuzz(const FuzzOptions& opt) {
                      md.design.l4, md.design.l5);
         ++failures;
       }
+      if (lab.robot() == Robot::Rrr) {
+        rrrRunning += lab.running();
+        const rrr::Pose& rp = lab.rrrPose();
+        const double gap = rrr::closureError(lab.rrrDesign(), rp);
+        const Check st = rrr::checkState(rrrModel(lab.rrrSetup()), lab.rrrSimState());
+        if (!rp.q.allFinite() || !rp.x.allFinite() || !(gap <= kClosureTol) || !st.ok) {
+          const Message* m = lab.lastMessage();
+          std::fprintf(stderr, "fuzz: frame %ld: the 3-RRR broke (closure %.3g m, state: %s); t = %.6g s, running %d, "
+                       "last message: %s\n", f, gap, st.ok ? "valid" : st.message.c_str(), lab.simTime(),
+                       lab.running(), m ? m->text.c_str() : "-");
+          ++failures;
+        }
+      }
       if (opt.checkEvery > 0 && f % opt.checkEvery == 0) {
         ++checks;
         const nlohmann::json j = nlohmann::json::parse(app.stateJson(), nullptr, false);
@@ -100,9 +137,9 @@ int runUiFuzz(const FuzzOptions& opt) {
       }
     }
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("fuzz: %ld frames, %ld input events, %ld state checks, %ld sim steps, %zu messages, "
-                "%d failures, %.1f s (%.3f ms/frame)\n",
-                opt.frames, fuzzer.events(), checks, app.lab().stepsTaken(), app.lab().messages().size(),
+    std::printf("fuzz: %ld frames, %ld input events, %ld state checks, %ld sim steps, %ld frames of a running "
+                "3-RRR, %zu messages, %d failures, %.1f s (%.3f ms/frame)\n",
+                opt.frames, fuzzer.events(), checks, app.lab().stepsTaken(), rrrRunning, app.lab().messages().size(),
                 failures, s, 1e3 * s / static_cast<double>(std::max(1L, opt.frames)));
   }
   ImGui::DestroyContext(ctx);
