@@ -72,12 +72,24 @@ for (const [width, height] of [[1280, 800], [390, 844]]) {
     await waitFrames(page, 2);
     s = await state(page);
     assert.deepEqual(s.rrr.pose, p0);
-    // Start is refused for the 3-RRR: nothing runs
+    // Start (space) runs the 3-RRR's dynamics (issue 16); space pauses it; R resets it to t = 0
     await page.keyboard.press(' ');
-    await waitFrames(page, 3);
+    await waitFrames(page, 10);
+    s = await state(page);
+    assert.equal(s.simulation.running, true);
+    assert.ok(s.simulation.time > 0, `the 3-RRR runs: t = ${s.simulation.time} s`);
+    await page.keyboard.press(' ');
+    await waitFrames(page, 2);
     s = await state(page);
     assert.equal(s.simulation.running, false);
-    assert.match(s.message, /dynamics/);
+    const paused = s.simulation.time;
+    await waitFrames(page, 3);
+    assert.equal((await state(page)).simulation.time, paused, 'paused: the time stands');
+    await page.keyboard.press('r');
+    await waitFrames(page, 2);
+    s = await state(page);
+    assert.equal(s.simulation.time, 0);
+    assert.deepEqual(s.rrr.pose, p0);
     assert.deepEqual(allFinite(s), [], 'no NaN or infinity in the state');
     assert.deepEqual(log.errors, []);
     await context.close();
