@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <cstdio>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -374,7 +375,22 @@ TEST_CASE("simulate --lesson for a 3-RRR lesson: the 23-column CSV and its check
   CHECK(runSimulateCommand({"simulate", "--lesson", "nope"}, out2, err2) == 2);
   CHECK(err2.str().find("rrr-b-parallel-held") != std::string::npos);  // lists every id
   CHECK(err2.str().find("fig6-serial-force") != std::string::npos);
+  // --until / --save on a 3-RRR lesson: the saved session keeps the lesson attached and its
+  // run at the stop; simulating it continues with the uninterrupted run's rows
+  const std::string saved = "rrr_lesson_until_test.json";
   std::ostringstream out3, err3;
-  CHECK(runSimulateCommand({"simulate", "--lesson", "rrr-d-units", "--until", "0.5"}, out3, err3) == 1);
-  CHECK(err3.str().find("not available for the 3-RRR") != std::string::npos);
+  CHECK(runSimulateCommand({"simulate", "--lesson", "rrr-a-serial-force", "--until", "4", "--save", saved}, out3,
+                           err3) == 0);
+  ScenarioParse back = loadScenarioFile(saved);
+  REQUIRE(back.ok);
+  REQUIRE(back.scenario.run);
+  CHECK(back.scenario.run->rrr.state.t == Approx(4.0));
+  CHECK(back.scenario.lab.find("rrr-a-serial-force") != std::string::npos);
+  std::ostringstream out4, err4;
+  CHECK(runSimulateCommand({"simulate", "--scenario", saved}, out4, err4) == 0);
+  std::remove(saved.c_str());
+  const std::string tail = out4.str().substr(out4.str().find('\n') + 1);
+  REQUIRE(tail.size() > 100);
+  CHECK(csv.size() >= tail.size());
+  CHECK(csv.compare(csv.size() - tail.size(), tail.size(), tail) == 0);
 }
