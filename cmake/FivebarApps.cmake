@@ -17,7 +17,18 @@ include(FivebarFont)
 
 # ---- UI layer: ImGui panels over the core; no GLFW/GL/emscripten/OSMesa here ----
 file(GLOB FIVEBAR_UI_SOURCES CONFIGURE_DEPENDS src/ui/*.cpp)
-add_library(fivebar_ui STATIC ${FIVEBAR_UI_SOURCES} ${FIVEBAR_FONT_CPP})
+# The string tables, one JSON file per language (src/ui/strings.hpp), embedded as text.
+file(GLOB FIVEBAR_LANG_FILES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/src/ui/lang/*.json")
+set(FIVEBAR_LANG_CPP "${CMAKE_BINARY_DIR}/generated/languages.cpp")
+add_custom_command(OUTPUT "${FIVEBAR_LANG_CPP}"
+  COMMAND ${CMAKE_COMMAND} -E make_directory "${CMAKE_BINARY_DIR}/generated"
+  COMMAND ${CMAKE_COMMAND} "-DFILES=${FIVEBAR_LANG_FILES}" -DOUT=${FIVEBAR_LANG_CPP}
+          -P "${CMAKE_SOURCE_DIR}/cmake/EmbedLanguages.cmake"
+  DEPENDS ${FIVEBAR_LANG_FILES} "${CMAKE_SOURCE_DIR}/cmake/EmbedLanguages.cmake" VERBATIM
+  COMMENT "Embedding the string tables")
+add_library(fivebar_ui STATIC ${FIVEBAR_UI_SOURCES} ${FIVEBAR_FONT_CPP} ${FIVEBAR_LANG_CPP})
+# A language file is one long string literal (more than the 64 K ISO C++ asks compilers to take).
+set_source_files_properties("${FIVEBAR_LANG_CPP}" PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
 target_include_directories(fivebar_ui PUBLIC src)
 target_link_libraries(fivebar_ui PUBLIC fivebar_core fivebar_session fivebar::json imgui_core
                       PRIVATE fivebar_flags)

@@ -18,6 +18,18 @@ target_compile_definitions(fivebar_tests PRIVATE FIVEBAR_SOURCE_DIR="${CMAKE_SOU
 catch_discover_tests(fivebar_tests TEST_PREFIX "unit:" PROPERTIES TIMEOUT 600)
 add_subdirectory(soak)  # fivebar_soak and its short form soak:short
 
+# The string table (issue 12): no ImGui text call in src/ui gets a bare English literal; the
+# lint's own test runs it on a planted file and must see it fail.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME lint:ui_strings COMMAND Python3::Interpreter ${CMAKE_SOURCE_DIR}/tests/lint/ui_literals.py
+           ${CMAKE_SOURCE_DIR}/src/ui)
+  add_test(NAME lint:ui_strings_planted COMMAND Python3::Interpreter ${CMAKE_SOURCE_DIR}/tests/lint/ui_literals.py
+           ${CMAKE_SOURCE_DIR}/tests/lint/planted)
+  set_tests_properties(lint:ui_strings_planted PROPERTIES PASS_REGULAR_EXPRESSION
+                       "planted.cpp:5: \"Start\".*planted.cpp:6: \"Pause plots\".*planted.cpp:7: \"Drag the %s point\"")
+endif()
+
 # The fk / ik commands of fivebar-headless for both robots (shell check, fails on any check).
 if(TARGET fivebar-headless)
   add_test(NAME headless:kinematics

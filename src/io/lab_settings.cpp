@@ -47,10 +47,20 @@ bool oneOf(const Json& v, std::initializer_list<const char*> names) {
   return false;
 }
 
+// A primary language subtag (BCP 47): 2 or 3 lowercase letters.
+bool isLanguageCode(const Json& v) {
+  if (!v.is_string()) return false;
+  const std::string& c = v.get_ref<const std::string&>();
+  if (c.size() < 2 || c.size() > 3) return false;
+  for (char ch : c)
+    if (ch < 'a' || ch > 'z') return false;
+  return true;
+}
+
 }  // namespace
 
 bool operator==(const LabSettings& a, const LabSettings& b) {
-  return a.mode == b.mode && a.tab == b.tab && a.degrees == b.degrees && a.theme == b.theme &&
+  return a.mode == b.mode && a.tab == b.tab && a.degrees == b.degrees && a.theme == b.theme && a.lang == b.lang &&
          sameNumber(a.speed, b.speed) && a.running == b.running && a.showPlots == b.showPlots &&
          a.showEllipses == b.showEllipses && a.showLoci == b.showLoci && a.showWorkspace == b.showWorkspace &&
          sameView(a.mechanismView, b.mechanismView) && sameView(a.jointView, b.jointView) &&
@@ -76,6 +86,8 @@ LabSettings readLabSettings(const std::string& text, std::vector<std::string>& i
       if (v.is_string() && !v.get<std::string>().empty()) s.tab = v.get<std::string>(); else ok = false;
     } else if (k == "theme") {
       if (oneOf(v, {"dark", "light"})) s.theme = v.get<std::string>(); else ok = false;
+    } else if (k == "lang") {
+      if (isLanguageCode(v)) s.lang = v.get<std::string>(); else ok = false;
     } else if (k == "speed") {
       if (v.is_number() && std::isfinite(v.get<double>())) s.speed = v.get<double>(); else ok = false;
     } else if (k == "degrees") { flag(s.degrees);
@@ -108,6 +120,7 @@ std::string writeLabSettings(const LabSettings& s) {
   if (s.tab) j["tab"] = *s.tab;
   if (s.degrees) j["degrees"] = *s.degrees;
   if (s.theme) j["theme"] = *s.theme;
+  if (s.lang) j["lang"] = *s.lang;
   if (s.speed) j["speed"] = *s.speed;
   if (s.running) j["running"] = *s.running;
   if (s.showPlots) j["show_plots"] = *s.showPlots;

@@ -27,6 +27,8 @@ struct LabSettings {
   std::optional<std::string> tab;    // a tab name of the UI ("Kinematics", "Control", …)
   std::optional<bool> degrees;       // angles shown in degrees
   std::optional<std::string> theme;  // "dark" | "light"
+  std::optional<std::string> lang;   // language of the UI's texts: a lowercase code, "en", "es" (the UI
+                                     // admits the codes of its string table, src/ui/lang/*.json)
   std::optional<double> speed;       // simulated s per wall s
   std::optional<bool> running;       // the simulation runs when loaded
   std::optional<bool> showPlots, showEllipses, showLoci, showWorkspace;

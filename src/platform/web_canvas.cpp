@@ -189,6 +189,23 @@ EM_JS(void, jsSaveSetting, (const char* key, const char* value), {
   if (typeof fivebarSaveSetting === 'function') fivebarSaveSetting(UTF8ToString(key), UTF8ToString(value));
 });
 
+EM_JS(char*, jsUrlLanguage, (), {
+  var v = '';
+  try { v = new URLSearchParams(window.location.search).get('lang') || ''; } catch (e) {}
+  var n = lengthBytesUTF8(v) + 1, p = _malloc(n);
+  stringToUTF8(v, p, n);
+  return p;
+});
+EM_JS(char*, jsSystemLanguage, (), {
+  var v = (navigator.languages && navigator.languages[0]) || navigator.language || '';
+  var n = lengthBytesUTF8(v) + 1, p = _malloc(n);
+  stringToUTF8(v, p, n);
+  return p;
+});
+EM_JS(void, jsShowLanguage, (const char* code), {
+  document.documentElement.lang = UTF8ToString(code);
+});
+
 class WebServices final : public ui::PlatformServices {
  public:
   std::string saveText(const std::string& name, const std::string& mime, const std::string& text) override {
@@ -208,6 +225,9 @@ class WebServices final : public ui::PlatformServices {
   void saveSetting(const std::string& key, const std::string& value) override {
     jsSaveSetting(key.c_str(), value.c_str());
   }
+  std::string urlLanguage() const override { return takeString(jsUrlLanguage()); }
+  std::string systemLanguage() const override { return takeString(jsSystemLanguage()); }
+  void showLanguage(const std::string& code) override { jsShowLanguage(code.c_str()); }
   std::string pendingPng;
 };
 WebServices g_services;

@@ -7,6 +7,7 @@
 #include "ui/fonts.hpp"
 #include "ui/interaction.hpp"
 #include "ui/plot_events.hpp"
+#include "ui/strings.hpp"
 
 #include <imgui.h>
 #include <nlohmann/json.hpp>
@@ -81,6 +82,7 @@ void App::frame(double elapsedSeconds) {
     welcomeChecked_ = true;
     welcomeOpen_ = services_->remembersSettings() && services_->loadSetting(kWelcomeKey, "") != "dismissed";
   }
+  if (!languageChecked_ && services_) chooseStartLanguage();
   handleKeyboard();
   widgets_.clear();
   layoutAndDraw();
@@ -153,23 +155,23 @@ void App::layoutAndDraw() {
   const float mechW = areaW * 0.54f;
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(2 * s, 2 * s));
   place(0, 0, mechW, panelH);
-  if (ImGui::Begin("Mechanism  (x, y) [m]", nullptr, fixed | ImGuiWindowFlags_NoScrollbar))
+  if (ImGui::Begin(trLabel("panel.mechanism", "mechanism").c_str(), nullptr, fixed | ImGuiWindowFlags_NoScrollbar))
     drawMechanismPanel();
   ImGui::End();
   place(mechW, 0, areaW - mechW, panelH);
-  const char* jointTitle = opt_.degrees ? "Joint space  (θ1, θ2) [°]###joint" : "Joint space  (θ1, θ2) [rad]###joint";
-  if (ImGui::Begin(jointTitle, nullptr, fixed | ImGuiWindowFlags_NoScrollbar)) drawJointPanel();
+  const std::string jointTitle = trLabel(opt_.degrees ? "panel.joint_deg" : "panel.joint_rad", "joint");
+  if (ImGui::Begin(jointTitle.c_str(), nullptr, fixed | ImGuiWindowFlags_NoScrollbar)) drawJointPanel();
   ImGui::End();
   ImGui::PopStyleVar();
   if (opt_.showPlots) {
     place(0, panelH, areaW, plotsH);
-    if (ImGui::Begin("Plots  θd (green), θ (red), τ (blue)###plots", nullptr, fixed | ImGuiWindowFlags_NoScrollbar))
+    if (ImGui::Begin(trLabel("panel.plots", "plots").c_str(), nullptr, fixed | ImGuiWindowFlags_NoScrollbar))
       drawPlotsWindow();
     ImGui::End();
   }
   if (portrait) place(0, areaH, ds.x, h - areaH);
   else place(areaW, 0, ctrlW, h);
-  if (ImGui::Begin("Control panel", nullptr, fixed)) drawControlPanel();
+  if (ImGui::Begin(trLabel("panel.control", "control").c_str(), nullptr, fixed)) drawControlPanel();
   ImGui::End();
   place(0, h, ds.x, statusH);
   if (ImGui::Begin("##status", nullptr, fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar))
@@ -236,6 +238,7 @@ void App::showLoaded(const Scenario& s, const LabSettings& display) {
 LabSettings App::displaySettings() const {
   LabSettings l;
   l.tab = tabName(tab_);
+  l.lang = language();
   l.degrees = opt_.degrees;
   l.theme = opt_.theme == ThemeKind::Dark ? "dark" : "light";
   l.showPlots = opt_.showPlots;
@@ -271,6 +274,14 @@ void App::applyDisplay(const LabSettings& l, bool viewsOnly) {
       if (*l.tab == kTabNames[i]) { requestTab_ = i; ok = true; }
     if (!ok) lab_.post("scenario: lab.tab ignored (no tab '" + *l.tab + "')", Severity::Warning);
   }
+  if (l.lang) {
+    if (setLanguage(*l.lang)) {
+      languageFromDocument_ = true;
+      if (services_) services_->showLanguage(language());
+    } else {  // a code the string table does not have
+      lab_.post("scenario: lab.lang ignored (no language '" + *l.lang + "')", Severity::Warning);
+    }
+  }
   if (l.degrees) opt_.degrees = *l.degrees;
   if (l.theme) {
     opt_.theme = *l.theme == "dark" ? ThemeKind::Dark : ThemeKind::Light;
@@ -292,6 +303,7 @@ std::string App::stateJson() const {
   j["design"] = {{"l1", d.l1}, {"l2", d.l2}, {"l3", d.l3}, {"l4", d.l4}, {"l5", d.l5}};
   j["mode"] = modeName(lab_.mode());
   j["tab"] = tabName(tab_);
+  j["lang"] = language();
   j["configuration"] = {{"theta", vec(s.q)},
                         {"P", vec(s.p)},
                         {"B1", vec(s.b1)},

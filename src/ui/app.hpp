@@ -28,7 +28,12 @@ namespace fivebar::ui {
 
 enum class Tab { Kinematics = 0, Design, Dynamics, Control, Jacobian, Lessons };
 constexpr int kTabCount = 6;
-const char* tabName(Tab t);
+const char* tabName(Tab t);  // stable id ("Kinematics"): lab settings, state JSON, widget names
+// Shown texts, in the current language (strings.hpp): a tab's label (shortName: for a narrow
+// panel), a classification, a lesson's "title" / "text" / "watch".
+const char* tabLabel(Tab t, bool shortName);
+const char* classificationText(SingularityKind k);
+std::string lessonText(const Lesson& l, const char* field);
 
 enum class Drag { None, P, Link1, Link4, Robot, PanMechanism, PanJoint };
 
@@ -135,6 +140,8 @@ class App {
   void drawSetpointEntry();
   void drawSetpointStatics();
   void drawWelcomeCard();
+  void drawLanguageMenu();
+  void chooseStartLanguage();  // once: ?lang, else the document's, else remembered, else the system's
   void panAndZoom(View2D& v, const Rect& r, bool hovered, Drag panKind);
   void fitMechanism(const Rect& r);
   void fitJoint(const Rect& r);
@@ -180,6 +187,7 @@ class App {
   Branch mapBranch_{Sign::Zero, Sign::Zero, Sign::Zero};
   double mapCostMs_ = 0.0;
   bool welcomeOpen_ = false, welcomeChecked_ = false;
+  bool languageChecked_ = false, languageFromDocument_ = false;
 };
 
 }  // namespace fivebar::ui

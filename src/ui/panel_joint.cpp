@@ -7,6 +7,8 @@
 #include "ui/draw2d.hpp"
 #include "ui/interaction.hpp"
 #include "ui/setpoint_snap.hpp"
+#include "ui/strings.hpp"
+#include "ui/widgets.hpp"
 
 #include <imgui.h>
 
@@ -60,9 +62,10 @@ void App::drawJointPanel() {
         char buf[200];
         const double k = opt_.degrees ? 180.0 / kPi : 1.0;
         if (sp.onLocus)
-          std::snprintf(buf, sizeof buf, "setpoint (%.6f, %.6f) %s on the %s locus (exact%s)", sp.q.x() * k,
-                        sp.q.y() * k, opt_.degrees ? "°" : "rad",
-                        sp.branch.kind == LocusKind::Serial ? "serial" : "parallel",
+          std::snprintf(buf, sizeof buf,
+                        sp.branch.kind == LocusKind::Serial ? "setpoint (%.6f, %.6f) %s on the serial locus (exact%s)"
+                                                            : "setpoint (%.6f, %.6f) %s on the parallel locus (exact%s)",
+                        sp.q.x() * k, sp.q.y() * k, opt_.degrees ? "°" : "rad",
                         sp.rounded ? (opt_.degrees ? ", θ1 rounded to 1°" : ", θ1 rounded to 0.05 rad") : "");
         else
           std::snprintf(buf, sizeof buf, "setpoint (%.6f, %.6f) %s, free (not on a locus)", sp.q.x() * k,
@@ -129,11 +132,11 @@ void App::drawJointPanel() {
     }
   }
   // Trajectory trace, broken where an angle wraps around the domain.
-  const Ring<Vec2>& tr = lab_.trace();
-  if (tr.size() >= 2) {
-    Vec2 prev = wrapped(tr[0]);
-    for (std::size_t i = 1; i < tr.size(); ++i) {
-      const Vec2 cur = wrapped(tr[i]);
+  const Ring<Vec2>& trail = lab_.trace();
+  if (trail.size() >= 2) {
+    Vec2 prev = wrapped(trail[0]);
+    for (std::size_t i = 1; i < trail.size(); ++i) {
+      const Vec2 cur = wrapped(trail[i]);
       if ((cur - prev).cwiseAbs().maxCoeff() < kPi)
         c.dl->AddLine(toIm(c.toScreen(prev)), toIm(c.toScreen(cur)), pal.trace, 1.6f * scale_);
       prev = cur;
@@ -155,7 +158,7 @@ void App::drawJointPanel() {
   const ImVec2 rp = toIm(c.toScreen(robotW));
   c.dl->AddCircleFilled(rp, 6.0f * scale_, pal.robot);
   c.dl->AddCircle(rp, 6.0f * scale_, pal.jointOutline, 0, 1.5f * scale_);
-  drawLabel(c, Vec2(rp.x + 9 * scale_, rp.y - 20 * scale_), pal.text, "ROBOT");
+  drawLabel(c, Vec2(rp.x + 9 * scale_, rp.y - 20 * scale_), pal.text, tr("joint.robot"));
   if (opt_.showLegend) drawLegend(false, r);
   if (opt_.showMap) drawProximityScale(r);
   if (hovered) {
@@ -166,9 +169,11 @@ void App::drawJointPanel() {
     drawLabel(c, Vec2(r.min.x() + 6 * scale_, r.max.y() - 40 * scale_), pal.textDim, buf);
   }
   c.dl->PopClipRect();
-  ImGui::SetCursorScreenPos(ImVec2(static_cast<float>(r.max.x() - 44 * scale_), static_cast<float>(r.min.y() + 4 * scale_)));
-  if (ImGui::SmallButton("Fit##joint")) fitJoint(r);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Fit the whole input domain [0, 2π)² in view (F)");
+  // Top right corner, as wide as its label in the current language.
+  const float fitW = smallButtonWidth(tr("btn.fit"));
+  ImGui::SetCursorScreenPos(ImVec2(static_cast<float>(r.max.x()) - fitW - 4.0f * scale_, static_cast<float>(r.min.y() + 4 * scale_)));
+  if (ImGui::SmallButton(trLabel("btn.fit", "fit_joint").c_str())) fitJoint(r);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("joint.fit_tip"));
 }
 
 }  // namespace fivebar::ui

@@ -3,6 +3,8 @@
 #include "io/csv.hpp"
 #include "io/permalink.hpp"
 #include "ui/app.hpp"
+#include "ui/strings.hpp"
+#include "ui/widgets.hpp"
 
 #include <imgui.h>
 
@@ -78,74 +80,96 @@ void App::drawLessonBanner() {
   const bool attached = lab_.lessonAttached();
   const LessonCheck& check = lab_.lessonCheck();
   ImGui::PushStyleColor(ImGuiCol_ChildBg, ImGui::ColorConvertU32ToFloat4((pal.canvas & 0x00FFFFFFu) | 0xFF000000u));
-  ImGui::BeginChild("##lesson", ImVec2(0, ImGui::GetTextLineHeightWithSpacing() * 3.2f), true);
-  ImGui::TextUnformatted(l->title.c_str());
+  // Wrapped title and check (never cut off): the box is as high as their measured lines.
+  const std::string title = lessonText(*l, "title");
+  const std::string checkLine =
+      attached ? std::string(check.holds ? "✓ " : "… ") + trText(check.text) : trText(kLessonDetachedNote);
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float wrapW = ImGui::GetContentRegionAvail().x - 2.0f * style.WindowPadding.x;
+  const float boxH = ImGui::CalcTextSize(title.c_str(), nullptr, false, wrapW).y +
+                     ImGui::CalcTextSize(checkLine.c_str(), nullptr, false, wrapW).y + ImGui::GetFrameHeight() +
+                     2.0f * style.ItemSpacing.y + 2.0f * style.WindowPadding.y + 2.0f;
+  ImGui::BeginChild("##lesson", ImVec2(0, boxH), true, ImGuiWindowFlags_NoScrollbar);
+  ImGui::TextWrapped("%s", title.c_str());
   if (attached) {
     const ImU32 col = check.holds ? pal.ok : pal.warning;
-    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(col), "%s %s", check.holds ? "✓" : "…", check.text.c_str());
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Computed live from the simulation, not scripted");
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(col));
+    ImGui::TextWrapped("%s", checkLine.c_str());
+    ImGui::PopStyleColor();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("lesson.live_tip"));
   } else {
-    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(pal.warning), "%s", kLessonDetachedNote);
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(pal.warning));
+    ImGui::TextWrapped("%s", checkLine.c_str());
+    ImGui::PopStyleColor();
   }
   mark("lesson.check");
-  if (ImGui::SmallButton("Restart lesson")) loadLesson(l->id);
+  if (ImGui::SmallButton(trLabel("lesson.restart", "restart").c_str())) loadLesson(l->id);
   mark("lesson.restart");
-  ImGui::SameLine();
-  if (ImGui::SmallButton("Close lesson")) lab_.closeLesson();
+  sameLineIfFits(smallButtonWidth(tr("lesson.close")));
+  if (ImGui::SmallButton(trLabel("lesson.close", "close").c_str())) lab_.closeLesson();
   mark("lesson.close");
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Removes the lesson's timeline (events after t = 0) and its check");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("lesson.close_tip"));
   ImGui::EndChild();
   ImGui::PopStyleColor();
 }
 
 void App::drawLessonsTab() {
-  ImGui::TextWrapped("Each lesson loads a full scenario — robot, controller, setpoints and forces on a "
-                     "timeline — and says what to watch; the check above turns true when it happens.");
+  ImGui::TextWrapped("%s", tr("lessons.intro"));
   for (const Lesson& l : lessons()) {
     const bool active = lab_.lesson() && lab_.lesson()->id == l.id;
-    if (ImGui::Selectable(l.title.c_str(), active || selectedLesson_ == l.id)) selectedLesson_ = l.id;
+    // A wrapped title: the selectable spans the lines it takes.
+    const std::string title = lessonText(l, "title");
+    const float wrapW = ImGui::GetContentRegionAvail().x;
+    const ImVec2 size(0.0f, ImGui::CalcTextSize(title.c_str(), nullptr, false, wrapW).y);
+    ImGui::PushID(l.id.c_str());
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    if (ImGui::Selectable("##title", active || selectedLesson_ == l.id, 0, size)) selectedLesson_ = l.id;
+    ImGui::GetWindowDrawList()->AddText(ImGui::GetFont(), ImGui::GetFontSize(), at,
+                                        ImGui::GetColorU32(ImGuiCol_Text), title.c_str(), nullptr, wrapW);
+    ImGui::PopID();
     mark("lesson." + l.id);
     if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) loadLesson(l.id);
   }
   const Lesson* sel = findLesson(selectedLesson_);
   if (!sel) return;
   ImGui::Separator();
-  ImGui::TextWrapped("%s", sel->text.c_str());
-  ImGui::TextWrapped("Watch: %s", sel->watch.c_str());
-  if (ImGui::Button("Start this lesson")) loadLesson(sel->id);
+  ImGui::TextWrapped("%s", lessonText(*sel, "text").c_str());
+  ImGui::TextWrapped(tr("lessons.watch"), lessonText(*sel, "watch").c_str());
+  if (ImGui::Button(trLabel("lessons.start", "lesson_start").c_str())) loadLesson(sel->id);
   mark("lesson.start");
 }
 
 void App::drawFileSection() {
   ImGui::BeginDisabled(lab_.undoCount() == 0);
-  if (ImGui::SmallButton("Undo")) lab_.undo();
+  if (ImGui::SmallButton(trLabel("edit.undo", "undo").c_str())) lab_.undo();
   ImGui::EndDisabled();
   mark("edit.undo");
-  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("Undo the last edit (Ctrl+Z)");
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", tr("edit.undo_tip"));
   ImGui::SameLine();
   ImGui::BeginDisabled(lab_.redoCount() == 0);
-  if (ImGui::SmallButton("Redo")) lab_.redo();
+  if (ImGui::SmallButton(trLabel("edit.redo", "redo").c_str())) lab_.redo();
   ImGui::EndDisabled();
   mark("edit.redo");
-  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("Redo (Ctrl+Shift+Z or Ctrl+Y)");
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", tr("edit.redo_tip"));
   // The file row below on a line of its own: it already fills a narrow panel.
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 9);
   ImGui::InputText("##path", filePath_, sizeof filePath_);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("File name (in the browser) or path (desktop) for Save, Load and exports");
+  mark("field.path");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("file.path_tip"));
   ImGui::BeginDisabled(services_ == nullptr);
   ImGui::SameLine();
-  if (ImGui::SmallButton("Save")) {
+  if (ImGui::SmallButton(trLabel("file.save", "save").c_str())) {
     const std::string where = services_->saveText(withExtension(filePath_, ".json"), "application/json", currentScenarioJson());
     lab_.post(where.empty() ? "could not save the scenario" : "scenario saved: " + where,
               where.empty() ? Severity::Error : Severity::Info);
   }
   mark("file.save");
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Save the whole lab as a scenario file (the command line runs it too)");
-  ImGui::SameLine();
-  if (ImGui::SmallButton("Load")) services_->requestOpenFile(filePath_);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("file.save_tip"));
+  sameLineIfFits(smallButtonWidth(tr("file.load")));
+  if (ImGui::SmallButton(trLabel("file.load", "load").c_str())) services_->requestOpenFile(filePath_);
   mark("file.load");
-  ImGui::SameLine();
-  if (ImGui::SmallButton("Link")) {
+  sameLineIfFits(smallButtonWidth(tr("file.link")));
+  if (ImGui::SmallButton(trLabel("file.link", "link").c_str())) {
     const Scenario s = currentScenario();
     const std::string fragment = encodePermalink(s);
     if (!permalinkFits(fragment)) {
@@ -157,16 +181,16 @@ void App::drawFileSection() {
     }
   }
   mark("file.link");
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Copy a link that restores this exact lab state");
-  ImGui::SameLine();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("file.link_tip"));
+  sameLineIfFits(smallButtonWidth("CSV"));
   if (ImGui::SmallButton("CSV")) {
     const std::string where = services_->saveText(withExtension(filePath_, ".csv"), "text/csv", csvText());
     lab_.post(where.empty() ? "could not export the CSV" : "time series exported: " + where,
               where.empty() ? Severity::Error : Severity::Info);
   }
   mark("file.csv");
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("The recorded time series, same columns as the command line");
-  ImGui::SameLine();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("file.csv_tip"));
+  sameLineIfFits(smallButtonWidth("PNG"));
   if (ImGui::SmallButton("PNG")) services_->requestPng(withExtension(filePath_, ".png"));
   mark("file.png");
   ImGui::EndDisabled();

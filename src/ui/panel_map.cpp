@@ -3,6 +3,7 @@
 // changes (both grids ≈ 1 ms natively, see mapCostMs), and its colour scale for the legends.
 #include "ui/app.hpp"
 #include "ui/draw2d.hpp"
+#include "ui/strings.hpp"
 
 #include <imgui.h>
 
@@ -41,8 +42,8 @@ void App::drawProximityScale(const Rect& r) {
   const float s = scale_;
   const float th = ImGui::GetTextLineHeight();
   const float w = 12.0f * s, h = std::min(160.0f * s, static_cast<float>(r.size().y()) * 0.4f);
-  const char* labels[3] = {"far 1", "0.5", "0 singular"};
-  float labelW = ImGui::CalcTextSize("proximity").x - w - 4.0f * s;
+  const char* labels[3] = {tr("map.far"), "0.5", tr("map.singular")};
+  float labelW = ImGui::CalcTextSize(tr("map.proximity")).x - w - 4.0f * s;
   for (const char* l : labels) labelW = std::max(labelW, ImGui::CalcTextSize(l).x);
   // Top right, below the Fit button, fully inside the panel.
   const float boxW = w + 4.0f * s + labelW + 8.0f * s;
@@ -50,7 +51,7 @@ void App::drawProximityScale(const Rect& r) {
   dl->AddRectFilled(ImVec2(a.x - 4 * s, a.y - th - 6 * s),
                     ImVec2(static_cast<float>(r.max.x()) - 2 * s, a.y + h + 0.5f * th + 4 * s),
                     (pal.canvas & 0x00FFFFFFu) | 0xD0000000u, 4.0f);
-  dl->AddText(ImVec2(a.x - 2 * s, a.y - th - 4 * s), pal.text, "proximity");
+  dl->AddText(ImVec2(a.x - 2 * s, a.y - th - 4 * s), pal.text, tr("map.proximity"));
   for (int k = 0; k < kProximityBands; ++k) {
     // band 0 (near a singularity) at the bottom, like the meter's 0
     const float y1 = a.y + h * (1.0f - static_cast<float>(k) / kProximityBands);
@@ -65,10 +66,7 @@ void App::drawProximityScale(const Rect& r) {
   const Vec2 mouse(ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y);
   const Rect box{Vec2(a.x - 4 * s, a.y - th - 6 * s), Vec2(r.max.x(), a.y + h + 0.5 * th + 4 * s)};
   if (box.contains(mouse) && ImGui::IsWindowHovered())
-    ImGui::SetTooltip("Proximity map: each cell is shaded by the distance to the nearest singularity, the meter's "
-                      "measure (the smallest sine of the bar angles: 0 = on a singularity, 1 = perpendicular "
-                      "bars), for the current working modes (x, y) or assembly mode (θ1, θ2). Brightest = "
-                      "within 0.1 of a singularity; a band per 0.1.");
+    ImGui::SetTooltip("%s", tr("map.tip"));
 }
 
 }  // namespace fivebar::ui

@@ -5,6 +5,8 @@
 #include "ui/draw2d.hpp"
 #include "ui/help_text.hpp"
 #include "ui/interaction.hpp"
+#include "ui/strings.hpp"
+#include "ui/widgets.hpp"
 
 #include <imgui.h>
 
@@ -183,15 +185,17 @@ void App::drawMechanismPanel() {
     const Vec2 tip = s.p + len * forceDraft_.normalized();
     const ImU32 col = (pal.forceArrow & 0x00FFFFFFu) | 0xB0000000u;
     drawSegment(c, s.p, tip, col, 2.0f * scale_, LineStyle::Dashed);
-    drawLabel(c, c.toScreen(tip) + Vec2(6 * scale_, 0), col, "f (not applied yet)");
+    drawLabel(c, c.toScreen(tip) + Vec2(6 * scale_, 0), col, tr("mech.f_draft"));
   }
   if (opt_.showLegend) drawLegend(true, r);
   if (opt_.showMap) drawProximityScale(r);
   c.dl->PopClipRect();
   // Fit button in the corner.
-  ImGui::SetCursorScreenPos(ImVec2(static_cast<float>(r.max.x() - 44 * scale_), static_cast<float>(r.min.y() + 4 * scale_)));
-  if (ImGui::SmallButton("Fit##mech")) { fitMechanism(r); mechUserView_ = false; }
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Fit the robot and its workspace in view (F)");
+  // Top right corner, as wide as its label in the current language.
+  const float fitW = smallButtonWidth(tr("btn.fit"));
+  ImGui::SetCursorScreenPos(ImVec2(static_cast<float>(r.max.x()) - fitW - 4.0f * scale_, static_cast<float>(r.min.y() + 4 * scale_)));
+  if (ImGui::SmallButton(trLabel("btn.fit", "fit_mech").c_str())) { fitMechanism(r); mechUserView_ = false; }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("mech.fit_tip"));
 }
 
 void App::drawLegend(bool mechanism, const Rect& r) {
@@ -199,30 +203,30 @@ void App::drawLegend(bool mechanism, const Rect& r) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
   struct Entry { ImU32 col; LineStyle style; const char* name; const char* tip; bool fill; };
   const Entry mech[] = {
-      {pal.serial, kSerialStyle, "serial locus (det B = 0)", help::kSerial, false},
-      {pal.parallel, kParallelStyle, "parallel locus (det A = 0)", help::kParallel, false},
-      {pal.velocity, kVelocityStyle, "E_ẋ  velocity", help::kXdot, false},
-      {pal.forceEll, kForceStyle, "E_f  force", help::kF, false},
-      opt_.showMap ? Entry{bandColour(0, opt_.theme), LineStyle::Solid, "proximity map (scale: top right)", help::kMap, true}
-                   : Entry{pal.workspace | 0xA0000000u, LineStyle::Solid, "workspace", help::kWorkspace, true},
-      {pal.forceArrow, LineStyle::Solid, "external force f", help::kForce, false},
-      {pal.ghost | 0xFF000000u, LineStyle::Solid, "other solutions", help::kGhost, false},
+      {pal.serial, kSerialStyle, "legend.serial", help::kSerial, false},
+      {pal.parallel, kParallelStyle, "legend.parallel", help::kParallel, false},
+      {pal.velocity, kVelocityStyle, "legend.xdot", help::kXdot, false},
+      {pal.forceEll, kForceStyle, "legend.f", help::kF, false},
+      opt_.showMap ? Entry{bandColour(0, opt_.theme), LineStyle::Solid, "legend.map", help::kMap, true}
+                   : Entry{pal.workspace | 0xA0000000u, LineStyle::Solid, "legend.workspace", help::kWorkspace, true},
+      {pal.forceArrow, LineStyle::Solid, "legend.force", help::kForce, false},
+      {pal.ghost | 0xFF000000u, LineStyle::Solid, "legend.ghost", help::kGhost, false},
   };
   const Entry joint[] = {
-      {pal.serial, kSerialStyle, "serial locus (det B = 0)", help::kSerial, false},
-      {pal.parallel, kParallelStyle, "parallel locus (det A = 0)", help::kParallel, false},
-      {pal.velocity, kVelocityStyle, "E_q̇  velocity", help::kQdot, false},
-      {pal.forceEll, kForceStyle, "E_τ  torque", help::kTau, false},
-      opt_.showMap ? Entry{bandColour(0, opt_.theme), LineStyle::Solid, "proximity map (scale: top right)", help::kMap, true}
-                   : Entry{pal.workspace | 0xA0000000u, LineStyle::Solid, "assemblable inputs", help::kJointRegion, true},
-      {pal.setpoint, LineStyle::Solid, "setpoint θd", help::kSetpoint, false},
-      {pal.trace, LineStyle::Solid, "trajectory", help::kTrace, false},
+      {pal.serial, kSerialStyle, "legend.serial", help::kSerial, false},
+      {pal.parallel, kParallelStyle, "legend.parallel", help::kParallel, false},
+      {pal.velocity, kVelocityStyle, "legend.qdot", help::kQdot, false},
+      {pal.forceEll, kForceStyle, "legend.tau", help::kTau, false},
+      opt_.showMap ? Entry{bandColour(0, opt_.theme), LineStyle::Solid, "legend.map", help::kMap, true}
+                   : Entry{pal.workspace | 0xA0000000u, LineStyle::Solid, "legend.joint_region", help::kJointRegion, true},
+      {pal.setpoint, LineStyle::Solid, "legend.setpoint", help::kSetpoint, false},
+      {pal.trace, LineStyle::Solid, "legend.trace", help::kTrace, false},
   };
   const Entry* items = mechanism ? mech : joint;
   const int n = 7;
   const float lh = ImGui::GetTextLineHeight() + 2.0f * scale_;
   float w = 0;
-  for (int i = 0; i < n; ++i) w = std::max(w, ImGui::CalcTextSize(items[i].name).x);
+  for (int i = 0; i < n; ++i) w = std::max(w, ImGui::CalcTextSize(tr(items[i].name)).x);
   // Bottom-left corner: the robot and the loci mostly live in the upper part.
   const ImVec2 origin(static_cast<float>(r.min.x() + 6 * scale_),
                       static_cast<float>(r.max.y() - n * lh - 30 * scale_));
@@ -237,12 +241,12 @@ void App::drawLegend(bool mechanism, const Rect& r) {
     } else {
       strokeScreenSegment(dl, a, b, items[i].col, 2.5f * scale_, items[i].style, scale_);
     }
-    dl->AddText(ImVec2(b.x + 6 * scale_, y - ImGui::GetTextLineHeight() * 0.5f), pal.text, items[i].name);
+    dl->AddText(ImVec2(b.x + 6 * scale_, y - ImGui::GetTextLineHeight() * 0.5f), pal.text, tr(items[i].name));
     const Rect row{Vec2(origin.x, y - lh * 0.5), Vec2(end.x, y + lh * 0.5)};
     if (row.contains(mouse) && ImGui::IsWindowHovered()) {
       ImGui::BeginTooltip();
       ImGui::PushTextWrapPos(ImGui::GetFontSize() * 24.0f);
-      ImGui::TextUnformatted(items[i].tip);
+      ImGui::TextUnformatted(tr(items[i].tip));
       ImGui::PopTextWrapPos();
       ImGui::EndTooltip();
     }

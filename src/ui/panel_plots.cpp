@@ -7,6 +7,8 @@
 #include "ui/app.hpp"
 #include "ui/draw2d.hpp"
 #include "ui/plot_events.hpp"
+#include "ui/strings.hpp"
+#include "ui/widgets.hpp"
 #include "ui/ticks.hpp"
 
 #include <imgui.h>
@@ -123,34 +125,39 @@ void drawOnePlot(ImDrawList* dl, const Palette& pal, const PlotInput& in, int jo
 void App::drawPlotsWindow() {
   const Palette& pal = palette(opt_.theme);
   const Ring<PlotSample>& ring = lab_.plots();
-  ImGui::Checkbox("pause plots", &opt_.plotsPaused);
+  ImGui::Checkbox(trLabel("plots.pause", "pause").c_str(), &opt_.plotsPaused);
   mark("plots.pause");
   ImGui::SameLine();
   int mode = plotWindow_.mode == PlotMode::Whole ? 0 : 1;
-  if (ImGui::RadioButton("whole run", &mode, 0)) { plotWindow_.mode = PlotMode::Whole; plotWindow_.resetZoom(); }
+  if (ImGui::RadioButton(trLabel("plots.whole", "whole").c_str(), &mode, 0)) {
+    plotWindow_.mode = PlotMode::Whole;
+    plotWindow_.resetZoom();
+  }
   mark("plots.whole");
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Show the whole run from t = 0 (a lesson: its whole duration)");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("plots.whole_tip"));
   ImGui::SameLine();
-  if (ImGui::RadioButton("last", &mode, 1)) { plotWindow_.mode = PlotMode::Fixed; plotWindow_.resetZoom(); }
+  if (ImGui::RadioButton(trLabel("plots.last", "last").c_str(), &mode, 1)) {
+    plotWindow_.mode = PlotMode::Fixed;
+    plotWindow_.resetZoom();
+  }
   mark("plots.fixed");
   ImGui::SameLine();
   float w = static_cast<float>(plotWindow_.fixedWallSeconds);
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
-  if (ImGui::SliderFloat("##window", &w, 1.0f, 60.0f, "%.0f s wall", ImGuiSliderFlags_Logarithmic)) {
+  if (ImGui::SliderFloat("##window", &w, 1.0f, 60.0f, tr("plots.window_fmt"), ImGuiSliderFlags_Logarithmic)) {
     plotWindow_.fixedWallSeconds = w;
     plotWindow_.mode = PlotMode::Fixed;
     plotWindow_.resetZoom();
   }
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("The last seconds of wall time: %.0f s × speed %.2g = %.3g s of simulated time", w,
-                      lab_.speed(), w * lab_.speed());
+    ImGui::SetTooltip(tr("plots.window_tip"), w, lab_.speed(), w * lab_.speed());
   if (plotWindow_.zoomed()) {
     ImGui::SameLine();
-    if (ImGui::SmallButton("unzoom")) plotWindow_.resetZoom();
+    if (ImGui::SmallButton(trLabel("plots.unzoom", "unzoom").c_str())) plotWindow_.resetZoom();
     mark("plots.unzoom");
   }
-  ImGui::SameLine();
-  ImGui::TextDisabled("wheel: zoom t, drag: pan");
+  sameLineIfFits(ImGui::CalcTextSize(tr("plots.hint")).x);
+  ImGui::TextDisabled("%s", tr("plots.hint"));
 
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
   ImVec2 sz = ImGui::GetContentRegionAvail();
@@ -169,18 +176,18 @@ void App::drawPlotsWindow() {
   const ImGuiIO& io = ImGui::GetIO();
   const Vec2 mouse(io.MousePos.x, io.MousePos.y);
   // Pointer → time: the column under the pointer (two plots side by side).
-  auto timeAt = [&](const TimeRange& tr, double x) {
+  auto timeAt = [&](const TimeRange& range, double x) {
     const double fx = std::clamp(std::fmod(x - p0.x, cw + gap) / cw, 0.0, 1.0);
-    return tr.t0 + fx * tr.span();
+    return range.t0 + fx * range.span();
   };
-  TimeRange tr = plotWindow_.range(frozenEnd, lab_.speed());
+  TimeRange win = plotWindow_.range(frozenEnd, lab_.speed());
   if (hovered && io.MouseWheel != 0.0f)
-    plotWindow_.zoomAbout(timeAt(tr, mouse.x()), std::pow(1.2, io.MouseWheel), frozenEnd, lab_.speed());
+    plotWindow_.zoomAbout(timeAt(win, mouse.x()), std::pow(1.2, io.MouseWheel), frozenEnd, lab_.speed());
   if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f) && io.MouseDelta.x != 0.0f)
-    plotWindow_.panBy(-io.MouseDelta.x / cw * tr.span(), frozenEnd, lab_.speed());
+    plotWindow_.panBy(-io.MouseDelta.x / cw * win.span(), frozenEnd, lab_.speed());
   if (hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) plotWindow_.resetZoom();
-  tr = plotWindow_.range(frozenEnd, lab_.speed());
-  const double t0 = tr.t0, t1 = tr.t1;
+  win = plotWindow_.range(frozenEnd, lab_.speed());
+  const double t0 = win.t0, t1 = win.t1;
   std::size_t first = 0, last = ring.size();
   while (first < last && ring[first].t < t0) ++first;
   if (first > 0) --first;  // one sample before the window, so the line reaches its left edge
@@ -197,7 +204,7 @@ void App::drawPlotsWindow() {
   const PlotInput in{&ring, first, last, shownTail, &events};
   ImDrawList* dl = ImGui::GetWindowDrawList();
   double hoverT = NAN;
-  if (hovered) hoverT = timeAt(tr, mouse.x());
+  if (hovered) hoverT = timeAt(win, mouse.x());
   const char* titles[2][2] = {{"θ1d, θ1", "θ2d, θ2"}, {"τ1 [N·m]", "τ2 [N·m]"}};
   for (int row = 0; row < 2; ++row)
     for (int joint = 0; joint < 2; ++joint) {

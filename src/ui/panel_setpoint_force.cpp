@@ -8,6 +8,7 @@
 //             torque (eq. 4) or torque line (eqs. 15, 16).
 #include "fivebar/locus_point.hpp"
 #include "ui/app.hpp"
+#include "ui/strings.hpp"
 #include "ui/widgets.hpp"
 
 #include <imgui.h>
@@ -19,7 +20,13 @@ namespace fivebar::ui {
 
 namespace {
 ImVec4 col4(ImU32 c) { return ImGui::ColorConvertU32ToFloat4(c); }
-const char* kindWord(SetpointSource s) { return s == SetpointSource::Serial ? "serial" : "parallel"; }
+// The shown word (messages are posted in English: the status line translates them).
+const char* kindText(SetpointSource s) { return tr(s == SetpointSource::Serial ? "word.serial" : "word.parallel"); }
+void wrappedColored(ImU32 c, const char* text) {
+  ImGui::PushStyleColor(ImGuiCol_Text, col4(c));
+  ImGui::TextWrapped("%s", text);
+  ImGui::PopStyleColor();
+}
 }  // namespace
 
 void App::drawSetpointEntry() {
@@ -27,7 +34,7 @@ void App::drawSetpointEntry() {
   const double k = opt_.degrees ? 180.0 / kPi : 1.0;
   const Vec2 sp = lab_.setpoint();
   const SetpointPlace place = locateSetpoint(lab_.design(), sp, lab_.branch().assembly);
-  ImGui::TextUnformatted("Setpoint θd (or click in the joint plane)");
+  ImGui::TextWrapped("%s", tr("sp.title"));
   double t1 = sp.x() * k, t2 = sp.y() * k;
   const bool e1 = numberField("θ1d##c", t1, "%.6f");
   mark("setpoint.theta1");
@@ -43,8 +50,11 @@ void App::drawSetpointEntry() {
         next.y() = unwrapNear(th2, sp.y());
       } else {
         char buf[160];
-        std::snprintf(buf, sizeof buf, "setpoint not applied: the %s locus branch does not reach θ1d = %.6g %s",
-                      kindWord(place.source), t1, opt_.degrees ? "°" : "rad");
+        std::snprintf(buf, sizeof buf,
+                      place.source == SetpointSource::Serial
+                          ? "setpoint not applied: the serial locus branch does not reach θ1d = %.6g %s"
+                          : "setpoint not applied: the parallel locus branch does not reach θ1d = %.6g %s",
+                      t1, opt_.degrees ? "°" : "rad");
         lab_.post(buf, Severity::Warning);
         ok = false;
       }
@@ -53,41 +63,40 @@ void App::drawSetpointEntry() {
     }
     if (ok && lab_.setSetpoint(next) && e1 && opt_.keepOnLocus) {
       char buf[160];
-      std::snprintf(buf, sizeof buf, "setpoint kept on the %s locus: θ2d = %.10g %s solved for θ1d",
-                    kindWord(place.source), next.y() * k, opt_.degrees ? "°" : "rad");
+      std::snprintf(buf, sizeof buf,
+                    place.source == SetpointSource::Serial ? "setpoint kept on the serial locus: θ2d = %.10g %s solved for θ1d"
+                                                           : "setpoint kept on the parallel locus: θ2d = %.10g %s solved for θ1d",
+                    next.y() * k, opt_.degrees ? "°" : "rad");
       lab_.post(buf);
     }
   }
   ImGui::BeginDisabled(place.source == SetpointSource::Free && !opt_.keepOnLocus);
-  ImGui::Checkbox("keep on the locus", &opt_.keepOnLocus);
+  ImGui::Checkbox(trLabel("sp.keep", "keep").c_str(), &opt_.keepOnLocus);
   mark("setpoint.keep_on_locus");
   ImGui::EndDisabled();
-  helpMarker("On (after a click on a locus): a typed θ1d moves the setpoint along its locus — θ2d is solved "
-             "on the same branch, exact to round-off. Typing θ2d makes the setpoint free.");
-  ImGui::SameLine();
-  ImGui::Checkbox("snap clicks", &opt_.snapSetpoint);
-  helpMarker("A click near a locus picks that locus' exact point: θ1 rounded to 0.05 rad (1° in degrees), θ2 "
-             "solved on the clicked branch. Alt-click: θ1 not rounded.");
+  helpMarker(tr("sp.keep_tip"));
+  sameLineIfFits(checkboxWidth(tr("sp.snap")) + ImGui::CalcTextSize("(?)").x + 2.0f * ImGui::GetStyle().ItemSpacing.x);
+  ImGui::Checkbox(trLabel("sp.snap", "snap").c_str(), &opt_.snapSetpoint);
+  helpMarker(tr("sp.snap_tip"));
+  char buf[256];
   if (place.source == SetpointSource::Free) {
-    ImGui::TextColored(col4(pal.textDim), "θd is free: %.3g rad from the nearest locus point at this θ1d",
-                       std::fabs(place.offset));
+    std::snprintf(buf, sizeof buf, tr("sp.free"), std::fabs(place.offset));
+    wrappedColored(pal.textDim, buf);
   } else {
     const bool serial = place.source == SetpointSource::Serial;
-    ImGui::TextColored(col4(serial ? pal.serial : pal.parallel), "θd is on the %s locus: %s = %.1e at θd",
-                       kindWord(place.source), serial ? "det B" : "det A", serial ? place.detB : place.detA);
-    ImGui::PushStyleColor(ImGuiCol_Text, col4(pal.textDim));
-    ImGui::TextWrapped("%s", serial ? "Fig. 6: a force along the zero axis of E_ẋ is held with τ → 0"
-                                    : "Figs. 7, 8: a force along E_f is held by a torque line; off it, not at all");
-    ImGui::PopStyleColor();
+    std::snprintf(buf, sizeof buf, tr("sp.on_locus"), kindText(place.source), serial ? "det B" : "det A",
+                  serial ? place.detB : place.detA);
+    wrappedColored(serial ? pal.serial : pal.parallel, buf);
+    wrappedColored(pal.textDim, tr(serial ? "sp.fig6" : "sp.fig78"));
   }
 }
 
 void App::drawForceEntry() {
   const Palette& pal = palette(opt_.theme);
   const double k = opt_.degrees ? 180.0 / kPi : 1.0;
-  ImGui::TextUnformatted("External force f at P");
-  ImGui::SameLine();
-  ImGui::Checkbox("as |f|, angle", &opt_.forcePolar);
+  ImGui::TextUnformatted(tr("force.title"));
+  sameLineIfFits(checkboxWidth(tr("force.polar")));
+  ImGui::Checkbox(trLabel("force.polar", "polar").c_str(), &opt_.forcePolar);
   const Vec2 applied = lab_.force();
   if (!forceDraftEdited_) forceDraft_ = applied;
   Vec2 f = forceDraft_;
@@ -96,16 +105,20 @@ void App::drawForceEntry() {
     double mag = f.norm(), ang = std::atan2(f.y(), f.x()) * k;
     const bool em = numberField("|f| [N]", mag, "%.6g");
     mark("force.magnitude");
+    mark("field.f_magnitude");
     ImGui::SameLine();
-    const bool ea = numberField(opt_.degrees ? "angle [°]" : "angle [rad]", ang, "%.6g");
+    const bool ea = numberField(trLabel(opt_.degrees ? "force.angle_deg" : "force.angle_rad", "angle").c_str(), ang, "%.6g");
     mark("force.angle");
+    mark("field.f_angle");
     if (em || ea) { f = mag * unit(ang / k); committed = true; }
   } else {
     committed |= numberField("fx [N]", f.x(), "%.6g");
     mark("force.fx");
+    mark("field.fx");
     ImGui::SameLine();
     committed |= numberField("fy [N]", f.y(), "%.6g");
     mark("force.fy");
+    mark("field.fy");
   }
   bool apply = false;
   if (committed) {
@@ -114,10 +127,10 @@ void App::drawForceEntry() {
     apply = forceDraftEdited_ && enterPressed();  // Enter in a field applies the whole draft
   }
   ImGui::BeginDisabled(!forceDraftEdited_);
-  if (ImGui::Button("Apply (Enter)")) apply = true;
+  if (ImGui::Button(trLabel("force.apply", "apply").c_str())) apply = true;
   mark("force.apply");
   ImGui::SameLine();
-  if (ImGui::Button("Revert")) forceDraftEdited_ = false;
+  if (ImGui::Button(trLabel("force.revert", "revert").c_str())) forceDraftEdited_ = false;
   ImGui::EndDisabled();
   if (apply) {
     if (lab_.setForce(forceDraft_)) {
@@ -128,33 +141,28 @@ void App::drawForceEntry() {
     forceDraftEdited_ = false;
   }
   if (forceDraftEdited_) {
-    ImGui::SameLine();
-    ImGui::TextColored(col4(pal.warning), "not applied: (%.4g, %.4g) N", forceDraft_.x(), forceDraft_.y());
+    char draft[96];
+    std::snprintf(draft, sizeof draft, tr("force.not_applied"), forceDraft_.x(), forceDraft_.y());
+    sameLineIfFits(ImGui::CalcTextSize(draft).x);
+    ImGui::TextColored(col4(pal.warning), "%s", draft);
   }
   const double mag = applied.norm() > 0.0 ? applied.norm() : forceDraft_.norm() > 0.0 ? forceDraft_.norm() : 10.0;
   const Ellipses& E = lab_.ellipses();
   auto setNow = [&](const Vec2& v) { if (lab_.setForce(v)) forceDraftEdited_ = false; };
   ImGui::BeginDisabled(!E.defined);
-  if (ImGui::Button("along E_f")) setNow(mag * E.f.major.dir);
+  const float pad = 2.0f * ImGui::GetStyle().FramePadding.x;
+  if (ImGui::Button(trLabel("force.along_f", "along_f").c_str())) setNow(mag * E.f.major.dir);
   mark("force.along_Ef");
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("Applies |f| along the long axis of E_f, at once. The paper's Fig. 7: at the parallel "
-                      "singularity of Fig. 3 E_f is a segment along the aligned bars l2–l3 (angle φ, eq. 12); a "
-                      "force along it is resisted, by a whole line of torques (eqs. 15, 16). Fig. 8: a force off "
-                      "this direction cannot be resisted.");
-  ImGui::SameLine();
-  if (ImGui::Button("along the zero axis of E_ẋ")) setNow(mag * E.xdot.minor.dir);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("force.along_f_tip"));
+  sameLineIfFits(ImGui::CalcTextSize(tr("force.along_xdot")).x + pad);
+  if (ImGui::Button(trLabel("force.along_xdot", "along_xdot").c_str())) setNow(mag * E.xdot.minor.dir);
   mark("force.along_Exdot_zero");
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("Applies |f| along the short axis of E_ẋ, at once. The paper's Fig. 6: at the serial "
-                      "singularity of Fig. 4 (chain A1B1P extended) P cannot move along the chain, and a force "
-                      "that way is resisted with zero torques (S2f): τ ≈ 5·10⁻⁷ N·m at an exact singular "
-                      "setpoint.");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("force.along_xdot_tip"));
   ImGui::EndDisabled();
-  ImGui::SameLine();
+  sameLineIfFits(ImGui::CalcTextSize("−f").x + pad);
   if (ImGui::Button("−f")) setNow(-applied);
-  ImGui::SameLine();
-  if (ImGui::Button("remove")) setNow(Vec2::Zero());
+  sameLineIfFits(ImGui::CalcTextSize(tr("force.remove")).x + pad);
+  if (ImGui::Button(trLabel("force.remove", "remove").c_str())) setNow(Vec2::Zero());
   mark("force.remove");
 }
 
@@ -163,7 +171,7 @@ void App::drawSetpointStatics() {
   const SetpointPlace place = locateSetpoint(lab_.design(), lab_.setpoint(), lab_.branch().assembly);
   ImGui::Separator();
   if (place.source == SetpointSource::Free || !place.assemblable) {
-    ImGui::TextDisabled("The setpoint is free (not on a locus): no statics at a singular setpoint to show.");
+    wrappedColored(ImGui::GetColorU32(ImGuiCol_TextDisabled), tr("sps.free"));
     return;
   }
   const ForwardSolutions fk = solveForward(lab_.design(), lab_.setpoint());
@@ -176,23 +184,26 @@ void App::drawSetpointStatics() {
   StaticsResult st;
   solveStatics(kin, f, st);
   const bool serial = place.source == SetpointSource::Serial;
-  ImGui::TextColored(col4(serial ? pal.serial : pal.parallel), "At the setpoint θd (exactly on the %s locus):",
-                     kindWord(place.source));
+  char buf[256];
+  std::snprintf(buf, sizeof buf, tr("sps.title"), kindText(place.source));
+  wrappedColored(serial ? pal.serial : pal.parallel, buf);
   mark("jacobian.setpoint_statics");
   if (f.norm() == 0.0) {
-    ImGui::TextDisabled("apply a force in the Control tab to see how θd resists it");
+    wrappedColored(ImGui::GetColorU32(ImGuiCol_TextDisabled), tr("sps.no_force"));
   } else if (st.result == StaticsCase::Unique) {
-    ImGui::Text("f is resisted with τ = −Jᵀf = (%+.3e, %+.3e) N·m (eq. 4)", st.tau.x(), st.tau.y());
-    if (serial && st.zeroTorqueForceDir.norm() > 0.0)
-      ImGui::TextColored(col4(pal.textDim), "zero torque for f along (%+.4f, %+.4f) — the zero axis of E_ẋ (S2f)",
-                         st.zeroTorqueForceDir.x(), st.zeroTorqueForceDir.y());
+    std::snprintf(buf, sizeof buf, tr("sps.unique"), st.tau.x(), st.tau.y());
+    wrappedColored(ImGui::GetColorU32(ImGuiCol_Text), buf);
+    if (serial && st.zeroTorqueForceDir.norm() > 0.0) {
+      std::snprintf(buf, sizeof buf, tr("sps.zero_torque"), st.zeroTorqueForceDir.x(), st.zeroTorqueForceDir.y());
+      wrappedColored(pal.textDim, buf);
+    }
   } else if (st.result == StaticsCase::Line) {
-    ImGui::TextColored(col4(pal.ok), "f is resisted by the torque line (eqs. 15, 16):");
+    wrappedColored(pal.ok, tr("sps.line"));
     if (st.hasSlope) ImGui::Text("τ2 = %.4f·τ1 %+.4f N·m", st.slope, st.intercept);
     ImGui::Text("τ = (%+.4f, %+.4f) + s·(%+.4f, %+.4f) N·m", st.tau.x(), st.tau.y(), st.lineDir.x(), st.lineDir.y());
   } else {
-    ImGui::TextColored(col4(pal.error), "f is not resisted with finite torques (eq. 8 inconsistent): residual %.3g",
-                       st.residual);
+    std::snprintf(buf, sizeof buf, tr("sps.not_resisted"), st.residual);
+    wrappedColored(pal.error, buf);
   }
 }
 

@@ -3,6 +3,7 @@
 // residual det), simulated time, frame rate and the last message.
 #include "fivebar/locus_point.hpp"
 #include "ui/app.hpp"
+#include "ui/strings.hpp"
 
 #include <imgui.h>
 
@@ -15,7 +16,7 @@ namespace fivebar::ui {
 namespace {
 // A proximity with enough digits to tell it from 0 (the meter of issue 13: "0.000" hid 3e-6).
 void formatProximity(double p, char* buf, std::size_t n) {
-  if (p <= 0.0) std::snprintf(buf, n, "0 (on it)");
+  if (p <= 0.0) std::snprintf(buf, n, "%s", tr("status.on_it"));
   else if (p < 0.01) std::snprintf(buf, n, "%.1e", p);
   else std::snprintf(buf, n, "%.3f", p);
 }
@@ -29,14 +30,11 @@ void App::drawStatusLine() {
   const Kinetostatics& k = lab_.kinetostatics();
   const ImU32 kindCol = status_.kind == SingularityKind::Regular ? pal.ok
                       : status_.kind == SingularityKind::Parallel ? pal.parallel : pal.serial;
-  ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kindCol), "%s", singularityName(status_.kind));
+  ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kindCol), "%s", classificationText(status_.kind));
   mark("status.classification");
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("serial when a leg's bars are aligned to within a sine of %.2g, parallel when bars l2 and l3 "
-                      "are (the meter); a label, once on, holds until the sine exceeds %.2g, so it does not "
-                      "flicker. %s",
-                      kSingularProximityTol, kSingularProximityTol * kSingularHysteresis,
-                      status_.exact ? "Exactly singular here (det = 0 to round-off)." : "");
+    ImGui::SetTooltip(tr("status.class_tip"), kSingularProximityTol, kSingularProximityTol * kSingularHysteresis,
+                      status_.exact ? tr("status.exact") : "");
   ImGui::SameLine();
   ImGui::Text("det A %+.3e  det B %+.3e", k.m.detA, k.m.detB);
   ImGui::SameLine();
@@ -49,40 +47,36 @@ void App::drawStatusLine() {
   ImGui::ProgressBar(std::clamp(prox, 0.0f, 1.0f), ImVec2(ImGui::GetFontSize() * 6, 0), buf);
   ImGui::PopStyleColor();
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("Distance to the nearest singularity (0 = on it): the smaller of the parallel and serial "
-                      "proximities, the sines of the bar angles. At most %.2g counts as singular.",
-                      kSingularProximityTol);
+    ImGui::SetTooltip(tr("status.meter_tip"), kSingularProximityTol);
   ImGui::SameLine();
   const SetpointPlace place = locateSetpoint(lab_.design(), lab_.setpoint(), lab_.branch().assembly);
   if (place.source == SetpointSource::Free) {
-    ImGui::TextDisabled("θd free");
+    ImGui::TextDisabled("%s", tr("status.sp_free"));
   } else {
     const bool serial = place.source == SetpointSource::Serial;
-    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(serial ? pal.serial : pal.parallel), "θd on the %s locus",
-                       serial ? "serial" : "parallel");
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(serial ? pal.serial : pal.parallel), tr("status.sp_on"),
+                       tr(serial ? "word.serial" : "word.parallel"));
     ImGui::SameLine();
     ImGui::TextDisabled("(%s %.1e)", serial ? "det B" : "det A", serial ? place.detB : place.detA);
   }
   mark("status.setpoint");
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("Where the setpoint θd lies: on a singularity locus when θ2d is the locus' θ2 for θ1d "
-                      "to %.0e rad (click near a locus in the Control tab), else free. Off by %.3g rad from "
-                      "the nearest locus point; residual det A %.2e, det B %.2e at θd.",
-                      kOnLocusTol, place.offset, place.detA, place.detB);
+    ImGui::SetTooltip(tr("status.sp_tip"), kOnLocusTol, place.offset, place.detA, place.detB);
   ImGui::SameLine();
-  ImGui::Text("t = %.2f s %s", lab_.simTime(), lab_.running() ? "▶ running" : lab_.simulationActive() ? "■ paused" : "");
+  ImGui::Text("t = %.2f s %s", lab_.simTime(),
+              lab_.running() ? tr("status.running") : lab_.simulationActive() ? tr("status.paused") : "");
   ImGui::SameLine();
   ImGui::TextDisabled("%.0f FPS %.2f ms", stats_.fps, stats_.lastFrameCpuMs);
   if (const ControlStatus cs = lab_.simOutputs().control; lab_.simulationActive() && (cs.saturated || cs.regularised)) {
     ImGui::SameLine();  // where the law is not delivered exactly (the CSV's control_limited column)
     ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(pal.warning), "%s",
-                       cs.regularised ? "controller regularised (singular demand)" : "torque limit active");
+                       tr(cs.regularised ? "status.regularised" : "status.limited"));
   }
   const Message* m = lab_.lastMessage();
   if (m && lab_.wallClock() - m->wallTime < 8.0) {
     ImGui::SameLine();
     const ImU32 col = m->severity == Severity::Error ? pal.error : m->severity == Severity::Warning ? pal.warning : pal.text;
-    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(col), "  %s", m->text.c_str());
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(col), "  %s", trText(m->text).c_str());
   }
 }
 

@@ -3,6 +3,7 @@
 // The same card opens at any time with the Help button or H / ?.
 #include "ui/app.hpp"
 #include "ui/help_text.hpp"
+#include "ui/strings.hpp"
 
 #include <imgui.h>
 
@@ -20,24 +21,24 @@ void App::drawWelcomeCard() {
                                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                  ImGuiWindowFlags_AlwaysAutoResize;
   bool open = true;
-  if (ImGui::Begin("Welcome to Five-Bar Lab###welcome", &open, flags)) {
+  if (ImGui::Begin(trLabel("welcome.title", "welcome").c_str(), &open, flags)) {
     ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextUnformatted(help::kWelcomeWhat);
+    ImGui::TextUnformatted(tr(help::kWelcomeWhat));
     ImGui::Spacing();
-    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(palette(opt_.theme).ok), "%s", help::kWelcomeStart);
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(palette(opt_.theme).ok), "%s", tr(help::kWelcomeStart));
     ImGui::Spacing();
-    ImGui::TextUnformatted(help::kWelcomeGestures);
+    ImGui::TextUnformatted(tr(help::kWelcomeGestures));
     ImGui::Spacing();
-    ImGui::TextUnformatted(help::kWelcomeKeys);
+    ImGui::TextUnformatted(tr(help::kWelcomeKeys));
     ImGui::PopTextWrapPos();
     ImGui::Spacing();
-    if (ImGui::Button("Start with the Lessons")) {
+    if (ImGui::Button(trLabel("welcome.lessons", "welcome_lessons").c_str())) {
       requestTab_ = static_cast<int>(Tab::Lessons);
       open = false;
     }
     mark("welcome.lessons");
     ImGui::SameLine();
-    if (ImGui::Button("Close")) open = false;
+    if (ImGui::Button(trLabel("welcome.close", "welcome_close").c_str())) open = false;
     mark("welcome.close");
   }
   ImGui::End();

@@ -29,6 +29,12 @@ class PlatformServices {
   virtual bool remembersSettings() const { return false; }
   virtual std::string loadSetting(const std::string& /*key*/, const std::string& fallback) { return fallback; }
   virtual void saveSetting(const std::string& /*key*/, const std::string& /*value*/) {}
+  // Languages (issue 12): the one the address asks for (web: ?lang=es; "" = none), the
+  // user's own (web: navigator.language, "es-ES"; "" = unknown), and the language the UI shows
+  // now (web: <html lang>, for screen readers).
+  virtual std::string urlLanguage() const { return ""; }
+  virtual std::string systemLanguage() const { return ""; }
+  virtual void showLanguage(const std::string& /*code*/) {}
 };
 
 }  // namespace fivebar::ui

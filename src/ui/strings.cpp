@@ -1,0 +1,153 @@
+// The string table (strings.hpp): the embedded src/ui/lang/*.json parsed once, on first use.
+#include "ui/strings.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+#include <utility>
+
+namespace fivebar::ui {
+
+extern const LanguageSource kLanguageSources[];
+extern const int kLanguageSourceCount;
+
+namespace {
+
+struct Table {
+  std::string code, name;
+  std::map<std::string, std::string> text;
+  // The "msg.*" entries as (English phrase, this language's phrase), longest English first.
+  std::vector<std::pair<std::string, std::string>> phrases;
+};
+
+struct Tables {
+  std::vector<Table> all;  // "en" first
+  const Table* en = nullptr;
+  const Table* current = nullptr;
+  std::string currentCode = "en";
+};
+
+Tables build() {
+  Tables t;
+  for (int i = 0; i < kLanguageSourceCount; ++i) {
+    Table tab;
+    tab.code = kLanguageSources[i].code;
+    const nlohmann::json j = nlohmann::json::parse(kLanguageSources[i].json, nullptr, false);
+    if (!j.is_object()) continue;  // a broken file: the test of the tables names it
+    for (auto it = j.begin(); it != j.end(); ++it)
+      if (it.value().is_string()) tab.text[it.key()] = it.value().get<std::string>();
+    tab.name = tab.text.count("_name") ? tab.text["_name"] : tab.code;
+    t.all.push_back(std::move(tab));
+  }
+  std::stable_sort(t.all.begin(), t.all.end(), [](const Table& a, const Table& b) {
+    return (a.code == "en") > (b.code == "en");
+  });
+  if (t.all.empty() || t.all.front().code != "en") t.all.insert(t.all.begin(), Table{"en", "English", {}, {}});
+  t.en = &t.all.front();
+  for (Table& tab : t.all) {
+    for (const auto& [key, english] : t.en->text) {
+      if (key.rfind("msg.", 0) != 0 || english.empty()) continue;
+      const auto it = tab.text.find(key);
+      tab.phrases.emplace_back(english, it != tab.text.end() ? it->second : english);
+    }
+    std::stable_sort(tab.phrases.begin(), tab.phrases.end(),
+                     [](const auto& a, const auto& b) { return a.first.size() > b.first.size(); });
+  }
+  t.current = t.en;
+  return t;
+}
+
+Tables& tables() {
+  static Tables t = build();
+  return t;
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+const Table* find(const std::string& code) {
+  for (const Table& tab : tables().all)
+    if (tab.code == code) return &tab;
+  return nullptr;
+}
+
+}  // namespace
+
+const char* lookup(const std::string& code, const char* key) {
+  const Table* tab = find(code);
+  if (!tab) return nullptr;
+  const auto it = tab->text.find(key);
+  return it == tab->text.end() ? nullptr : it->second.c_str();
+}
+
+const char* tr(const char* key) {
+  const Tables& t = tables();
+  auto it = t.current->text.find(key);
+  if (it != t.current->text.end()) return it->second.c_str();
+  it = t.en->text.find(key);
+  return it != t.en->text.end() ? it->second.c_str() : key;
+}
+
+std::string trLabel(const char* key, const char* id) { return std::string(tr(key)) + "###" + id; }
+
+std::string trText(const std::string& english) {
+  const Table& cur = *tables().current;
+  if (cur.code == "en" || english.empty()) return english;
+  std::string out;
+  out.reserve(english.size() + english.size() / 4);
+  std::size_t i = 0;
+  while (i < english.size()) {
+    bool hit = false;
+    for (const auto& [from, to] : cur.phrases) {
+      if (english.compare(i, from.size(), from) == 0) {
+        out += to;
+        i += from.size();
+        hit = true;
+        break;
+      }
+    }
+    if (!hit) out += english[i++];
+  }
+  return out;
+}
+
+std::string matchLanguage(const std::string& code) {
+  std::string c = lower(code);
+  const std::size_t cut = c.find_first_of("-_");
+  if (cut != std::string::npos) c.resize(cut);
+  return find(c) ? c : std::string();
+}
+
+bool setLanguage(const std::string& code) {
+  const std::string c = matchLanguage(code);
+  if (c.empty()) return false;
+  tables().current = find(c);
+  tables().currentCode = c;
+  return true;
+}
+
+const std::string& language() { return tables().currentCode; }
+
+std::vector<std::string> languageCodes() {
+  std::vector<std::string> v;
+  for (const Table& tab : tables().all) v.push_back(tab.code);
+  return v;
+}
+
+std::string languageName(const std::string& code) {
+  const Table* tab = find(code);
+  return tab ? tab->name : code;
+}
+
+std::vector<std::string> languageKeys(const std::string& code) {
+  std::vector<std::string> v;
+  if (const Table* tab = find(code))
+    for (const auto& kv : tab->text) v.push_back(kv.first);
+  return v;
+}
+
+}  // namespace fivebar::ui

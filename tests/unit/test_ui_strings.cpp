@@ -1,0 +1,188 @@
+// The string table (src/ui/strings.hpp, src/ui/lang/*.json): every language has every key,
+// the same printf conversions per key, every lesson's texts; every key the UI's sources name
+// exists; every English message phrase still occurs in the sources; translated messages keep
+// their numbers (decimal point) and the lab setting "lang" round-trips.
+#include "io/lab_settings.hpp"
+#include "io/lessons.hpp"
+#include "ui/app.hpp"
+#include "ui/strings.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+using namespace fivebar;
+using namespace fivebar::ui;
+
+namespace {
+
+const std::string kSource = FIVEBAR_SOURCE_DIR;
+
+// Keys of a lesson's own texts: "lesson.<id>.title" (English: io/lessons.cpp, their one owner).
+bool isLessonKey(const std::string& k) { return k.rfind("lesson.", 0) == 0 && std::count(k.begin(), k.end(), '.') == 2; }
+
+// The printf conversions of a format, in order ("%.3f %s %%" → "f s").
+std::string conversions(const std::string& s) {
+  static const std::regex conv("%[-+ #0]*[0-9*]*(\\.[0-9*]+)?(hh|h|ll|l|z|j|t|L)?([diouxXeEfFgGaAcsp%])");
+  std::string out;
+  for (auto it = std::sregex_iterator(s.begin(), s.end(), conv); it != std::sregex_iterator(); ++it)
+    if ((*it)[3] != "%") out += (*it)[0].str().back() + std::string((*it)[2]) + " ";
+  return out;
+}
+
+std::string readAll(const std::filesystem::path& p) {
+  std::ifstream f(p);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// The C++ sources under src/, with adjacent string literals joined ("ab" "cd" → "abcd").
+std::string allSources() {
+  std::string all;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(kSource + "/src")) {
+    const std::string ext = e.path().extension().string();
+    if (ext == ".cpp" || ext == ".hpp") all += readAll(e.path()) + "\n";
+  }
+  for (const auto& e : std::filesystem::recursive_directory_iterator(kSource + "/include"))
+    all += readAll(e.path()) + "\n";
+  return std::regex_replace(all, std::regex("\"\\s*\n\\s*\""), "");
+}
+
+struct LanguageGuard {  // every test leaves the lab in English
+  ~LanguageGuard() { setLanguage("en"); }
+};
+
+}  // namespace
+
+TEST_CASE("strings: English and Spanish are in the table — English first") {
+  const std::vector<std::string> codes = languageCodes();
+  REQUIRE(codes.size() >= 2);
+  CHECK(codes.front() == "en");
+  CHECK(std::find(codes.begin(), codes.end(), "es") != codes.end());
+  CHECK(languageName("es") == "Español");
+  CHECK(languageKeys("en").size() > 300);
+}
+
+TEST_CASE("strings: every language has every key of English and no other — none empty") {
+  const std::vector<std::string> en = languageKeys("en");
+  const std::set<std::string> enSet(en.begin(), en.end());
+  for (const std::string& code : languageCodes()) {
+    INFO("language " << code);
+    for (const std::string& k : en) {
+      INFO("key " << k);
+      const char* t = lookup(code, k.c_str());
+      REQUIRE(t != nullptr);
+      CHECK(std::string(t).size() > 0);
+    }
+    for (const std::string& k : languageKeys(code)) {
+      INFO("key " << k);
+      CHECK((enSet.count(k) == 1 || (code != "en" && isLessonKey(k))));
+    }
+  }
+}
+
+TEST_CASE("strings: each key has the same printf conversions in every language") {
+  for (const std::string& k : languageKeys("en")) {
+    const std::string want = conversions(lookup("en", k.c_str()));
+    for (const std::string& code : languageCodes()) {
+      const char* t = lookup(code, k.c_str());
+      if (!t) continue;  // the test above names it
+      INFO("language " << code << ", key " << k << ": " << t);
+      CHECK(conversions(t) == want);
+    }
+  }
+}
+
+TEST_CASE("strings: every lesson has its title, text and watch in every language") {
+  LanguageGuard guard;
+  for (const std::string& code : languageCodes()) {
+    REQUIRE(setLanguage(code));
+    for (const Lesson& l : lessons())
+      for (const char* field : {"title", "text", "watch"}) {
+        INFO("language " << code << ", lesson " << l.id << "." << field);
+        const std::string key = "lesson." + l.id + "." + field;
+        if (code == "en") {  // English is the catalogue's own text
+          CHECK(lookup("en", key.c_str()) == nullptr);
+          const std::string own = std::string(field) == "title" ? l.title : std::string(field) == "text" ? l.text : l.watch;
+          CHECK(lessonText(l, field) == own);
+        } else {
+          REQUIRE(lookup(code, key.c_str()) != nullptr);
+          CHECK(lessonText(l, field) == lookup(code, key.c_str()));
+        }
+      }
+  }
+}
+
+TEST_CASE("strings: every key the UI sources name is in the English table") {
+  static const std::regex key(
+      "\"((panel|tab|class|word|opt|btn|mech|joint|legend|help|welcome|prop|kin|design|dyn|ctrl|sp|sps|force|"
+      "jac|lesson|lessons|edit|file|plots|map|status|msg)\\.[A-Za-z0-9_]+)\"");
+  int named = 0;
+  for (const auto& e : std::filesystem::directory_iterator(kSource + "/src/ui")) {
+    const std::string text = readAll(e.path());
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), key); it != std::sregex_iterator(); ++it) {
+      const std::string k = (*it)[1];
+      if (k == "lesson.check" || k == "lesson.start" || k == "lesson.restart" || k == "lesson.close") {
+        if (lookup("en", k.c_str()) == nullptr) continue;  // also names of widgets in the state JSON
+      }
+      if (k.rfind("design.l", 0) == 0 && k != "design.l5") continue;  // widget names "design.l1"
+      if (k == "design.reset" || k.rfind("force.", 0) == 0 || k.rfind("plots.", 0) == 0 ||
+          k.rfind("status.", 0) == 0 || k.rfind("edit.", 0) == 0 || k.rfind("file.", 0) == 0 ||
+          k.rfind("welcome.", 0) == 0 || k.rfind("options.", 0) == 0) {
+        // also widget names: a key only when the table has it (checked by the lint of the calls)
+        if (lookup("en", k.c_str()) == nullptr) continue;
+      }
+      ++named;
+      INFO(e.path().filename().string() << " names " << k);
+      CHECK(lookup("en", k.c_str()) != nullptr);
+    }
+  }
+  CHECK(named > 150);
+}
+
+TEST_CASE("strings: every English message phrase still occurs in the sources") {
+  const std::string src = allSources();
+  int phrases = 0;
+  for (const std::string& k : languageKeys("en")) {
+    if (k.rfind("msg.", 0) != 0) continue;
+    ++phrases;
+    INFO(k << ": '" << lookup("en", k.c_str()) << "'");
+    CHECK(src.find(lookup("en", k.c_str())) != std::string::npos);
+  }
+  CHECK(phrases > 100);
+}
+
+TEST_CASE("strings: Spanish messages and checks are translated — numbers keep the decimal point") {
+  LanguageGuard guard;
+  REQUIRE(setLanguage("es-ES"));
+  CHECK(language() == "es");
+  CHECK(trText("det A = 0: the robot is at a parallel singularity (det A = 1.25·10⁻⁹ m², φ = 1.3508 rad)") ==
+        "det A = 0: el robot está en una singularidad paralela (det A = 1.25·10⁻⁹ m², φ = 1.3508 rad)");
+  CHECK(trText("design not applied: l2 = 0.001 m is shorter than the minimum 0.01 m") ==
+        "diseño no aplicado: l2 = 0.001 m es menor que el mínimo 0.01 m");
+  CHECK(trText("unknown words stay 3.5") == "unknown words stay 3.5");
+  CHECK(std::string(tr("tab.kinematics")) == "Cinemática");
+  CHECK(trLabel("btn.fit", "fit") == "Encuadrar###fit");
+  REQUIRE(setLanguage("EN"));
+  CHECK(trText("nothing to undo") == "nothing to undo");
+  CHECK_FALSE(setLanguage("xx"));
+  CHECK(language() == "en");
+  CHECK(std::string(tr("no.such.key")) == "no.such.key");
+}
+
+TEST_CASE("strings: the lab setting lang round-trips — a bad code is ignored with a reason") {
+  LabSettings s;
+  s.lang = "es";
+  std::vector<std::string> ignored;
+  CHECK(readLabSettings(writeLabSettings(s), ignored) == s);
+  CHECK(ignored.empty());
+  const LabSettings bad = readLabSettings(R"({"lang": "Spanish!"})", ignored);
+  CHECK_FALSE(bad.lang.has_value());
+  REQUIRE(ignored.size() == 1);
+  CHECK(ignored[0] == "lab.lang ignored (unknown or invalid)");
+}
