@@ -72,6 +72,7 @@ void frameOnce() {
   io.DisplaySize = ImVec2(static_cast<float>(fbw), static_cast<float>(fbh));
   io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
   fivebar::platform::applyTouchToImGui();
+  fivebar::platform::applyTextProxy();  // the on-screen keyboard's text and keys (issue 12)
 #endif
   if (h.fuzzer) h.fuzzer->inject(ImGui::GetIO(), h.app);
   const double now = glfwGetTime();
@@ -79,6 +80,9 @@ void frameOnce() {
   h.lastTime = now;
   ImGui::NewFrame();
   h.app.frame(dt);
+#ifdef __EMSCRIPTEN__
+  fivebar::platform::syncTextProxy();
+#endif
   ImGui::Render();
   glViewport(0, 0, fbw, fbh);
   const auto bg = h.app.clearColor();

@@ -67,6 +67,10 @@ struct TouchState {
 };
 TouchState g_touch;
 
+EM_JS(void, jsProxyFocus, (int numeric), {
+  if (typeof fivebarProxyFocus === 'function') fivebarProxyFocus(numeric !== 0);
+});
+
 EM_BOOL onTouch(int type, const EmscriptenTouchEvent* e, void*) {
   const double dpr = devicePixelRatio();
   for (int i = 0; i < e->numTouches; ++i) {
@@ -94,6 +98,10 @@ EM_BOOL onTouch(int type, const EmscriptenTouchEvent* e, void*) {
     s.lastCentroid = centroid;
     s.lastSpread = spread;
   } else if (s.active.empty()) {
+    // A tap that ends on a number field: focus the text proxy now, inside the touch event, as
+    // iOS opens its keyboard only then; the field itself activates in the next frames.
+    const fivebar::ui::App* app = currentApp();
+    if (type == EMSCRIPTEN_EVENT_TOUCHEND && app && app->textFieldAt(s.pointer)) jsProxyFocus(1);
     if (s.down || s.justPressed) s.releaseFrame = true;
     s.down = false;
     s.lastSpread = 0.0;
@@ -102,6 +110,59 @@ EM_BOOL onTouch(int type, const EmscriptenTouchEvent* e, void*) {
 }
 
 }  // namespace
+
+namespace {
+EM_JS(int, jsProxyFocused, (), { return typeof fivebarProxyFocused === 'function' && fivebarProxyFocused() ? 1 : 0; });
+// The proxy's value since the last frame into *text (returns 1 when there is one); its key.
+EM_JS(int, jsProxyTake, (char* text, int size, int* key), {
+  if (typeof fivebarProxyTake !== 'function') return 0;
+  var r = fivebarProxyTake();
+  HEAP32[key >> 2] = r.key;
+  if (r.value === null) return 0;
+  stringToUTF8(r.value, text, size);
+  return 1;
+});
+EM_JS(void, jsProxyOpen, (const char* text, int numeric), {
+  if (typeof fivebarProxyOpen === 'function') fivebarProxyOpen(UTF8ToString(text), numeric !== 0);
+});
+EM_JS(void, jsProxyClose, (), { if (typeof fivebarProxyClose === 'function') fivebarProxyClose(); });
+
+unsigned g_proxyField = 0;  // the ImGui id the proxy edits (0: closed)
+int g_injectedKey = -1;     // ImGui key index pressed for one frame by the proxy
+}  // namespace
+
+void applyTextProxy() {
+  ImGuiIO& io = ImGui::GetIO();
+  if (g_injectedKey >= 0) {
+    io.KeysDown[g_injectedKey] = false;
+    g_injectedKey = -1;
+  }
+  if (!jsProxyFocused() && g_proxyField == 0) return;
+  // The proxy owns the keyboard: the canvas' key events (GLFW listens on the window) would type
+  // each character a second time.
+  io.InputQueueCharacters.resize(0);
+  for (bool& k : io.KeysDown) k = false;
+  io.KeyCtrl = io.KeyShift = io.KeyAlt = io.KeySuper = false;
+  char text[256];
+  int key = 0;
+  ui::App* app = currentApp();
+  if (jsProxyTake(text, sizeof text, &key) && app) app->replaceActiveText(text);
+  const int index = key == 1 ? io.KeyMap[ImGuiKey_Enter] : key == 2 ? io.KeyMap[ImGuiKey_Escape]
+                  : key == 3 ? io.KeyMap[ImGuiKey_Tab] : -1;
+  if (index >= 0 && index < static_cast<int>(sizeof io.KeysDown / sizeof io.KeysDown[0])) {
+    io.KeysDown[index] = true;  // released at the next frame
+    g_injectedKey = index;
+  }
+}
+
+void syncTextProxy() {
+  const ui::App* app = currentApp();
+  if (!app) return;
+  const ui::App::TextField f = app->activeTextField();
+  if (f.id != 0 && f.id != g_proxyField) jsProxyOpen(f.text.c_str(), f.numeric ? 1 : 0);
+  else if (f.id == 0 && g_proxyField != 0) jsProxyClose();
+  g_proxyField = f.id;
+}
 
 void applyTouchToImGui() {
   TouchState& s = g_touch;
@@ -190,14 +251,14 @@ EM_JS(void, jsSaveSetting, (const char* key, const char* value), {
 });
 
 EM_JS(char*, jsUrlLanguage, (), {
-  var v = '';
-  try { v = new URLSearchParams(window.location.search).get('lang') || ''; } catch (e) {}
+  var v = "";
+  try { v = new URLSearchParams(window.location.search).get('lang') || ""; } catch (e) {}
   var n = lengthBytesUTF8(v) + 1, p = _malloc(n);
   stringToUTF8(v, p, n);
   return p;
 });
 EM_JS(char*, jsSystemLanguage, (), {
-  var v = (navigator.languages && navigator.languages[0]) || navigator.language || '';
+  var v = (navigator.languages && navigator.languages[0]) || navigator.language || "";
   var n = lengthBytesUTF8(v) + 1, p = _malloc(n);
   stringToUTF8(v, p, n);
   return p;

@@ -15,6 +15,12 @@ void installWebHandlers();
 // panel under them. Emscripten 3.1.6's GLFW mishandles touch (no position), so we
 // detach its touch listeners and feed ImGui ourselves, after the GLFW backend's NewFrame.
 void applyTouchToImGui();
+// The on-screen keyboard (web/textproxy.js): before ImGui::NewFrame, the DOM text proxy's
+// keys and text go to ImGui (the canvas' own key events are dropped while it has the focus, so
+// nothing is typed twice); after App::frame, the proxy opens for a field that became active and
+// closes when the edit ended.
+void applyTextProxy();
+void syncTextProxy();
 // ?fuzz in the page's URL: the seed of the UI fuzzer (?fuzz=SEED, 1 when no value), or 0 = off.
 unsigned fuzzSeedFromUrl();
 

@@ -10,11 +10,13 @@
 #include "ui/strings.hpp"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // the current window's extent and the nav focus (issue 12)
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 
 namespace fivebar::ui {
 
@@ -83,9 +85,19 @@ void App::frame(double elapsedSeconds) {
     welcomeOpen_ = services_->remembersSettings() && services_->loadSetting(kWelcomeKey, "") != "dismissed";
   }
   if (!languageChecked_ && services_) chooseStartLanguage();
+  if (pendingText_) {  // before the panels: the active field draws (and keeps) the proxy's text
+    applyActiveText(*pendingText_);
+    pendingText_.reset();
+  }
   handleKeyboard();
   widgets_.clear();
+  widgetIds_.clear();
+  clippedTexts_ = coveredMarkers_ = 0;
+  clippedWhere_.clear();
   layoutAndDraw();
+  shownClippedWhere_ = clippedWhere_;
+  shownClippedTexts_ = clippedTexts_;
+  shownCoveredMarkers_ = coveredMarkers_;
   if (pendingViews_ && mechFitted_ && jointFitted_) {
     applyDisplay(*pendingViews_, true);  // views in a scenario need the panels' rectangles first
     pendingViews_.reset();
@@ -100,6 +112,53 @@ void App::frame(double elapsedSeconds) {
 void App::mark(const std::string& name) {
   const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
   widgets_[name] = Rect{Vec2(a.x, a.y), Vec2(b.x, b.y)};
+  widgetIds_[ImGui::GetItemID()] = name;
+}
+
+App::TextField App::activeTextField() const {
+  TextField f;
+  const ImGuiContext* g = GImGui;
+  if (!g || !g->ActiveId || g->InputTextState.ID != g->ActiveId) return f;
+  f.id = g->ActiveId;
+  const ImGuiInputTextState& st = g->InputTextState;
+  f.text = st.InitialTextA.Size > 0 ? std::string(st.InitialTextA.Data) : std::string();
+  // Number fields (InputDouble) start with a number: the phone shows its decimal keypad.
+  char* end = nullptr;
+  std::strtod(f.text.c_str(), &end);
+  f.numeric = !f.text.empty() && end && *end == '\0';
+  return f;
+}
+
+bool App::textFieldAt(const Vec2& p) const {
+  for (const auto& [name, r] : widgets_)
+    if (name.rfind("field.", 0) == 0 && r.contains(p)) return true;
+  return false;
+}
+
+// The active field's text becomes `utf8` (cut to its buffer), the cursor at its end; ImGui
+// copies it to the field's own buffer when it draws the field (imgui_widgets.cpp, InputTextEx).
+void App::applyActiveText(const std::string& utf8) {
+  ImGuiContext& g = *GImGui;
+  if (!g.ActiveId || g.InputTextState.ID != g.ActiveId) return;
+  ImGuiInputTextState& st = g.InputTextState;
+  const int cap = std::max(1, st.BufCapacityA);
+  std::string text = utf8.substr(0, static_cast<std::size_t>(cap - 1));
+  const int n = ImTextCountCharsFromUtf8(text.c_str(), text.c_str() + text.size());
+  if (st.TextW.Size < n + 1) st.TextW.resize(n + 1);
+  st.CurLenW = ImTextStrFromUtf8(st.TextW.Data, st.TextW.Size, text.c_str(), text.c_str() + text.size());
+  st.CurLenA = static_cast<int>(text.size());
+  st.Stb.cursor = st.Stb.select_start = st.Stb.select_end = st.CurLenW;
+  st.CursorAnimReset();
+}
+
+// An item that reaches past the right edge of its window's box is cut off there (the windows
+// never scroll sideways): one count per window, measured from ImGui's own extent of the items.
+void App::countOverflow() {
+  const ImGuiWindow* w = ImGui::GetCurrentWindowRead();
+  if (w && !w->ScrollbarX && w->DC.CursorMaxPos.x > w->WorkRect.Max.x + 1.0f) {
+    ++clippedTexts_;
+    clippedWhere_.push_back(w->Name);
+  }
 }
 
 // Every edit made while the pointer is held (a drag, a slider) or a field is active joins
@@ -136,7 +195,10 @@ void App::handleKeyboard() {
 void App::layoutAndDraw() {
   const ImVec2 ds = ImGui::GetIO().DisplaySize;
   const float s = scale_;
-  const float statusH = ImGui::GetFrameHeight() + 2.0f * ImGui::GetStyle().WindowPadding.y;
+  // The status line wraps on a narrow screen: as high as it was last frame (≥ one line, ≤ a third).
+  const float statusLineH = std::clamp(statusContentH_ - ImGui::GetStyle().WindowPadding.y, ImGui::GetFrameHeight(),
+                                       std::max(ImGui::GetFrameHeight(), ds.y / 3.0f));
+  const float statusH = statusLineH + 2.0f * ImGui::GetStyle().WindowPadding.y;
   const float h = std::max(1.0f, ds.y - statusH);
   const bool portrait = ds.x < ds.y * 0.9f;
   float ctrlW = portrait ? ds.x : std::clamp(ds.x * 0.3f, 330.0f * s, 520.0f * s);
@@ -155,27 +217,33 @@ void App::layoutAndDraw() {
   const float mechW = areaW * 0.54f;
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(2 * s, 2 * s));
   place(0, 0, mechW, panelH);
-  if (ImGui::Begin(trLabel("panel.mechanism", "mechanism").c_str(), nullptr, fixed | ImGuiWindowFlags_NoScrollbar))
+  if (ImGui::Begin(trLabel("panel.mechanism", "mechanism").c_str(), nullptr, fixed | ImGuiWindowFlags_NoScrollbar)) {
     drawMechanismPanel();
+    countOverflow();
+  }
   ImGui::End();
   place(mechW, 0, areaW - mechW, panelH);
   const std::string jointTitle = trLabel(opt_.degrees ? "panel.joint_deg" : "panel.joint_rad", "joint");
-  if (ImGui::Begin(jointTitle.c_str(), nullptr, fixed | ImGuiWindowFlags_NoScrollbar)) drawJointPanel();
+  if (ImGui::Begin(jointTitle.c_str(), nullptr, fixed | ImGuiWindowFlags_NoScrollbar)) { drawJointPanel(); countOverflow(); }
   ImGui::End();
   ImGui::PopStyleVar();
   if (opt_.showPlots) {
     place(0, panelH, areaW, plotsH);
-    if (ImGui::Begin(trLabel("panel.plots", "plots").c_str(), nullptr, fixed | ImGuiWindowFlags_NoScrollbar))
+    if (ImGui::Begin(trLabel("panel.plots", "plots").c_str(), nullptr, fixed | ImGuiWindowFlags_NoScrollbar)) {
       drawPlotsWindow();
+      countOverflow();
+    }
     ImGui::End();
   }
   if (portrait) place(0, areaH, ds.x, h - areaH);
   else place(areaW, 0, ctrlW, h);
-  if (ImGui::Begin(trLabel("panel.control", "control").c_str(), nullptr, fixed)) drawControlPanel();
+  if (ImGui::Begin(trLabel("panel.control", "control").c_str(), nullptr, fixed)) { drawControlPanel(); countOverflow(); }
   ImGui::End();
   place(0, h, ds.x, statusH);
-  if (ImGui::Begin("##status", nullptr, fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar))
+  if (ImGui::Begin("##status", nullptr, fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar)) {
     drawStatusLine();
+    countOverflow();
+  }
   ImGui::End();
   if (welcomeOpen_) drawWelcomeCard();
 }
@@ -392,6 +460,23 @@ std::string App::stateJson() const {
   json w = json::object();
   for (const auto& [name, r] : widgets_) w[name] = rect(r);
   j["widgets"] = w;
+  {  // issue 12: what the layout measured in the last frame, and where the keyboard is
+    std::string focus;
+    if (GImGui) {
+      const ImGuiContext& g = *GImGui;
+      const ImGuiID id = g.ActiveId && ImGui::GetIO().WantTextInput ? g.ActiveId
+                         : !g.NavDisableHighlight ? g.NavId : 0;
+      if (id) {
+        const auto it = widgetIds_.find(id);
+        char hex[24];
+        std::snprintf(hex, sizeof hex, "id:%08x", id);
+        focus = it != widgetIds_.end() ? it->second : std::string(hex);
+      }
+    }
+    j["ui"] = {{"clipped_texts", shownClippedTexts_}, {"covered_markers", shownCoveredMarkers_},
+               {"nav_focus", focus}, {"clipped_in", shownClippedWhere_},
+               {"text_input", GImGui ? ImGui::GetIO().WantTextInput : false}};
+  }
   return j.dump();
 }
 

@@ -115,6 +115,19 @@ class App {
   double mapCostMs() const { return mapCostMs_; }
   bool welcomeOpen() const { return welcomeOpen_; }
 
+  // The on-screen keyboard (issue 12, part 3): the platform mirrors the active ImGui text field
+  // into a DOM <input>. activeTextField() says which field is being edited (id 0: none), with
+  // its text when the edit began; replaceActiveText() puts the DOM input's text into it (at the
+  // next frame, before the panels draw); textFieldAt() is true over a number or text field.
+  struct TextField {
+    unsigned id = 0;
+    bool numeric = false;
+    std::string text;
+  };
+  TextField activeTextField() const;
+  void replaceActiveText(const std::string& utf8) { pendingText_ = utf8; }
+  bool textFieldAt(const Vec2& p) const;
+
  private:
   void handleKeyboard();
   void layoutAndDraw();
@@ -131,7 +144,10 @@ class App {
   void drawFileSection();
   void drawPlotsWindow();
   void drawStatusLine();
-  void drawLegend(bool mechanism, const Rect& r);
+  void drawLegend(bool mechanism, const Rect& r, const std::vector<Vec2>& markers);
+  void drawLegendButton(bool mechanism);
+  void countOverflow();
+  void applyActiveText(const std::string& utf8);  // the current window's items wider than its box → clippedTexts_
   // issue 13: classification, proximity map, force draft, welcome card
   void updateClassification();
   void refreshProximityMaps();
@@ -188,6 +204,16 @@ class App {
   double mapCostMs_ = 0.0;
   bool welcomeOpen_ = false, welcomeChecked_ = false;
   bool languageChecked_ = false, languageFromDocument_ = false;
+  // issue 12: legends [mechanism, joint]: -1 automatic, 0 folded, 1 unfolded by the student
+  int legendChoice_[2] = {-1, -1};
+  bool legendOpen_[2] = {false, false};
+  Rect legendHeader_[2];
+  int clippedTexts_ = 0, coveredMarkers_ = 0;        // counted while drawing the frame
+  float statusContentH_ = 0.0f;  // px the status line took in the last frame (it wraps on a phone)
+  int shownClippedTexts_ = 0, shownCoveredMarkers_ = 0;  // of the last complete frame
+  std::vector<std::string> clippedWhere_, shownClippedWhere_;  // the windows (or "tabs", "legend.…")
+  std::map<unsigned, std::string> widgetIds_;        // ImGui id → widget name (nav focus)
+  std::optional<std::string> pendingText_;           // the text proxy's value for the active field
 };
 
 }  // namespace fivebar::ui

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace fivebar::ui {
 
@@ -21,19 +22,34 @@ const char* signLabel(Sign s) { return s == Sign::Plus ? "+" : s == Sign::Minus 
 void matrixPair(const char* id, const char* nameA, const Mat2* a, const char* nameB, const Mat2* b,
                 const char* missingB = nullptr) {
   const float cw = ImGui::GetFontSize() * 5.2f;
+  // A narrow panel (a phone): one matrix under the other instead of side by side.
+  const float pairW = cw * 4.25f + 10.0f * ImGui::GetStyle().CellPadding.x;
+  if (nameB && pairW > ImGui::GetContentRegionAvail().x) {
+    const std::string idA = std::string(id) + "a", idB = std::string(id) + "b";
+    matrixPair(idA.c_str(), nameA, a, nullptr, nullptr);
+    if (b) {
+      matrixPair(idB.c_str(), nameB, b, nullptr, nullptr);
+    } else {
+      ImGui::TextUnformatted(nameB);
+      if (missingB) ImGui::TextDisabled("%s", missingB);
+    }
+    return;
+  }
   const float x0 = ImGui::GetCursorPosX();
   ImGui::TextUnformatted(nameA);
   if (nameB) {
     ImGui::SameLine(x0 + cw * 2.25f + 3.0f * ImGui::GetStyle().CellPadding.x * 2.0f);
     ImGui::TextUnformatted(nameB);
   }
-  if (!ImGui::BeginTable(id, 5, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_NoHostExtendX)) return;
-  for (int c = 0; c < 5; ++c) ImGui::TableSetupColumn(nullptr, ImGuiTableColumnFlags_WidthFixed, c == 2 ? cw * 0.25f : cw);
+  const int columns = nameB ? 5 : 2;
+  if (!ImGui::BeginTable(id, columns, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_NoHostExtendX)) return;
+  for (int c = 0; c < columns; ++c) ImGui::TableSetupColumn(nullptr, ImGuiTableColumnFlags_WidthFixed, c == 2 ? cw * 0.25f : cw);
   for (int i = 0; i < 2; ++i) {
     ImGui::TableNextRow();
     for (int j = 0; j < 2; ++j) {
       ImGui::TableSetColumnIndex(j);
       if (a) ImGui::Text("%+.5f", (*a)(i, j));
+      if (columns == 2) continue;
       ImGui::TableSetColumnIndex(3 + j);
       if (b) ImGui::Text("%+.5f", (*b)(i, j));
       else if (missingB && i == 0 && j == 0) ImGui::TextDisabled("%s", missingB);
@@ -82,6 +98,16 @@ void App::drawControlPanel() {
     full += ImGui::CalcTextSize(tabLabel(static_cast<Tab>(i), false)).x + 2.0f * ImGui::GetStyle().FramePadding.x +
             ImGui::GetStyle().ItemInnerSpacing.x;
   const bool narrow = full > ImGui::GetContentRegionAvail().x;
+  if (narrow) {  // even the short labels cut off: ImGui would shrink the tabs to "Le…"
+    float shortW = 0.0f;
+    for (int i = 0; i < kTabCount; ++i)
+      shortW += ImGui::CalcTextSize(tabLabel(static_cast<Tab>(i), true)).x + 2.0f * ImGui::GetStyle().FramePadding.x +
+                ImGui::GetStyle().ItemInnerSpacing.x;
+    if (shortW > ImGui::GetContentRegionAvail().x) {
+      ++clippedTexts_;
+      clippedWhere_.push_back("tabs");
+    }
+  }
   for (int i = 0; i < kTabCount; ++i) {
     ImGuiTabItemFlags flags = requestTab_ == i ? ImGuiTabItemFlags_SetSelected : 0;
     char label[48];
@@ -99,6 +125,7 @@ void App::drawControlPanel() {
         case Tab::Jacobian: drawJacobianTab(); break;
         case Tab::Lessons: drawLessonsTab(); break;
       }
+      countOverflow();
       ImGui::EndChild();
       ImGui::EndTabItem();
     }
@@ -152,15 +179,15 @@ void App::drawKinematicsTab() {
   // One notation: the labels of the pose itself, as the solution lists below show them
   // (0 exactly on a singularity), with the branch the robot continues on named next to a 0.
   const Branch& pl = lab_.poseLabels();
-  ImGui::Text(tr("kin.labels"), signLabel(pl.assembly), signLabel(pl.working1), signLabel(pl.working2));
+  textWrappedF(tr("kin.labels"), signLabel(pl.assembly), signLabel(pl.working1), signLabel(pl.working2));
   mark("kinematics.labels");
   helpMarker(tr("kin.labels_tip"));
   if (pl.assembly == Sign::Zero || pl.working1 == Sign::Zero || pl.working2 == Sign::Zero)
-    ImGui::TextDisabled(tr("kin.continuing"), signLabel(b.assembly), signLabel(b.working1), signLabel(b.working2));
+    textWrappedDisabledF(tr("kin.continuing"), signLabel(b.assembly), signLabel(b.working1), signLabel(b.working2));
   if (lab_.mode() == KinematicsMode::Forward) {
     ImGui::TextUnformatted(tr("kin.fk_solutions"));
     const ForwardSolutions& fk = lab_.forwardSolutions();
-    if (fk.count == 0) ImGui::TextDisabled("%s", trText(describe(fk.reach, true)).c_str());
+    if (fk.count == 0) textWrappedDisabledF("%s", trText(describe(fk.reach, true)).c_str());
     for (int i = 0; i < fk.count; ++i) {
       char label[128];
       std::snprintf(label, sizeof label, tr("kin.fk_row"), signLabel(fk.assembly[i]),
@@ -171,7 +198,7 @@ void App::drawKinematicsTab() {
   } else {
     ImGui::TextUnformatted(tr("kin.ik_solutions"));
     const InverseSolutions& ik = lab_.inverseSolutions();
-    if (ik.count == 0) ImGui::TextDisabled("%s", trText(describe(ik.reach, false)).c_str());
+    if (ik.count == 0) textWrappedDisabledF("%s", trText(describe(ik.reach, false)).c_str());
     for (int i = 0; i < ik.count; ++i) {
       char label[160];
       const double kk = opt_.degrees ? 180.0 / kPi : 1.0;
@@ -231,14 +258,15 @@ void App::drawDesignTab() {
   }
   if (changed) lab_.setDesign(d);
   if (ImGui::Button(trLabel("design.reset", "design_reset").c_str())) lab_.resetDesign();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("design.reset_tip"));
   mark("design.reset");
   const Message* m = lab_.lastMessage();
   if (m && m->severity == Severity::Error && m->text.rfind("design not applied", 0) == 0 &&
       lab_.wallClock() - m->wallTime < 6.0)
-    ImGui::TextColored(col4(palette(opt_.theme).error), "%s", trText(m->text).c_str());
+    textWrappedColoredF(palette(opt_.theme).error, "%s", trText(m->text).c_str());
   ImGui::Separator();
   const LociSet& L = lab_.loci();
-  ImGui::Text(tr("design.loci_count"), L.curves.size(), L.points.size());
+  textWrappedF(tr("design.loci_count"), L.curves.size(), L.points.size());
 }
 
 void App::drawDynamicsTab() {
@@ -276,8 +304,10 @@ void App::drawControlTab() {
   sameLineIfFits(ImGui::CalcTextSize(tr("ctrl.reset")).x + 2.0f * ImGui::GetStyle().FramePadding.x);
   if (ImGui::Button(trLabel("ctrl.reset", "reset").c_str())) lab_.reset();
   mark("control.reset");
-  ImGui::SameLine();
-  ImGui::Text("t = %.3f s", lab_.simTime());
+  char now[48];
+  std::snprintf(now, sizeof now, "t = %.3f s", lab_.simTime());
+  sameLineIfFits(ImGui::CalcTextSize(now).x);
+  ImGui::TextUnformatted(now);
   float speed = static_cast<float>(lab_.speed());
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10);
   if (ImGui::SliderFloat(trLabel("ctrl.speed", "speed").c_str(), &speed, static_cast<float>(kMinSpeed), static_cast<float>(kMaxSpeed), "%.2f×",
@@ -313,20 +343,20 @@ void App::drawControlTab() {
   drawForceEntry();
   ImGui::Separator();
   const State& st = lab_.simState();
-  ImGui::Text("τ = (%+.3e, %+.3e) N·m  |τ| = %.2e", st.tau.x(), st.tau.y(), st.tau.norm());
-  ImGui::TextColored(col4(pal.textDim), "θ1 − θ1d = %+.3e   θ2 − θ2d = %+.3e rad", lab_.pose().q.x() - st.setpoint.x(),
+  textWrappedF("τ = (%+.3e, %+.3e) N·m  |τ| = %.2e", st.tau.x(), st.tau.y(), st.tau.norm());
+  textWrappedColoredF(pal.textDim, "θ1 − θ1d = %+.3e   θ2 − θ2d = %+.3e rad", lab_.pose().q.x() - st.setpoint.x(),
                      lab_.pose().q.y() - st.setpoint.y());
 }
 
 void App::drawJacobianTab() {
   const Palette& pal = palette(opt_.theme);
   const Kinetostatics& k = lab_.kinetostatics();
-  ImGui::Text(tr("jac.configuration"), classificationText(status_.kind),
+  textWrappedF(tr("jac.configuration"), classificationText(status_.kind),
               status_.kind == SingularityKind::Regular ? "" : status_.exact ? tr("jac.exactly") : tr("jac.within"));
-  ImGui::Text(tr("jac.proximity"), k.parallelProximity, k.serialProximity[0], k.serialProximity[1]);
+  textWrappedF(tr("jac.proximity"), k.parallelProximity, k.serialProximity[0], k.serialProximity[1]);
   helpMarker(tr("jac.proximity_tip"));
   matrixPair("##AB", "A = ∂C/∂x [m]", &k.m.A, "B = ∂C/∂q [m²/rad]", &k.m.B);
-  ImGui::Text("det A = %+.6e    det B = %+.6e", k.m.detA, k.m.detB);
+  textWrappedF("det A = %+.6e    det B = %+.6e", k.m.detA, k.m.detB);
   matrixPair("##J", "J = −A⁻¹B [m/rad]", k.J ? &*k.J : nullptr, "J_inv = −B⁻¹A [rad/m]", k.Jinv ? &*k.Jinv : nullptr,
              tr("jac.missing"));
   auto wrapped = [](ImU32 c, const char* text) {
@@ -338,28 +368,28 @@ void App::drawJacobianTab() {
   if (!k.Jinv) wrapped(pal.serial, tr("jac.no_jinv"));
   const Ellipses& E = lab_.ellipses();
   if (E.defined) {
-    if (E.jUnbounded) ImGui::Text(tr("jac.sv_inf"), E.svdJ.s.y());
-    else ImGui::Text(tr("jac.sv"), E.svdJ.s.x(), E.svdJ.s.y());
+    if (E.jUnbounded) textWrappedF(tr("jac.sv_inf"), E.svdJ.s.y());
+    else textWrappedF(tr("jac.sv"), E.svdJ.s.x(), E.svdJ.s.y());
   }
   ImGui::Separator();
   // Statics for the current force.
   const Vec2 f = lab_.force();
   const StaticsResult& st = lab_.statics();
-  ImGui::Text(tr("jac.statics"), f.x(), f.y());
+  textWrappedF(tr("jac.statics"), f.x(), f.y());
   if (f.norm() == 0.0) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
     ImGui::TextWrapped("%s", tr("jac.no_force"));
     ImGui::PopStyleColor();
   } else if (st.result == StaticsCase::Unique) {
-    ImGui::Text("τ = −Jᵀf = (%+.6f, %+.6f) N·m   (eq. 4)", st.tau.x(), st.tau.y());
+    textWrappedF("τ = −Jᵀf = (%+.6f, %+.6f) N·m   (eq. 4)", st.tau.x(), st.tau.y());
   } else if (st.result == StaticsCase::Line) {
     wrapped(pal.ok, tr("jac.line"));
-    if (st.hasSlope) ImGui::Text("τ2 = %.4f·τ1 %+.4f N·m   (eq. 16)", st.slope, st.intercept);
-    ImGui::Text("τ = (%+.4f, %+.4f) + s·(%+.4f, %+.4f)", st.tau.x(), st.tau.y(), st.lineDir.x(), st.lineDir.y());
-    ImGui::Text(tr("jac.residual"), st.residual, kResistTol);
+    if (st.hasSlope) textWrappedF("τ2 = %.4f·τ1 %+.4f N·m   (eq. 16)", st.slope, st.intercept);
+    textWrappedF("τ = (%+.4f, %+.4f) + s·(%+.4f, %+.4f)", st.tau.x(), st.tau.y(), st.lineDir.x(), st.lineDir.y());
+    textWrappedF(tr("jac.residual"), st.residual, kResistTol);
   } else {
     wrapped(pal.error, tr("jac.not_resisted"));
-    ImGui::Text(tr("jac.residual_across"), st.residual, kResistTol);
+    textWrappedF(tr("jac.residual_across"), st.residual, kResistTol);
   }
   drawSetpointStatics();
   ImGui::Separator();

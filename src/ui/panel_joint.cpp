@@ -159,14 +159,18 @@ void App::drawJointPanel() {
   c.dl->AddCircleFilled(rp, 6.0f * scale_, pal.robot);
   c.dl->AddCircle(rp, 6.0f * scale_, pal.jointOutline, 0, 1.5f * scale_);
   drawLabel(c, Vec2(rp.x + 9 * scale_, rp.y - 20 * scale_), pal.text, tr("joint.robot"));
-  if (opt_.showLegend) drawLegend(false, r);
+  if (opt_.showLegend) drawLegend(false, r, {Vec2(rp.x, rp.y), sp});
   if (opt_.showMap) drawProximityScale(r);
   if (hovered) {
     const Vec2 w = jointView_.toWorld(mouse, r);
     char buf[64];
     if (opt_.degrees) std::snprintf(buf, sizeof buf, "θ1 %.2f°  θ2 %.2f°", w.x() * valueScale, w.y() * valueScale);
     else std::snprintf(buf, sizeof buf, "θ1 %.4f  θ2 %.4f rad", w.x(), w.y());
-    drawLabel(c, Vec2(r.min.x() + 6 * scale_, r.max.y() - 40 * scale_), pal.textDim, buf);
+    // Bottom edge, on the side the legend does not take.
+    const bool legendLeft = !opt_.showLegend || legendHeader_[1].min.x() < r.center().x();
+    const float bw = ImGui::CalcTextSize(buf).x;
+    const double x = legendLeft && opt_.showLegend ? r.max.x() - bw - 8 * scale_ : r.min.x() + 6 * scale_;
+    drawLabel(c, Vec2(x, r.max.y() - 40 * scale_), pal.textDim, buf);
   }
   c.dl->PopClipRect();
   // Top right corner, as wide as its label in the current language.
@@ -174,6 +178,7 @@ void App::drawJointPanel() {
   ImGui::SetCursorScreenPos(ImVec2(static_cast<float>(r.max.x()) - fitW - 4.0f * scale_, static_cast<float>(r.min.y() + 4 * scale_)));
   if (ImGui::SmallButton(trLabel("btn.fit", "fit_joint").c_str())) fitJoint(r);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("joint.fit_tip"));
+  if (opt_.showLegend) drawLegendButton(false);
 }
 
 }  // namespace fivebar::ui

@@ -109,6 +109,7 @@ void App::drawLessonBanner() {
   if (ImGui::SmallButton(trLabel("lesson.close", "close").c_str())) lab_.closeLesson();
   mark("lesson.close");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("lesson.close_tip"));
+  countOverflow();
   ImGui::EndChild();
   ImGui::PopStyleColor();
 }

@@ -23,6 +23,8 @@ constexpr double kXdotToMetres = 0.35;  // m per (m/s per rad/s)
 constexpr double kFToMetres = 0.006;    // m per (N per N·m)
 constexpr double kForceArrowMetresPerNewton = 0.012;
 constexpr double kMaxArrowMetres = 0.25;
+constexpr double kLegendMarkerRadiusPx = 8.0;  // a marker's drawn radius plus a margin (× UI scale)
+constexpr double kLegendMaxShare = 0.3;        // an unfolded legend takes at most this part of a panel
 
 Rect reserveCanvas(const char* id) {
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
@@ -187,7 +189,11 @@ void App::drawMechanismPanel() {
     drawSegment(c, s.p, tip, col, 2.0f * scale_, LineStyle::Dashed);
     drawLabel(c, c.toScreen(tip) + Vec2(6 * scale_, 0), col, tr("mech.f_draft"));
   }
-  if (opt_.showLegend) drawLegend(true, r);
+  if (opt_.showLegend) {
+    std::vector<Vec2> markers;
+    for (const Vec2& m : {Vec2(0, 0), Vec2(d.l5, 0), s.b1, s.b2, s.p}) markers.push_back(c.toScreen(m));
+    drawLegend(true, r, markers);
+  }
   if (opt_.showMap) drawProximityScale(r);
   c.dl->PopClipRect();
   // Fit button in the corner.
@@ -196,9 +202,15 @@ void App::drawMechanismPanel() {
   ImGui::SetCursorScreenPos(ImVec2(static_cast<float>(r.max.x()) - fitW - 4.0f * scale_, static_cast<float>(r.min.y() + 4 * scale_)));
   if (ImGui::SmallButton(trLabel("btn.fit", "fit_mech").c_str())) { fitMechanism(r); mechUserView_ = false; }
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("mech.fit_tip"));
+  if (opt_.showLegend) drawLegendButton(true);
 }
 
-void App::drawLegend(bool mechanism, const Rect& r) {
+// The legend of a panel: a "Legend" header button with the rows below it, in the first corner
+// (bottom left, top left, bottom right, top right below Fit) where the box lies inside the
+// panel and covers none of the markers (the joints and P; ROBOT and the setpoint). When no
+// corner is free, or the box would take more than kLegendMaxShare of the panel, only the
+// header shows, folded; a tap on it unfolds the rows (the student's choice then wins).
+void App::drawLegend(bool mechanism, const Rect& r, const std::vector<Vec2>& markers) {
   const Palette& pal = palette(opt_.theme);
   ImDrawList* dl = ImGui::GetWindowDrawList();
   struct Entry { ImU32 col; LineStyle style; const char* name; const char* tip; bool fill; };
@@ -224,24 +236,75 @@ void App::drawLegend(bool mechanism, const Rect& r) {
   };
   const Entry* items = mechanism ? mech : joint;
   const int n = 7;
-  const float lh = ImGui::GetTextLineHeight() + 2.0f * scale_;
+  const int which = mechanism ? 0 : 1;
+  const float s = scale_;
+  const float lh = ImGui::GetTextLineHeight() + 2.0f * s;
   float w = 0;
   for (int i = 0; i < n; ++i) w = std::max(w, ImGui::CalcTextSize(tr(items[i].name)).x);
-  // Bottom-left corner: the robot and the loci mostly live in the upper part.
-  const ImVec2 origin(static_cast<float>(r.min.x() + 6 * scale_),
-                      static_cast<float>(r.max.y() - n * lh - 30 * scale_));
-  const ImVec2 end(origin.x + w + 44 * scale_, origin.y + n * lh + 6 * scale_);
+  const std::string header = std::string(tr("opt.legend")) + "  ▾";
+  const float headerW = smallButtonWidth(header.c_str()), headerH = ImGui::GetFrameHeight();
+  const float boxW = std::max(w + 44.0f * s, headerW), boxH = headerH + n * lh + 8.0f * s;
+  const float margin = 6.0f * s, ticks = 24.0f * s;  // the bottom row holds the axis tick labels
+  const float fitH = ImGui::GetFrameHeight() + 8.0f * s;
+  auto corners = [&](float bw, float bh) {
+    std::vector<Rect> c;
+    const double x0 = r.min.x() + margin, x1 = r.max.x() - margin - bw;
+    const double yb = r.max.y() - ticks - bh, yt = r.min.y() + margin;
+    c.push_back(Rect{Vec2(x0, yb), Vec2(x0 + bw, yb + bh)});
+    c.push_back(Rect{Vec2(x0, yt), Vec2(x0 + bw, yt + bh)});
+    c.push_back(Rect{Vec2(x1, yb), Vec2(x1 + bw, yb + bh)});
+    if (!opt_.showMap) c.push_back(Rect{Vec2(x1, r.min.y() + fitH), Vec2(x1 + bw, r.min.y() + fitH + bh)});
+    return c;
+  };
+  const double markerR = kLegendMarkerRadiusPx * s;
+  auto covers = [&](const Rect& b) {
+    int k = 0;
+    for (const Vec2& m : markers)
+      if (m.x() > b.min.x() - markerR && m.x() < b.max.x() + markerR && m.y() > b.min.y() - markerR &&
+          m.y() < b.max.y() + markerR)
+        ++k;
+    return k;
+  };
+  auto inside = [&](const Rect& b) {
+    return b.min.x() >= r.min.x() && b.max.x() <= r.max.x() && b.min.y() >= r.min.y() && b.max.y() <= r.max.y();
+  };
+  const double share = static_cast<double>(boxW) * boxH / std::max(1.0, r.size().x() * r.size().y());
+  bool open = legendChoice_[which] == 1;
+  Rect box;
+  bool placed = false;
+  if (legendChoice_[which] != 0) {
+    for (const Rect& c : corners(boxW, boxH))
+      if (inside(c) && covers(c) == 0) { box = c; placed = true; break; }
+    if (legendChoice_[which] == -1) open = placed && share <= kLegendMaxShare;
+    if (open && !placed) box = corners(boxW, boxH).front();  // unfolded by the student
+  }
+  if (!open) {
+    placed = false;
+    for (const Rect& c : corners(headerW, headerH))
+      if (inside(c) && covers(c) == 0) { box = c; placed = true; break; }
+    if (!placed) box = corners(headerW, headerH).front();
+  }
+  legendOpen_[which] = open;
+  legendHeader_[which] = Rect{box.min, Vec2(box.min.x() + headerW, box.min.y() + headerH)};
+  widgets_[mechanism ? "legend.mechanism" : "legend.joint"] = box;
+  coveredMarkers_ += covers(box);
+  if (!inside(box)) {
+    ++clippedTexts_;
+    clippedWhere_.push_back(mechanism ? "legend.mechanism" : "legend.joint");
+  }
+  if (!open) return;  // the header button is drawn by drawLegendButton, after the canvas
+  const ImVec2 origin = toIm(box.min), end = toIm(box.max);
   dl->AddRectFilled(origin, end, (pal.canvas & 0x00FFFFFF) | 0xD0000000u, 4.0f);
   const Vec2 mouse(ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y);
   for (int i = 0; i < n; ++i) {
-    const float y = origin.y + 3 * scale_ + i * lh + lh * 0.5f;
-    const ImVec2 a(origin.x + 6 * scale_, y), b(origin.x + 32 * scale_, y);
+    const float y = origin.y + headerH + 3 * s + i * lh + lh * 0.5f;
+    const ImVec2 a(origin.x + 6 * s, y), b(origin.x + 32 * s, y);
     if (items[i].fill) {
-      dl->AddRectFilled(ImVec2(a.x, y - 5 * scale_), ImVec2(b.x, y + 5 * scale_), items[i].col);
+      dl->AddRectFilled(ImVec2(a.x, y - 5 * s), ImVec2(b.x, y + 5 * s), items[i].col);
     } else {
-      strokeScreenSegment(dl, a, b, items[i].col, 2.5f * scale_, items[i].style, scale_);
+      strokeScreenSegment(dl, a, b, items[i].col, 2.5f * s, items[i].style, s);
     }
-    dl->AddText(ImVec2(b.x + 6 * scale_, y - ImGui::GetTextLineHeight() * 0.5f), pal.text, tr(items[i].name));
+    dl->AddText(ImVec2(b.x + 6 * s, y - ImGui::GetTextLineHeight() * 0.5f), pal.text, tr(items[i].name));
     const Rect row{Vec2(origin.x, y - lh * 0.5), Vec2(end.x, y + lh * 0.5)};
     if (row.contains(mouse) && ImGui::IsWindowHovered()) {
       ImGui::BeginTooltip();
@@ -251,6 +314,16 @@ void App::drawLegend(bool mechanism, const Rect& r) {
       ImGui::EndTooltip();
     }
   }
+}
+
+// The legend's fold / unfold button (after the canvas, like Fit, so that it takes the click).
+void App::drawLegendButton(bool mechanism) {
+  const int which = mechanism ? 0 : 1;
+  const std::string label = std::string(tr("opt.legend")) + (legendOpen_[which] ? "  ▾" : "  ▸") +
+                            (mechanism ? "###legend_mech" : "###legend_joint");
+  ImGui::SetCursorScreenPos(toIm(legendHeader_[which].min));
+  if (ImGui::SmallButton(label.c_str())) legendChoice_[which] = legendOpen_[which] ? 0 : 1;
+  mark(mechanism ? "legend.mechanism.button" : "legend.joint.button");
 }
 
 }  // namespace fivebar::ui

@@ -199,8 +199,8 @@ void App::drawSetpointStatics() {
     }
   } else if (st.result == StaticsCase::Line) {
     wrappedColored(pal.ok, tr("sps.line"));
-    if (st.hasSlope) ImGui::Text("τ2 = %.4f·τ1 %+.4f N·m", st.slope, st.intercept);
-    ImGui::Text("τ = (%+.4f, %+.4f) + s·(%+.4f, %+.4f) N·m", st.tau.x(), st.tau.y(), st.lineDir.x(), st.lineDir.y());
+    if (st.hasSlope) textWrappedF("τ2 = %.4f·τ1 %+.4f N·m", st.slope, st.intercept);
+    textWrappedF("τ = (%+.4f, %+.4f) + s·(%+.4f, %+.4f) N·m", st.tau.x(), st.tau.y(), st.lineDir.x(), st.lineDir.y());
   } else {
     std::snprintf(buf, sizeof buf, tr("sps.not_resisted"), st.residual);
     wrappedColored(pal.error, buf);

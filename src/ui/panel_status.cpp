@@ -4,6 +4,7 @@
 #include "fivebar/locus_point.hpp"
 #include "ui/app.hpp"
 #include "ui/strings.hpp"
+#include "ui/widgets.hpp"
 
 #include <imgui.h>
 
@@ -35,9 +36,13 @@ void App::drawStatusLine() {
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(tr("status.class_tip"), kSingularProximityTol, kSingularProximityTol * kSingularHysteresis,
                       status_.exact ? tr("status.exact") : "");
-  ImGui::SameLine();
-  ImGui::Text("det A %+.3e  det B %+.3e", k.m.detA, k.m.detB);
-  ImGui::SameLine();
+  // The line wraps where the next part would not fit (a phone): each part is measured first.
+  auto fits = [](const char* text) { sameLineIfFits(ImGui::CalcTextSize(text).x); };
+  char dets[96];
+  std::snprintf(dets, sizeof dets, "det A %+.3e  det B %+.3e", k.m.detA, k.m.detB);
+  fits(dets);
+  ImGui::TextUnformatted(dets);
+  sameLineIfFits(ImGui::GetFontSize() * 6);
   const float prox = static_cast<float>(status_.proximity);
   const bool near = status_.kind != SingularityKind::Regular;
   ImGui::PushStyleColor(ImGuiCol_PlotHistogram,
@@ -48,36 +53,47 @@ void App::drawStatusLine() {
   ImGui::PopStyleColor();
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(tr("status.meter_tip"), kSingularProximityTol);
-  ImGui::SameLine();
   const SetpointPlace place = locateSetpoint(lab_.design(), lab_.setpoint(), lab_.branch().assembly);
   if (place.source == SetpointSource::Free) {
+    fits(tr("status.sp_free"));
     ImGui::TextDisabled("%s", tr("status.sp_free"));
   } else {
     const bool serial = place.source == SetpointSource::Serial;
-    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(serial ? pal.serial : pal.parallel), tr("status.sp_on"),
-                       tr(serial ? "word.serial" : "word.parallel"));
-    ImGui::SameLine();
-    ImGui::TextDisabled("(%s %.1e)", serial ? "det B" : "det A", serial ? place.detB : place.detA);
+    char where[160];
+    std::snprintf(where, sizeof where, tr("status.sp_on"), tr(serial ? "word.serial" : "word.parallel"));
+    fits(where);
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(serial ? pal.serial : pal.parallel), "%s", where);
+    std::snprintf(where, sizeof where, "(%s %.1e)", serial ? "det B" : "det A", serial ? place.detB : place.detA);
+    fits(where);
+    ImGui::TextDisabled("%s", where);
   }
   mark("status.setpoint");
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(tr("status.sp_tip"), kOnLocusTol, place.offset, place.detA, place.detB);
-  ImGui::SameLine();
-  ImGui::Text("t = %.2f s %s", lab_.simTime(),
-              lab_.running() ? tr("status.running") : lab_.simulationActive() ? tr("status.paused") : "");
-  ImGui::SameLine();
-  ImGui::TextDisabled("%.0f FPS %.2f ms", stats_.fps, stats_.lastFrameCpuMs);
+  char when[96];
+  std::snprintf(when, sizeof when, "t = %.2f s %s", lab_.simTime(),
+                lab_.running() ? tr("status.running") : lab_.simulationActive() ? tr("status.paused") : "");
+  fits(when);
+  ImGui::TextUnformatted(when);
+  std::snprintf(when, sizeof when, "%.0f FPS %.2f ms", stats_.fps, stats_.lastFrameCpuMs);
+  fits(when);
+  ImGui::TextDisabled("%s", when);
   if (const ControlStatus cs = lab_.simOutputs().control; lab_.simulationActive() && (cs.saturated || cs.regularised)) {
-    ImGui::SameLine();  // where the law is not delivered exactly (the CSV's control_limited column)
-    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(pal.warning), "%s",
-                       tr(cs.regularised ? "status.regularised" : "status.limited"));
+    const char* law = tr(cs.regularised ? "status.regularised" : "status.limited");
+    fits(law);  // where the law is not delivered exactly (the CSV's control_limited column)
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(pal.warning), "%s", law);
   }
   const Message* m = lab_.lastMessage();
   if (m && lab_.wallClock() - m->wallTime < 8.0) {
-    ImGui::SameLine();
+    const std::string shown = trText(m->text);
+    fits(shown.c_str());
     const ImU32 col = m->severity == Severity::Error ? pal.error : m->severity == Severity::Warning ? pal.warning : pal.text;
-    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(col), "  %s", trText(m->text).c_str());
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(col));
+    ImGui::TextWrapped("%s", shown.c_str());  // a long message wraps on its own lines
+    ImGui::PopStyleColor();
   }
+  // The height the line took, for the next frame's layout (1 line on a wide screen).
+  statusContentH_ = ImGui::GetCursorPosY() - ImGui::GetStyle().ItemSpacing.y;
 }
 
 }  // namespace fivebar::ui

@@ -3,6 +3,8 @@
 #include <imgui.h>
 
 #include <cmath>
+#include <cstdarg>
+#include <cstdio>
 #include <unordered_map>
 
 namespace fivebar::ui {
@@ -15,8 +17,41 @@ std::unordered_map<ImGuiID, double>& pendingEdits() {
 }
 }  // namespace
 
+namespace {
+void wrappedV(ImU32 col, bool colored, const char* fmt, va_list args) {
+  char buf[1024];
+  std::vsnprintf(buf, sizeof buf, fmt, args);
+  if (colored) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(col));
+  ImGui::PushTextWrapPos(0.0f);
+  ImGui::TextUnformatted(buf);
+  ImGui::PopTextWrapPos();
+  if (colored) ImGui::PopStyleColor();
+}
+}  // namespace
+
+void textWrappedF(const char* fmt, ...) {
+  va_list args;
+  va_start(args, fmt);
+  wrappedV(0, false, fmt, args);
+  va_end(args);
+}
+
+void textWrappedColoredF(ImU32 col, const char* fmt, ...) {
+  va_list args;
+  va_start(args, fmt);
+  wrappedV(col, true, fmt, args);
+  va_end(args);
+}
+
+void textWrappedDisabledF(const char* fmt, ...) {
+  va_list args;
+  va_start(args, fmt);
+  wrappedV(ImGui::GetColorU32(ImGuiCol_TextDisabled), true, fmt, args);
+  va_end(args);
+}
+
 void helpMarker(const char* text) {
-  ImGui::SameLine();
+  sameLineIfFits(ImGui::CalcTextSize("(?)").x);
   ImGui::TextDisabled("(?)");
   if (ImGui::IsItemHovered()) {
     ImGui::BeginTooltip();

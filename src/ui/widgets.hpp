@@ -2,7 +2,15 @@
 // that commits only when the edit ends.
 #pragma once
 
+#include <imgui.h>
+
 namespace fivebar::ui {
+
+// printf-formatted text that wraps at the window's edge instead of running past it (issue 12:
+// nothing cut off on a phone or in a longer language); the colour as ImGui's text colours.
+void textWrappedF(const char* fmt, ...) IM_FMTARGS(1);
+void textWrappedColoredF(ImU32 col, const char* fmt, ...) IM_FMTARGS(2);
+void textWrappedDisabledF(const char* fmt, ...) IM_FMTARGS(1);
 
 // "(?)" after the last item, with a wrapped tooltip.
 void helpMarker(const char* text);

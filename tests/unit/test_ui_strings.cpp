@@ -122,21 +122,14 @@ TEST_CASE("strings: every key the UI sources name is in the English table") {
   static const std::regex key(
       "\"((panel|tab|class|word|opt|btn|mech|joint|legend|help|welcome|prop|kin|design|dyn|ctrl|sp|sps|force|"
       "jac|lesson|lessons|edit|file|plots|map|status|msg)\\.[A-Za-z0-9_]+)\"");
+  // Widget names of the state JSON (mark("tab.Design"), widgets_["legend.joint"], the names in
+  // clippedWhere_) are not keys.
+  static const std::regex widgetNames("(mark|clippedWhere_\\.push_back)\\([^;]*\\);|widgets_\\[[^\\]]*\\]");
   int named = 0;
   for (const auto& e : std::filesystem::directory_iterator(kSource + "/src/ui")) {
-    const std::string text = readAll(e.path());
+    const std::string text = std::regex_replace(readAll(e.path()), widgetNames, "");
     for (auto it = std::sregex_iterator(text.begin(), text.end(), key); it != std::sregex_iterator(); ++it) {
       const std::string k = (*it)[1];
-      if (k == "lesson.check" || k == "lesson.start" || k == "lesson.restart" || k == "lesson.close") {
-        if (lookup("en", k.c_str()) == nullptr) continue;  // also names of widgets in the state JSON
-      }
-      if (k.rfind("design.l", 0) == 0 && k != "design.l5") continue;  // widget names "design.l1"
-      if (k == "design.reset" || k.rfind("force.", 0) == 0 || k.rfind("plots.", 0) == 0 ||
-          k.rfind("status.", 0) == 0 || k.rfind("edit.", 0) == 0 || k.rfind("file.", 0) == 0 ||
-          k.rfind("welcome.", 0) == 0 || k.rfind("options.", 0) == 0) {
-        // also widget names: a key only when the table has it (checked by the lint of the calls)
-        if (lookup("en", k.c_str()) == nullptr) continue;
-      }
       ++named;
       INFO(e.path().filename().string() << " names " << k);
       CHECK(lookup("en", k.c_str()) != nullptr);

@@ -1,0 +1,110 @@
+// Issue 12: every screen a class has, in both languages. At the phone (390×844, touch, DPR 3),
+// the tablet (820×1180, touch, DPR 2), 1280×800 and 1920×1080, in English and Spanish, every
+// tab is visited by a click on it: the app's own counts of texts cut off by their box and of
+// legends over a marker are 0 (state JSON "ui"). The language comes from ?lang=, from
+// navigator.language, and from a link's lab setting. Screenshots land in artifacts/.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { serveSite, launchBrowser, openApp, state, waitFrames, saveArtifact, clickWidget } from './harness.mjs';
+
+const kViewports = [
+  { name: 'phone', width: 390, height: 844, dpr: 3, touch: true },
+  { name: 'tablet', width: 820, height: 1180, dpr: 2, touch: true },
+  { name: 'laptop', width: 1280, height: 800, dpr: 1, touch: false },
+  { name: 'desktop', width: 1920, height: 1080, dpr: 1, touch: false },
+];
+const kTabs = ['Kinematics', 'Design', 'Dynamics', 'Control', 'Jacobian', 'Lessons'];
+
+let server, browser;
+before(async () => { server = await serveSite(); browser = await launchBrowser(); });
+after(async () => { await browser?.close(); await server?.close(); });
+
+for (const v of kViewports)
+  for (const lang of ['en', 'es'])
+    test(`${v.name} ${v.width}×${v.height} DPR ${v.dpr}, ${lang}: every tab — no text cut off, no legend over a marker`,
+         async () => {
+      const { context, page, log } = await openApp(browser, server.url, { ...v, query: `?lang=${lang}` });
+      let s = await state(page);
+      assert.equal(s.lang, lang);
+      assert.equal(await page.evaluate(() => document.documentElement.lang), lang);
+      const counts = [];
+      for (const tab of kTabs) {
+        await clickWidget(page, `tab.${tab}`);
+        await waitFrames(page, 3);
+        s = await state(page);
+        assert.equal(s.tab, tab, `the click on tab.${tab} switched the tab`);
+        counts.push(`${tab}: ${s.ui.clipped_texts}/${s.ui.covered_markers}`);
+        assert.equal(s.ui.clipped_texts, 0, `${tab}: texts cut off in ${JSON.stringify(s.ui.clipped_in)}`);
+        assert.equal(s.ui.covered_markers, 0, `${tab}: legend over a marker`);
+        if ((v.name === 'phone' || v.name === 'laptop') && (tab === 'Kinematics' || tab === 'Lessons'))
+          await saveArtifact(`screens-${v.name}-${lang}-${tab}.png`, await page.locator('#canvas').screenshot());
+      }
+      console.log(`${v.name} ${lang} clipped/covered: ${counts.join(', ')}`);
+      assert.deepEqual(log.errors, []);
+      await context.close();
+    });
+
+test('the language follows navigator.language (es-ES) and a link keeps it', async () => {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, locale: 'es-ES' });
+  await context.addInitScript(() => { try { localStorage.setItem('fivebar.welcome', 'dismissed'); } catch (e) {} });
+  const page = await context.newPage();
+  await page.goto(server.url);
+  await waitFrames(page, 3);
+  let s = await state(page);
+  assert.equal(s.lang, 'es');
+  const scenario = JSON.parse(await page.evaluate(() => Module.ccall('fivebar_scenario_json', 'string', [], [])));
+  assert.equal(scenario.lab.lang, 'es', 'saved files keep the language');
+  await context.close();
+
+  // An English browser opening that link gets the lab in Spanish; ?lang=en beats the link.
+  const { context: c2, page: p2 } = await openApp(browser, server.url);
+  assert.equal((await state(p2)).lang, 'en');
+  const link = s.link;
+  await p2.evaluate((l) => Module.ccall('fivebar_open_link', 'number', ['string'], [l]), link);
+  await waitFrames(p2, 2);
+  assert.equal((await state(p2)).lang, 'es');
+  await c2.close();
+  const { context: c3, page: p3 } = await openApp(browser, server.url, { query: `?lang=en${link}` });
+  assert.equal((await state(p3)).lang, 'en');
+  await c3.close();
+});
+
+// The on-screen keyboard: a tap on a number field focuses the DOM text proxy (decimal keypad),
+// typed digits go into the field and Enter commits them; Escape cancels.
+for (const v of [kViewports[0], kViewports[2]])
+  test(`${v.name}: a ${v.touch ? 'tap' : 'click'} on θ1 focuses #fivebar-text-proxy — typed digits change θ1`, async () => {
+    const { context, page, log } = await openApp(browser, server.url, { ...v, query: '?lang=es' });
+    let s = await state(page);
+    const r = s.widgets['field.theta1'];
+    assert.ok(r, 'the θ1 field is on screen');
+    const at = [0.5 * (r[0] + r[2]) / v.dpr, 0.5 * (r[1] + r[3]) / v.dpr];
+    if (v.touch) await page.touchscreen.tap(at[0], at[1]);
+    else await page.mouse.click(at[0], at[1]);
+    await waitFrames(page, 4);
+    const focus = await page.evaluate(() => ({ id: document.activeElement && document.activeElement.id,
+                                               mode: document.activeElement && document.activeElement.inputMode }));
+    assert.deepEqual(focus, { id: 'fivebar-text-proxy', mode: 'decimal' });
+    s = await state(page);
+    assert.equal(s.ui.text_input, true);
+    assert.equal(s.ui.nav_focus, 'field.theta1');
+    await page.keyboard.type('1.25');
+    await waitFrames(page, 2);
+    await page.keyboard.press('Enter');
+    await waitFrames(page, 4);
+    s = await state(page);
+    assert.ok(Math.abs(s.configuration.theta[0] - 1.25) < 1e-12, `θ1 = ${s.configuration.theta[0]}`);
+    assert.equal(s.ui.text_input, false);
+    assert.notEqual(await page.evaluate(() => document.activeElement && document.activeElement.id), 'fivebar-text-proxy');
+    // Escape cancels: the value stays.
+    if (v.touch) await page.touchscreen.tap(at[0], at[1]);
+    else await page.mouse.click(at[0], at[1]);
+    await waitFrames(page, 4);
+    await page.keyboard.type('2.5');
+    await waitFrames(page, 2);
+    await page.keyboard.press('Escape');
+    await waitFrames(page, 4);
+    s = await state(page);
+    assert.ok(Math.abs(s.configuration.theta[0] - 1.25) < 1e-12, `after Escape θ1 = ${s.configuration.theta[0]}`);
+    assert.deepEqual(log.errors, []);
+    await context.close();
+  });

@@ -1,0 +1,119 @@
+// Issue 12, parts 1 and 7: the state JSON's "lang", "ui" and widget rectangles, the language as
+// a lab setting in saved files, and the layout's own counts — texts cut off by their box,
+// legends over a marker — in every tab, at every test viewport, in both languages.
+#include "io/lessons.hpp"
+#include "ui/app.hpp"
+#include "ui/strings.hpp"
+
+#include <catch2/catch.hpp>
+#include <imgui.h>
+#include <nlohmann/json.hpp>
+
+using namespace fivebar;
+using namespace fivebar::ui;
+
+namespace {
+struct Viewport {
+  float width, height;  // device px
+  float scale;          // devicePixelRatio
+};
+// The issue's test screens: phone (390×844 CSS, DPR 3), tablet (820×1180, DPR 2), laptop, desktop.
+constexpr Viewport kViewports[] = {{1170, 2532, 3.0f}, {1640, 2360, 2.0f}, {1280, 800, 1.0f}, {1920, 1080, 1.0f}};
+
+struct ImGuiFixture {
+  ImGuiContext* ctx = nullptr;
+  explicit ImGuiFixture(const Viewport& v = {1280, 800, 1.0f}) {
+    ctx = ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;
+    ImGui::GetIO().DisplaySize = ImVec2(v.width, v.height);
+  }
+  ~ImGuiFixture() {
+    ImGui::DestroyContext(ctx);
+    setLanguage("en");
+  }
+};
+
+void runFrames(App& app, int n, float scale = 1.0f) {
+  app.setScale(scale);
+  for (int i = 0; i < n; ++i) {
+    ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
+    ImGui::NewFrame();
+    app.frame(1.0 / 60.0);
+    ImGui::Render();
+  }
+}
+
+nlohmann::json state(const App& app) { return nlohmann::json::parse(app.stateJson()); }
+}  // namespace
+
+TEST_CASE("layout: the state JSON has lang, ui and the legend and field rectangles") {
+  ImGuiFixture imgui;
+  App app;
+  runFrames(app, 3);
+  nlohmann::json s = state(app);
+  CHECK(s["lang"] == "en");
+  REQUIRE(s["ui"].is_object());
+  CHECK(s["ui"]["clipped_texts"].is_number_integer());
+  CHECK(s["ui"]["covered_markers"].is_number_integer());
+  CHECK(s["ui"]["nav_focus"].is_string());
+  CHECK(s["ui"]["text_input"] == false);
+  for (const char* w : {"legend.mechanism", "legend.joint", "field.theta1", "field.theta2", "field.x", "field.y"}) {
+    INFO(w);
+    REQUIRE(s["widgets"].contains(w));
+    CHECK(s["widgets"][w][2].get<double>() > s["widgets"][w][0].get<double>());
+  }
+  app.selectTab(Tab::Control);
+  runFrames(app, 2);
+  s = state(app);
+  for (const char* w : {"field.fx", "field.fy"}) {
+    INFO(w);
+    CHECK(s["widgets"].contains(w));
+  }
+  CHECK(s["tab"] == "Control");  // the stable id, whatever the language
+}
+
+TEST_CASE("layout: lab.lang es in a file shows Spanish — a saved file keeps it — xx is refused") {
+  ImGuiFixture imgui;
+  App app;
+  runFrames(app, 2);
+  const std::string file = app.currentScenarioJson();
+  nlohmann::json j = nlohmann::json::parse(file);
+  CHECK(j["lab"]["lang"] == "en");
+  j["lab"]["lang"] = "es";
+  REQUIRE(app.loadScenarioText(j.dump()));
+  runFrames(app, 2);
+  CHECK(state(app)["lang"] == "es");
+  CHECK(language() == "es");
+  CHECK(nlohmann::json::parse(app.currentScenarioJson())["lab"]["lang"] == "es");
+  j["lab"]["lang"] = "xx";
+  REQUIRE(app.loadScenarioText(j.dump()));
+  CHECK(language() == "es");  // unchanged
+  CHECK(app.lab().lastMessage()->text == "scenario: lab.lang ignored (no language 'xx')");
+}
+
+TEST_CASE("layout: no text cut off and no legend over a marker — every tab — every viewport — both languages") {
+  for (const Viewport& v : kViewports)
+    for (const char* lang : {"en", "es"}) {
+      ImGuiFixture imgui(v);
+      REQUIRE(setLanguage(lang));
+      App app;
+      runFrames(app, 2, v.scale);
+      for (int t = 0; t < kTabCount; ++t) {
+        app.selectTab(static_cast<Tab>(t));
+        runFrames(app, 3, v.scale);
+        const nlohmann::json s = state(app);
+        INFO(v.width << "×" << v.height << " DPR " << v.scale << ", " << lang << ", tab " << s["tab"] << ", cut in " << s["ui"]["clipped_in"]);
+        CHECK(s["ui"]["clipped_texts"] == 0);
+        CHECK(s["ui"]["covered_markers"] == 0);
+      }
+      // The paper's figures as lessons (their tabs and poses), too.
+      for (const Lesson& l : lessons()) {
+        REQUIRE(app.loadLesson(l.id));
+        runFrames(app, 3, v.scale);
+        const nlohmann::json s = state(app);
+        INFO(v.width << "×" << v.height << " DPR " << v.scale << ", " << lang << ", lesson " << l.id << ", cut in " << s["ui"]["clipped_in"]);
+        CHECK(s["ui"]["clipped_texts"] == 0);
+        CHECK(s["ui"]["covered_markers"] == 0);
+      }
+    }
+}
