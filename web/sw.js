@@ -7,7 +7,7 @@
 const BUILD = '__FIVEBAR_BUILD__';
 const PREFIX = 'fivebar-shell-';
 const CACHE = PREFIX + BUILD;
-const SHELL = ['./', 'index.html', 'boot.js', 'fileio.js', 'textproxy.js', 'style.css', 'fivebar.js', 'fivebar.wasm',
+const SHELL = ['./', 'index.html', 'boot.js', 'fileio.js', 'textproxy.js', 'a11y.js', 'style.css', 'fivebar.js', 'fivebar.wasm',
                'manifest.webmanifest', 'icon.svg', 'icon-192.png', 'icon-512.png'];
 
 self.addEventListener('install', (event) => {

@@ -267,6 +267,13 @@ EM_JS(void, jsShowLanguage, (const char* code), {
   document.documentElement.lang = UTF8ToString(code);
 });
 
+EM_JS(void, jsAnnounce, (const char* text), {
+  if (typeof fivebarAnnounce === 'function') fivebarAnnounce(UTF8ToString(text));
+});
+EM_JS(void, jsDescribe, (const char* text), {
+  if (typeof fivebarDescribe === 'function') fivebarDescribe(UTF8ToString(text));
+});
+
 class WebServices final : public ui::PlatformServices {
  public:
   std::string saveText(const std::string& name, const std::string& mime, const std::string& text) override {
@@ -289,6 +296,8 @@ class WebServices final : public ui::PlatformServices {
   std::string urlLanguage() const override { return takeString(jsUrlLanguage()); }
   std::string systemLanguage() const override { return takeString(jsSystemLanguage()); }
   void showLanguage(const std::string& code) override { jsShowLanguage(code.c_str()); }
+  void announce(const std::string& text) override { jsAnnounce(text.c_str()); }
+  void describeState(const std::string& text) override { jsDescribe(text.c_str()); }
   std::string pendingPng;
 };
 WebServices g_services;

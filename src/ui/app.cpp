@@ -102,6 +102,7 @@ void App::frame(double elapsedSeconds) {
     applyDisplay(*pendingViews_, true);  // views in a scenario need the panels' rectangles first
     pendingViews_.reset();
   }
+  speakChanges();
   gestures_.clear();
   ++stats_.frames;
   stats_.lastFrameCpuMs =
@@ -113,6 +114,41 @@ void App::mark(const std::string& name) {
   const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
   widgets_[name] = Rect{Vec2(a.x, a.y), Vec2(b.x, b.y)};
   widgetIds_[ImGui::GetItemID()] = name;
+}
+
+// Screen readers (issue 12, part 5): the classification when it changes, a lesson check when
+// it turns true, every refusal (error or warning) message, in the current language; and the
+// state as text at most once a second (kDescribeEverySeconds of wall time).
+void App::speakChanges() {
+  constexpr double kDescribeEverySeconds = 1.0;
+  std::string say;
+  if (!spokenKind_ || *spokenKind_ != status_.kind) {
+    if (spokenKind_) say = classificationText(status_.kind);
+    spokenKind_ = status_.kind;
+  }
+  const bool holds = lab_.lesson() && lab_.lessonAttached() && lab_.lessonCheck().holds;
+  if (holds && !spokenHolds_) say += (say.empty() ? "" : ". ") + trText(lab_.lessonCheck().text);
+  spokenHolds_ = holds;
+  if (const Message* m = lab_.lastMessage(); m && m->wallTime != spokenMessageTime_) {
+    if (m->severity != Severity::Info && spokenMessageTime_ >= 0.0) say += (say.empty() ? "" : ". ") + trText(m->text);
+    spokenMessageTime_ = m->wallTime;
+  }
+  if (!say.empty()) {
+    lastAnnouncement_ = say;
+    if (services_) services_->announce(say);
+  }
+  const double now = lab_.wallClock();
+  if (services_ && now - describedAt_ >= kDescribeEverySeconds) {
+    describedAt_ = now;
+    const Pose& p = lab_.pose();
+    const Kinetostatics& k = lab_.kinetostatics();
+    const Vec2 tau = lab_.simState().tau;
+    char buf[512];
+    std::snprintf(buf, sizeof buf, tr("a11y.describe"),
+                  tr(lab_.mode() == KinematicsMode::Forward ? "kin.forward" : "kin.inverse"), classificationText(status_.kind),
+                  p.q.x(), p.q.y(), p.p.x(), p.p.y(), k.m.detA, k.m.detB, tau.x(), tau.y());
+    services_->describeState(buf);
+  }
 }
 
 App::TextField App::activeTextField() const {
@@ -474,7 +510,7 @@ std::string App::stateJson() const {
       }
     }
     j["ui"] = {{"clipped_texts", shownClippedTexts_}, {"covered_markers", shownCoveredMarkers_},
-               {"nav_focus", focus}, {"clipped_in", shownClippedWhere_},
+               {"nav_focus", focus}, {"clipped_in", shownClippedWhere_}, {"announced", lastAnnouncement_},
                {"text_input", GImGui ? ImGui::GetIO().WantTextInput : false}};
   }
   return j.dump();

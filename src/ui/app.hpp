@@ -147,7 +147,8 @@ class App {
   void drawLegend(bool mechanism, const Rect& r, const std::vector<Vec2>& markers);
   void drawLegendButton(bool mechanism);
   void countOverflow();
-  void applyActiveText(const std::string& utf8);  // the current window's items wider than its box → clippedTexts_
+  void applyActiveText(const std::string& utf8);
+  void speakChanges();  // screen readers: announcements and the state description  // the current window's items wider than its box → clippedTexts_
   // issue 13: classification, proximity map, force draft, welcome card
   void updateClassification();
   void refreshProximityMaps();
@@ -214,6 +215,11 @@ class App {
   std::vector<std::string> clippedWhere_, shownClippedWhere_;  // the windows (or "tabs", "legend.…")
   std::map<unsigned, std::string> widgetIds_;        // ImGui id → widget name (nav focus)
   std::optional<std::string> pendingText_;           // the text proxy's value for the active field
+  // screen readers: what was last announced, and when the description was last written
+  std::optional<SingularityKind> spokenKind_;
+  bool spokenHolds_ = false;
+  double spokenMessageTime_ = -1.0, describedAt_ = -1e9;
+  std::string lastAnnouncement_;
 };
 
 }  // namespace fivebar::ui

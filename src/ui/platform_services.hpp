@@ -35,6 +35,9 @@ class PlatformServices {
   virtual std::string urlLanguage() const { return ""; }
   virtual std::string systemLanguage() const { return ""; }
   virtual void showLanguage(const std::string& /*code*/) {}
+  // Screen readers (web: a polite live region, and the canvas' text description).
+  virtual void announce(const std::string& /*text*/) {}
+  virtual void describeState(const std::string& /*text*/) {}
 };
 
 }  // namespace fivebar::ui

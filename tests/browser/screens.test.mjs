@@ -108,3 +108,28 @@ for (const v of [kViewports[0], kViewports[2]])
     assert.deepEqual(log.errors, []);
     await context.close();
   });
+
+// Screen readers: the live region says the parallel singularity when the Fig. 3 lesson opens,
+// and the canvas is described by a text of the state.
+test('the live region announces the parallel singularity of the Fig. 3 lesson — in Spanish too', async () => {
+  for (const [lang, words] of [['en', 'parallel singularity'], ['es', 'singularidad paralela']]) {
+    const { context, page, log } = await openApp(browser, server.url, { query: `?lang=${lang}` });
+    await clickWidget(page, 'tab.Lessons');
+    await clickWidget(page, 'lesson.fig3-parallel-inverse');
+    await clickWidget(page, 'lesson.start');
+    await waitFrames(page, 4);
+    const live = await page.evaluate(() => {
+      const el = document.getElementById('fivebar-live');
+      return el && { role: el.getAttribute('role'), live: el.getAttribute('aria-live'), text: el.textContent };
+    });
+    assert.ok(live, 'the live region exists');
+    assert.equal(live.role, 'status');
+    assert.equal(live.live, 'polite');
+    assert.ok(live.text.includes(words), `live region: "${live.text}"`);
+    const described = await page.evaluate(() => document.getElementById('fivebar-description')?.textContent || '');
+    assert.ok(/θ1 = .*det A = .*τ1 = /.test(described), `description: "${described}"`);
+    assert.ok(await page.evaluate(() => document.getElementById('canvas').getAttribute('aria-label')));
+    assert.deepEqual(log.errors, []);
+    await context.close();
+  }
+});
