@@ -3,9 +3,13 @@
 // a chosen speed, with a progress bar, then offered as "<lesson id>.webm". The platform records
 // (web: MediaRecorder on the canvas, web/fileio.js); the lab only starts and stops it, so the
 // simulation is the same recorded or not: a played lesson stops exactly at its end through
-// Session::runUntil either way. Visible texts are plain English here (the string table routes
-// them at the merge with issue 12).
+// Session::runUntil either way. Texts from the string table (rec.*); the browser's reason why it
+// cannot record (web/fileio.js, English) is translated as a message (msg.* phrases). Key V starts
+// and stops a recording (app.cpp). Where the browser cannot record, Rec stays tappable and says
+// why on the status line (a touch screen has no hover for the tooltip).
 #include "ui/app.hpp"
+#include "ui/strings.hpp"
+#include "ui/widgets.hpp"
 
 #include <imgui.h>
 
@@ -96,19 +100,27 @@ void App::updatePlayback(double elapsedSeconds) {
 
 void App::drawRecordButton() {
   const std::string& why = recordingUnsupported();
-  ImGui::SameLine();
-  ImGui::BeginDisabled(!why.empty() && !recording_);
-  if (ImGui::SmallButton(recording_ ? "Stop##rec" : "Rec")) {
-    if (recording_) { playback_.reset(); stopRecording(); }
-    else startRecording();
-  }
-  ImGui::EndDisabled();
+  const char* label = tr(recording_ ? "rec.stop" : "rec.rec");
+  sameLineIfFits(smallButtonWidth(label));
+  // Not disabled where the browser cannot record: a tap (no hover on a touch screen) then says
+  // why on the status line, and the screen reader hears it.
+  const bool cannot = !why.empty() && !recording_;
+  if (cannot) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  if (ImGui::SmallButton((std::string(label) + "###rec").c_str())) toggleRecording();
+  if (cannot) ImGui::PopStyleColor();
   mark("record.toggle");
-  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
-    if (!why.empty() && !recording_) ImGui::SetTooltip("Cannot record here: %s", why.c_str());
-    else if (recording_) ImGui::SetTooltip("Stop the recording and download the video (WebM)");
-    else ImGui::SetTooltip("Record what the screen shows as a video (WebM), until Stop. To record a whole "
-                           "lesson, use Record this lesson in the Lessons tab");
+  if (ImGui::IsItemHovered()) {
+    if (cannot) ImGui::SetTooltip(tr("rec.cannot_tip"), trText(why).c_str());
+    else ImGui::SetTooltip("%s", tr(recording_ ? "rec.stop_tip" : "rec.rec_tip"));
+  }
+}
+
+void App::toggleRecording() {
+  if (recording_) {
+    playback_.reset();
+    stopRecording();
+  } else {
+    startRecording();
   }
 }
 
@@ -117,16 +129,16 @@ void App::drawRecordProgress() {
   char buf[96];
   if (playback_) {
     const double f = playback_->end > 0.0 ? std::clamp(lab_.simTime() / playback_->end, 0.0, 1.0) : 1.0;
-    std::snprintf(buf, sizeof buf, "%s %s: t = %.1f / %.0f s", playback_->record ? "recording" : "playing",
+    std::snprintf(buf, sizeof buf, tr(playback_->record ? "rec.progress_recording" : "rec.progress_playing"),
                   playback_->id.c_str(), lab_.simTime(), playback_->end);
     ImGui::ProgressBar(static_cast<float>(f), ImVec2(ImGui::GetFontSize() * 16, 0), buf);
     mark("record.progress");
   } else {
-    std::snprintf(buf, sizeof buf, "● recording %.0f s", ImGui::GetTime() - recordStartWall_);
+    std::snprintf(buf, sizeof buf, tr("rec.recording_for"), ImGui::GetTime() - recordStartWall_);
     ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(palette(opt_.theme).error), "%s", buf);
   }
-  ImGui::SameLine();
-  if (ImGui::SmallButton("Stop recording")) {
+  sameLineIfFits(smallButtonWidth(tr("rec.stop_recording")));
+  if (ImGui::SmallButton(trLabel("rec.stop_recording", "record_stop").c_str())) {
     if (playback_ && !playback_->record) playback_.reset();
     else { stopRecording(); playback_.reset(); }
   }
@@ -136,20 +148,21 @@ void App::drawRecordProgress() {
 void App::drawRecordLessonRow(const std::string& id) {
   const std::string& why = recordingUnsupported();
   ImGui::BeginDisabled(!why.empty() || recording_);
-  if (ImGui::Button("Record this lesson")) playLessonToEnd(id, kRecordSpeeds[recordSpeedIndex_], true);
+  if (ImGui::Button(trLabel("rec.lesson", "lesson_record").c_str()))
+    playLessonToEnd(id, kRecordSpeeds[recordSpeedIndex_], true);
   ImGui::EndDisabled();
   mark("lesson.record");
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
-    if (!why.empty()) ImGui::SetTooltip("Cannot record here: %s", why.c_str());
-    else ImGui::SetTooltip("Play this lesson from t = 0 to its end at the chosen speed and record it; the "
-                           "video (WebM) is then offered, named after the lesson");
+    if (!why.empty()) ImGui::SetTooltip(tr("rec.cannot_tip"), trText(why).c_str());
+    else ImGui::SetTooltip("%s", tr("rec.lesson_tip"));
   }
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 5);
-  ImGui::Combo("speed##record", &recordSpeedIndex_, kRecordSpeedNames, kRecordSpeedCount);
+  const float comboW = ImGui::GetFontSize() * 5;
+  sameLineIfFits(comboW + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(tr("rec.speed")).x);
+  ImGui::SetNextItemWidth(comboW);
+  ImGui::Combo(trLabel("rec.speed", "record_speed").c_str(), &recordSpeedIndex_, kRecordSpeedNames, kRecordSpeedCount);
   mark("lesson.record_speed");
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Simulated seconds per second of video");
-  if (!why.empty()) ImGui::TextDisabled("Recording: %s", why.c_str());
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("rec.speed_tip"));
+  if (!why.empty()) textWrappedDisabledF(tr("rec.unsupported"), trText(why).c_str());  // said on touch screens too
 }
 
 }  // namespace fivebar::ui

@@ -37,6 +37,15 @@ class PlatformServices {
   virtual bool startRecording(double /*fps*/) { return false; }
   // Stops; the video is offered as a file named `fileName`.
   virtual void stopRecording(const std::string& /*fileName*/) {}
+  // Languages (issue 12): the one the address asks for (web: ?lang=es; "" = none), the
+  // user's own (web: navigator.language, "es-ES"; "" = unknown), and the language the UI shows
+  // now (web: <html lang>, for screen readers).
+  virtual std::string urlLanguage() const { return ""; }
+  virtual std::string systemLanguage() const { return ""; }
+  virtual void showLanguage(const std::string& /*code*/) {}
+  // Screen readers (web: a polite live region, and the canvas' text description).
+  virtual void announce(const std::string& /*text*/) {}
+  virtual void describeState(const std::string& /*text*/) {}
 };
 
 }  // namespace fivebar::ui

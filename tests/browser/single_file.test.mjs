@@ -45,7 +45,12 @@ test('the single file exists, fits 1.5 MiB and its CSP allows only its own inlin
   assert.doesNotMatch(csp, /'unsafe-inline'|'unsafe-eval'|(^|\s)\*(\s|;|$)/);
   assert.match(csp, /default-src 'none'/);
   assert.match(csp, /connect-src 'none'/);
-  assert.equal((csp.match(/'sha256-/g) || []).length, 4, 'three scripts and one style by hash');
+  // The page's own scripts (fileio, textproxy, a11y, boot, …: each an inline <script>), fivebar.js
+  // (run by boot.js from its data block) and the one style, each allowed by its hash.
+  const inlineScripts = (html.match(/<script>/g) || []).length;
+  assert.ok(inlineScripts >= 4, `${inlineScripts} inline scripts: fileio, textproxy, a11y, boot`);
+  for (const fn of ['fivebarProxyTake', 'fivebarAnnounce', 'fivebarDescribe']) assert.match(html, new RegExp(`window\\.${fn} =`));
+  assert.equal((csp.match(/'sha256-/g) || []).length, inlineScripts + 2, 'every inline script, fivebar.js and one style by hash');
   assert.doesNotMatch(html, /<(script|link|img)[^>]+(src|href)="(?!data:)/, 'no external src or href');
   assert.doesNotMatch(html, /rel="manifest"/, 'no manifest (it cannot load from file://)');
 });
