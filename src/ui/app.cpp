@@ -206,9 +206,11 @@ void App::mark(const std::string& name) {
 void App::speakChanges() {
   constexpr double kDescribeEverySeconds = 1.0;
   std::string say;
-  if (!spokenKind_ || *spokenKind_ != status_.kind) {
-    if (spokenKind_) say = classificationText(status_.kind);
-    spokenKind_ = status_.kind;
+  const bool rrrRobot = lab_.robot() == Robot::Rrr;
+  const SingularityKind kind = rrrRobot ? lab_.rrrKinetostatics().h.kind : status_.kind;
+  if (!spokenKind_ || *spokenKind_ != kind) {
+    if (spokenKind_) say = classificationText(kind);
+    spokenKind_ = kind;
   }
   const bool holds = lab_.lesson() && lab_.lessonAttached() && lab_.lessonCheck().holds;
   if (holds && !spokenHolds_) say += (say.empty() ? "" : ". ") + trText(lab_.lessonCheck().text);
@@ -224,10 +226,19 @@ void App::speakChanges() {
   const double now = lab_.wallClock();
   if (services_ && now - describedAt_ >= kDescribeEverySeconds) {
     describedAt_ = now;
+    char buf[512];
+    if (rrrRobot) {  // the 3-RRR: its inputs, its pose and its dets
+      const rrr::Pose& rp = lab_.rrrPose();
+      const rrr::Kinetostatics& rk = lab_.rrrKinetostatics();
+      std::snprintf(buf, sizeof buf, tr("a11y.describe_rrr"),
+                    tr(lab_.mode() == KinematicsMode::Forward ? "kin.forward" : "kin.inverse"), classificationText(kind),
+                    rp.q(0), rp.q(1), rp.q(2), rp.x(0), rp.x(1), rp.x(2), rk.m.detA, rk.m.detB);
+      services_->describeState(buf);
+      return;
+    }
     const Pose& p = lab_.pose();
     const Kinetostatics& k = lab_.kinetostatics();
     const Vec2 tau = lab_.simState().tau;
-    char buf[512];
     std::snprintf(buf, sizeof buf, tr("a11y.describe"),
                   tr(lab_.mode() == KinematicsMode::Forward ? "kin.forward" : "kin.inverse"), classificationText(status_.kind),
                   p.q.x(), p.q.y(), p.p.x(), p.p.y(), k.m.detA, k.m.detB, tau.x(), tau.y());

@@ -160,7 +160,8 @@ class App {
   void drawFileSection();
   void drawPlotsWindow();
   void drawStatusLine();
-  void drawLegend(bool mechanism, const Rect& r, const std::vector<Vec2>& markers);
+  void drawLegend(bool mechanism, const Rect& r, const std::vector<Vec2>& markers,
+                  const std::vector<Rect>& avoid = {});
   void drawLegendButton(bool mechanism);
   void countOverflow();
   void applyActiveText(const std::string& utf8);
@@ -178,7 +179,6 @@ class App {
   void drawRobotSelector();
   void drawRrrMechanismPanel();
   void drawRrrJointPanel();
-  void drawRrrLegend(bool mechanism, const Rect& r);
   void fitRrrMechanism(const Rect& r);
   void drawRrrKinematicsTab();
   void drawRrrDesignTab();

@@ -198,10 +198,11 @@ void App::drawMechanismPanel() {
 
 // The legend of a panel: a "Legend" header button with the rows below it, in the first corner
 // (bottom left, top left, bottom right, top right below Fit) where the box lies inside the
-// panel and covers none of the markers (the joints and P; ROBOT and the setpoint). When no
-// corner is free, or the box would take more than kLegendMaxShare of the panel, only the
-// header shows, folded; a tap on it unfolds the rows (the student's choice then wins).
-void App::drawLegend(bool mechanism, const Rect& r, const std::vector<Vec2>& markers) {
+// panel, covers none of the markers (the joints and P; ROBOT and the setpoint) and meets none
+// of the `avoid` boxes (texts drawn on the panel). When no corner is free, or the box would
+// take more than kLegendMaxShare of the panel, only the header shows, folded; a tap on it
+// unfolds the rows (the student's choice then wins). Each robot has its own rows.
+void App::drawLegend(bool mechanism, const Rect& r, const std::vector<Vec2>& markers, const std::vector<Rect>& avoid) {
   const Palette& pal = palette(opt_.theme);
   DrawSink* dl = planeSink_;  // the panel's own sink: the legend is part of its figure
   struct Entry { ImU32 col; LineStyle style; const char* name; const char* tip; bool fill; };
@@ -225,8 +226,24 @@ void App::drawLegend(bool mechanism, const Rect& r, const std::vector<Vec2>& mar
       {pal.setpoint, LineStyle::Solid, "legend.setpoint", help::kSetpoint, false},
       {pal.trace, LineStyle::Solid, "legend.trace", help::kTrace, false},
   };
-  const Entry* items = mechanism ? mech : joint;
-  const int n = 7;
+  // the 3-RRR's planes (panel_rrr_planes.cpp): slices of its curves, projected ellipsoids
+  const Entry rrrMech[] = {
+      {pal.serial, kSerialStyle, "rrr.legend_serial", "rrr.help_serial", false},
+      {pal.parallel, kParallelStyle, "rrr.legend_parallel_mech", "rrr.help_parallel_mech", false},
+      {pal.velocity, kVelocityStyle, "rrr.legend_xdot", "rrr.help_xdot", false},
+      {pal.forceEll, kForceStyle, "rrr.legend_f", "rrr.help_f", false},
+      {pal.highlight, LineStyle::Solid, "rrr.legend_ev", "rrr.help_ev", false},
+      {pal.ghost | 0xFF000000u, LineStyle::Solid, "legend.ghost", help::kGhost, false},
+  };
+  const Entry rrrJoint[] = {
+      {pal.serial, kSerialStyle, "rrr.legend_serial", "rrr.help_serial_joint", false},
+      {pal.parallel, kParallelStyle, "rrr.legend_parallel", "rrr.help_parallel_joint", false},
+      {pal.velocity, kVelocityStyle, "rrr.legend_qdot", "rrr.help_qdot", false},
+      {pal.forceEll, kForceStyle, "rrr.legend_tau", "rrr.help_tau", false},
+  };
+  const bool rrrRobot = lab_.robot() == Robot::Rrr;
+  const Entry* items = rrrRobot ? (mechanism ? rrrMech : rrrJoint) : mechanism ? mech : joint;
+  const int n = rrrRobot ? (mechanism ? 6 : 4) : 7;
   const int which = mechanism ? 0 : 1;
   const float s = scale_;
   const float lh = ImGui::GetTextLineHeight() + 2.0f * s;
@@ -245,7 +262,15 @@ void App::drawLegend(bool mechanism, const Rect& r, const std::vector<Vec2>& mar
     c.push_back(Rect{Vec2(x0, yt), Vec2(x0 + bw, yt + bh)});
     c.push_back(Rect{Vec2(x1, yb), Vec2(x1 + bw, yb + bh)});
     if (!opt_.showMap) c.push_back(Rect{Vec2(x1, r.min.y() + fitH), Vec2(x1 + bw, r.min.y() + fitH + bh)});
-    return c;
+    std::vector<Rect> free;  // a corner that meets a text drawn on the panel is not free
+    for (const Rect& b : c) {
+      bool meets = false;
+      for (const Rect& a : avoid)
+        meets = meets || (b.min.x() < a.max.x() && a.min.x() < b.max.x() && b.min.y() < a.max.y() && a.min.y() < b.max.y());
+      if (!meets) free.push_back(b);
+    }
+    if (free.empty()) free.push_back(c.front());
+    return free;
   };
   const double markerR = kLegendMarkerRadiusPx * s;
   auto covers = [&](const Rect& b) {

@@ -10,12 +10,15 @@
 // reachable set stops at its edge and the status line says why.
 // Joint panel: the slice (θ1, θ2) at the current θ3 with the ROBOT point, E_q̇ and E_τ
 // projected on it; drag ROBOT (forward mode) to move θ1, θ2 with θ3 kept.
-// Every visible text of this file is a plain English literal (the string table of issue 12
-// takes them at merge).
+// Texts from the string table (rrr.*); the numbers' lines at the top wrap to the panel's width,
+// and the legend (App::drawLegend) takes a corner free of the joints, p, the handle, ROBOT and
+// those lines.
 #include "ui/app.hpp"
 #include "ui/draw2d.hpp"
 #include "ui/interaction.hpp"
 #include "ui/rrr_interaction.hpp"
+#include "ui/strings.hpp"
+#include "ui/widgets.hpp"
 
 #include <imgui.h>
 
@@ -36,6 +39,34 @@ constexpr double kRrrWrenchMetresPerNewton = 0.01;
 constexpr double kRrrMaxArrowMetres = 0.15;
 
 ImU32 faint(ImU32 c, unsigned alpha) { return (c & 0x00FFFFFFu) | (alpha << 24); }
+
+// `text` drawn from `at` in lines no wider than `maxW` px (broken between words); returns the
+// height it took. A word longer than a line stays whole.
+float drawWrappedLabel(const Canvas& c, Vec2 at, ImU32 col, const std::string& text, float maxW) {
+  const float lineH = ImGui::GetTextLineHeight();
+  float y = 0.0f;
+  std::string line;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    std::size_t j = text.find(' ', i + 1);
+    if (j == std::string::npos) j = text.size();
+    const std::string word = text.substr(i, j - i);  // with its leading space, but the first
+    const std::string next = line + (line.empty() && word[0] == ' ' ? word.substr(1) : word);
+    if (!line.empty() && ImGui::CalcTextSize(next.c_str()).x > maxW) {
+      drawLabel(c, at + Vec2(0, y), col, line.c_str());
+      y += lineH;
+      line = word[0] == ' ' ? word.substr(1) : word;
+    } else {
+      line = next;
+    }
+    i = j;
+  }
+  if (!line.empty()) {
+    drawLabel(c, at + Vec2(0, y), col, line.c_str());
+    y += lineH;
+  }
+  return y;
+}
 
 bool sameWorking(const rrr::Working& a, const rrr::Working& b) {
   for (int i = 0; i < 3; ++i)
@@ -185,7 +216,7 @@ void App::drawRrrMechanismPanel() {
   c.dl->AddCircleFilled(toIm(c.toScreen(p)), 4.0f * scale_, pal.robot);
   c.dl->AddCircle(toIm(c.toScreen(h)), 6.5f * scale_, pal.robot, 0, 2.0f * scale_);
   drawLabel(c, c.toScreen(p) + Vec2(6 * scale_, 4 * scale_), pal.text, "p");
-  drawLabel(c, c.toScreen(h) + Vec2(8 * scale_, -8 * scale_), pal.text, "turn");
+  drawLabel(c, c.toScreen(h) + Vec2(8 * scale_, -8 * scale_), pal.text, tr("rrr.turn"));
   // the wrench's force at p, and at a parallel singularity where the resisted forces pass
   const rrr::Vec3& wr = lab_.rrrSetup().wrench;
   const Vec2 f = wr.head<2>();
@@ -196,40 +227,47 @@ void App::drawRrrMechanismPanel() {
   const rrr::Statics& st = lab_.rrrStatics();
   if (st.parallel && st.concurrent && st.centre.allFinite()) {
     c.dl->AddCircle(toIm(c.toScreen(st.centre)), 7.0f * scale_, pal.parallel, 0, 2.0f * scale_);
-    drawLabel(c, c.toScreen(st.centre) + Vec2(9 * scale_, -9 * scale_), pal.parallel, "O: resisted forces pass here");
+    drawLabel(c, c.toScreen(st.centre) + Vec2(9 * scale_, -9 * scale_), pal.parallel, tr("rrr.centre_label"));
   }
   // the numbers the picture cannot show: the third semi-axes, φ of this slice
+  // (top left, wrapped left of Fit)
+  const float fitW = smallButtonWidth(tr("btn.fit"));
+  Rect info{r.min, r.min};
   {
     const EllipsoidsN<3>& E = lab_.rrrEllipsoids();
-    char buf[200];
+    char buf[240];
     const double k = opt_.degrees ? 180.0 / kPi : 1.0;
-    std::snprintf(buf, sizeof buf, "workspace at φ = %.4f %s   L = %.4g m", s.x.z() * k, opt_.degrees ? "°" : "rad",
-                  lab_.rrrL());
-    drawLabel(c, Vec2(r.min.x() + 6 * scale_, r.min.y() + 4 * scale_), pal.text, buf);
+    const float maxW = std::max(40.0f * scale_, static_cast<float>(r.size().x()) - fitW - 16.0f * scale_);
+    const Vec2 at(r.min.x() + 6 * scale_, r.min.y() + 4 * scale_);
+    float y = 0.0f;
+    std::snprintf(buf, sizeof buf, tr("rrr.slice_phi"), s.x.z() * k, opt_.degrees ? "°" : "rad", lab_.rrrL());
+    y += drawWrappedLabel(c, at, pal.text, buf, maxW);
     if (opt_.showEllipses && E.defined) {
       const rrr::PlaneView vx = rrr::viewInPlane(E.xdot, 0, 1), vf = rrr::viewInPlane(E.f, 0, 1);
-      if (vx.normalUnbounded)
-        std::snprintf(buf, sizeof buf, "third semi-axis of E_ẋ(L): unbounded (L·φ̇)");
-      else
-        std::snprintf(buf, sizeof buf, "third semi-axis of E_ẋ(L): %.4g m/s per rad/s (φ̇ %.4g rad/s)",
-                      vx.normalHalfExtent, vx.normalHalfExtent / lab_.rrrL());
-      drawLabel(c, Vec2(r.min.x() + 6 * scale_, r.min.y() + 22 * scale_), pal.velocity, buf);
-      if (vf.normalUnbounded)
-        std::snprintf(buf, sizeof buf, "third semi-axis of E_f(L): unbounded (m_z / L)");
-      else
-        std::snprintf(buf, sizeof buf, "third semi-axis of E_f(L): %.4g N per N·m (m_z %.4g N·m)", vf.normalHalfExtent,
-                      vf.normalHalfExtent * lab_.rrrL());
-      drawLabel(c, Vec2(r.min.x() + 6 * scale_, r.min.y() + 40 * scale_), pal.forceEll, buf);
+      if (vx.normalUnbounded) std::snprintf(buf, sizeof buf, "%s", tr("rrr.third_xdot_inf"));
+      else std::snprintf(buf, sizeof buf, tr("rrr.third_xdot"), vx.normalHalfExtent, vx.normalHalfExtent / lab_.rrrL());
+      y += drawWrappedLabel(c, at + Vec2(0, y), pal.velocity, buf, maxW);
+      if (vf.normalUnbounded) std::snprintf(buf, sizeof buf, "%s", tr("rrr.third_f_inf"));
+      else std::snprintf(buf, sizeof buf, tr("rrr.third_f"), vf.normalHalfExtent, vf.normalHalfExtent * lab_.rrrL());
+      y += drawWrappedLabel(c, at + Vec2(0, y), pal.forceEll, buf, maxW);
     } else if (opt_.showEllipses) {
-      drawLabel(c, Vec2(r.min.x() + 6 * scale_, r.min.y() + 22 * scale_), pal.warning,
-                "ellipsoids undefined here (parallel and serial at once)");
+      y += drawWrappedLabel(c, at + Vec2(0, y), pal.warning, tr("rrr.ellipsoids_undefined"), maxW);
     }
+    info = Rect{at, at + Vec2(maxW, y)};
   }
-  if (opt_.showLegend) drawRrrLegend(true, r);
+  if (opt_.showLegend) {
+    std::vector<Vec2> markers;
+    for (std::size_t i = 0; i < 3; ++i)
+      for (const Vec2& m : {d.base[i], s.b[i], s.c[i]}) markers.push_back(c.toScreen(m));
+    markers.push_back(c.toScreen(p));
+    markers.push_back(c.toScreen(h));
+    drawLegend(true, r, markers, {info});
+  }
   c.dl->PopClipRect();
-  ImGui::SetCursorScreenPos(ImVec2(static_cast<float>(r.max.x() - 44 * scale_), static_cast<float>(r.min.y() + 4 * scale_)));
-  if (ImGui::SmallButton("Fit##mech")) fitRrrMechanism(r);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Fit the robot and its workspace in view (F)");
+  ImGui::SetCursorScreenPos(ImVec2(static_cast<float>(r.max.x()) - fitW - 4.0f * scale_, static_cast<float>(r.min.y() + 4 * scale_)));
+  if (ImGui::SmallButton(trLabel("btn.fit", "fit_mech").c_str())) fitRrrMechanism(r);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("mech.fit_tip"));
+  if (opt_.showLegend) drawLegendButton(true);
 }
 
 void App::drawRrrJointPanel() {
@@ -281,48 +319,20 @@ void App::drawRrrJointPanel() {
   const float k = 7.0f * scale_;
   const ImVec2 rp = toIm(c.toScreen(robotW));
   c.dl->AddRectFilled(ImVec2(rp.x - k * 0.6f, rp.y - k * 0.6f), ImVec2(rp.x + k * 0.6f, rp.y + k * 0.6f), pal.robot);
-  drawLabel(c, Vec2(rp.x + k, rp.y - k * 2.4f), pal.text, "ROBOT");
+  drawLabel(c, Vec2(rp.x + k, rp.y - k * 2.4f), pal.text, tr("joint.robot"));
+  const float fitW = smallButtonWidth(tr("btn.fit"));
   char buf[160];
-  std::snprintf(buf, sizeof buf, "slice at θ3 = %.4f %s   (%zu curves)", s.q.z() * valueScale, opt_.degrees ? "°" : "rad",
+  std::snprintf(buf, sizeof buf, tr("rrr.slice_theta3"), s.q.z() * valueScale, opt_.degrees ? "°" : "rad",
                 lab_.rrrJointSlice().curves.size());
-  drawLabel(c, Vec2(r.min.x() + 6 * scale_, r.min.y() + 4 * scale_), pal.text, buf);
-  if (opt_.showLegend) drawRrrLegend(false, r);
+  const float maxW = std::max(40.0f * scale_, static_cast<float>(r.size().x()) - fitW - 16.0f * scale_);
+  const Vec2 at(r.min.x() + 6 * scale_, r.min.y() + 4 * scale_);
+  const float infoH = drawWrappedLabel(c, at, pal.text, buf, maxW);
+  if (opt_.showLegend) drawLegend(false, r, {Vec2(rp.x, rp.y)}, {Rect{at, at + Vec2(maxW, infoH)}});
   c.dl->PopClipRect();
-  ImGui::SetCursorScreenPos(ImVec2(static_cast<float>(r.max.x() - 44 * scale_), static_cast<float>(r.min.y() + 4 * scale_)));
-  if (ImGui::SmallButton("Fit##joint")) rrrJointFitted_ = false;
-}
-
-void App::drawRrrLegend(bool mechanism, const Rect& r) {
-  const Palette& pal = palette(opt_.theme);
-  DrawSink* dl = planeSink_;  // the panel's own sink: the legend is part of its figure
-  struct Entry { ImU32 col; LineStyle style; const char* name; };
-  const Entry mech[] = {
-      {pal.serial, kSerialStyle, "serial curve (det B = 0)"},
-      {pal.parallel, kParallelStyle, "parallel curve (det A = 0), these working modes"},
-      {pal.velocity, kVelocityStyle, "E_ẋ(L) projection; dotted: section"},
-      {pal.forceEll, kForceStyle, "E_f(L) projection; dotted: section"},
-      {pal.highlight, LineStyle::Solid, "E_v: translation at fixed φ (no L)"},
-  };
-  const Entry joint[] = {
-      {pal.serial, kSerialStyle, "serial curve (det B = 0)"},
-      {pal.parallel, kParallelStyle, "parallel curve (det A = 0)"},
-      {pal.velocity, kVelocityStyle, "E_q̇(L) projection"},
-      {pal.forceEll, kForceStyle, "E_τ(L) projection"},
-  };
-  const Entry* items = mechanism ? mech : joint;
-  const int n = mechanism ? 5 : 4;
-  const float lh = ImGui::GetTextLineHeight() + 2.0f * scale_;
-  float w = 0;
-  for (int i = 0; i < n; ++i) w = std::max(w, ImGui::CalcTextSize(items[i].name).x);
-  const ImVec2 origin(static_cast<float>(r.min.x() + 6 * scale_), static_cast<float>(r.max.y() - n * lh - 12 * scale_));
-  const ImVec2 end(origin.x + w + 44 * scale_, origin.y + n * lh + 6 * scale_);
-  dl->AddRectFilled(origin, end, (pal.canvas & 0x00FFFFFF) | 0xD0000000u, 4.0f);
-  for (int i = 0; i < n; ++i) {
-    const float y = origin.y + 3 * scale_ + i * lh + lh * 0.5f;
-    strokeScreenSegment(dl, ImVec2(origin.x + 6 * scale_, y), ImVec2(origin.x + 32 * scale_, y), items[i].col,
-                        2.5f * scale_, items[i].style, scale_);
-    dl->AddText(ImVec2(origin.x + 38 * scale_, y - ImGui::GetTextLineHeight() * 0.5f), pal.text, items[i].name);
-  }
+  ImGui::SetCursorScreenPos(ImVec2(static_cast<float>(r.max.x()) - fitW - 4.0f * scale_, static_cast<float>(r.min.y() + 4 * scale_)));
+  if (ImGui::SmallButton(trLabel("btn.fit", "fit_joint").c_str())) rrrJointFitted_ = false;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("rrr.fit_joint_tip"));
+  if (opt_.showLegend) drawLegendButton(false);
 }
 
 }  // namespace fivebar::ui

@@ -4,9 +4,10 @@
 // with the reason and the last valid one stays), Jacobian (A, B, J, J_inv, det A, det B,
 // the singular values with their units and how they change with L, the L slider, the
 // classification, live statics), and one line for Dynamics and Control (issue 16).
-// Widgets edit copies; the session validates and applies. Every visible text of this file is
-// a plain English literal (the string table of issue 12 takes them at merge).
+// Widgets edit copies; the session validates and applies. Texts from the string table (rrr.*,
+// shared words from kin.*); the session's and the core's messages through trText.
 #include "ui/app.hpp"
+#include "ui/strings.hpp"
 #include "ui/widgets.hpp"
 
 #include <imgui.h>
@@ -20,15 +21,19 @@ namespace {
 
 const char* signLabel(Sign s) { return s == Sign::Plus ? "+" : s == Sign::Minus ? "−" : "0"; }
 
+// A Selectable's label fits the rest of the line (it does not wrap).
+bool fitsLine(const char* label) {
+  return ImGui::CalcTextSize(label, nullptr, true).x <= ImGui::GetContentRegionAvail().x;
+}
+
 constexpr float kLSliderMin = 0.005f;  // m
 constexpr float kLSliderMax = 1.0f;    // m
 
 // A 3×3 matrix with a title, "—" when undefined.
 void matrix3(const char* id, const char* title, const rrr::Mat3* m, const char* missing) {
-  ImGui::TextUnformatted(title);
+  ImGui::TextWrapped("%s", title);
   if (!m) {
-    ImGui::SameLine();
-    ImGui::TextDisabled("%s", missing);
+    textWrappedDisabledF("%s", missing);
     return;
   }
   const float cw = ImGui::GetFontSize() * 5.2f;
@@ -46,9 +51,11 @@ void matrix3(const char* id, const char* title, const rrr::Mat3* m, const char* 
 
 void sigmaText(const rrr::Vec3& s, int unbounded) {
   for (int i = 0; i < 3; ++i) {
-    if (i < unbounded) ImGui::Text("  σ%d = ∞", i + 1);
-    else ImGui::Text("  σ%d = %.5g", i + 1, s(i));
-    if (i < 2) ImGui::SameLine();
+    char buf[48];
+    if (i < unbounded) std::snprintf(buf, sizeof buf, "  σ%d = ∞", i + 1);
+    else std::snprintf(buf, sizeof buf, "  σ%d = %.5g", i + 1, s(i));
+    if (i > 0) sameLineIfFits(ImGui::CalcTextSize(buf).x);
+    ImGui::TextUnformatted(buf);
   }
 }
 
@@ -56,33 +63,31 @@ void sigmaText(const rrr::Vec3& s, int unbounded) {
 
 void App::drawRobotSelector() {
   int robot = lab_.robot() == Robot::Rrr ? 1 : 0;
-  ImGui::TextUnformatted("Robot");
-  ImGui::SameLine();
-  if (ImGui::RadioButton("five-bar", &robot, 0)) lab_.setRobot(Robot::FiveBar);
+  ImGui::TextUnformatted(tr("rrr.robot"));
+  sameLineIfFits(checkboxWidth(tr("rrr.fivebar")));
+  if (ImGui::RadioButton(trLabel("rrr.fivebar", "robot_fivebar").c_str(), &robot, 0)) lab_.setRobot(Robot::FiveBar);
   mark("robot.fivebar");
-  ImGui::SameLine();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("rrr.fivebar_tip"));
+  sameLineIfFits(checkboxWidth("3-RRR"));
   if (ImGui::RadioButton("3-RRR", &robot, 1)) lab_.setRobot(Robot::Rrr);
   mark("robot.rrr");
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("The planar 3-RRR: the platform translates and rotates (x, y, φ), which mixes m with rad");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("rrr.rrr_tip"));
 }
 
-void App::drawRrrNoDynamics() { ImGui::TextWrapped("%s", kRrrNoDynamicsNote); }
+void App::drawRrrNoDynamics() { ImGui::TextWrapped("%s", trText(kRrrNoDynamicsNote).c_str()); }
 
 void App::drawRrrKinematicsTab() {
   int mode = lab_.mode() == KinematicsMode::Forward ? 0 : 1;
-  ImGui::TextUnformatted("Mode");
-  ImGui::SameLine();
-  if (ImGui::RadioButton("forward", &mode, 0)) lab_.setMode(KinematicsMode::Forward);
+  ImGui::TextUnformatted(tr("kin.mode"));
+  sameLineIfFits(checkboxWidth(tr("kin.forward")));
+  if (ImGui::RadioButton(trLabel("kin.forward", "rrr_forward").c_str(), &mode, 0)) lab_.setMode(KinematicsMode::Forward);
   mark("mode.forward");
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Forward kinematics: set θ1, θ2, θ3 (drag a leg's first bar); the platform follows");
-  ImGui::SameLine();
-  if (ImGui::RadioButton("inverse", &mode, 1)) lab_.setMode(KinematicsMode::Inverse);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("rrr.forward_tip"));
+  sameLineIfFits(checkboxWidth(tr("kin.inverse")));
+  if (ImGui::RadioButton(trLabel("kin.inverse", "rrr_inverse").c_str(), &mode, 1)) lab_.setMode(KinematicsMode::Inverse);
   mark("mode.inverse");
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Inverse kinematics: set the pose (x, y, φ); the inputs follow");
-  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-  ImGui::TextWrapped("Drag the platform to move it, its round handle or the wheel over it to turn it.");
-  ImGui::PopStyleColor();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("rrr.inverse_tip"));
+  textWrappedDisabledF("%s", tr("rrr.drag_hint"));
   ImGui::Separator();
   const rrr::Pose& s = lab_.rrrPose();
   const double k = opt_.degrees ? 180.0 / kPi : 1.0;
@@ -116,35 +121,37 @@ void App::drawRrrKinematicsTab() {
   ImGui::Separator();
   const rrr::Working& pl = lab_.rrrPoseLabels();
   const rrr::Working& w = lab_.rrrWorking();
-  ImGui::Text("Working modes (%s, %s, %s)", signLabel(pl[0]), signLabel(pl[1]), signLabel(pl[2]));
+  ImGui::Text(tr("rrr.working"), signLabel(pl[0]), signLabel(pl[1]), signLabel(pl[2]));
   mark("rrr.labels");
-  helpMarker("Working mode of leg i: + when cross(B_i − A_i, C_i − B_i) > 0, − when < 0, 0 on its serial "
-             "singularity (the leg stretched or folded); the 8 solutions of the inverse kinematics. The "
-             "forward kinematics has up to 6 assembly modes (the platform's poses for the same θ).");
+  helpMarker(tr("rrr.working_tip"));
   if (pl[0] == Sign::Zero || pl[1] == Sign::Zero || pl[2] == Sign::Zero)
-    ImGui::TextDisabled("0 = on a serial singularity; continuing on (%s, %s, %s)", signLabel(w[0]), signLabel(w[1]),
-                        signLabel(w[2]));
+    textWrappedDisabledF(tr("rrr.continuing"), signLabel(w[0]), signLabel(w[1]), signLabel(w[2]));
   if (lab_.mode() == KinematicsMode::Forward) {
     const rrr::ForwardSolutions& fk = lab_.rrrForward();
-    ImGui::Text("Assembly modes for these θ: %d", fk.count);
+    ImGui::Text(tr("rrr.fk_count"), fk.count);
     for (int i = 0; i < fk.count; ++i) {
       char label[160];
       const rrr::Vec3& xx = fk.pose[i].x;
-      std::snprintf(label, sizeof label, "mode %d: (%.4f, %.4f) m, φ %.4f %s, det A %s##rfk%d", i + 1, xx(0), xx(1),
-                    xx(2) * k, u, fk.detA[i] > 0 ? "> 0" : fk.detA[i] < 0 ? "< 0" : "= 0", i);
+      const char* detSign = fk.detA[i] > 0 ? "> 0" : fk.detA[i] < 0 ? "< 0" : "= 0";
+      std::snprintf(label, sizeof label, tr("rrr.fk_row"), i + 1, xx(0), xx(1), xx(2) * k, u, detSign, i);
+      if (!fitsLine(label))  // a narrow panel: fewer digits, no units
+        std::snprintf(label, sizeof label, tr("rrr.fk_row_short"), i + 1, xx(0), xx(1), xx(2) * k, detSign, i);
       const bool sel = i == lab_.rrrAssembly();
       if (ImGui::Selectable(label, sel) && !sel) lab_.selectRrrAssembly(i);
       mark("rrr.fk" + std::to_string(i));
     }
   } else {
     const rrr::InverseSolutions& ik = lab_.rrrInverse();
-    ImGui::Text("Working modes for this pose: %d", ik.count);
-    if (ik.count == 0) ImGui::TextDisabled("%s", rrr::describe(ik.reach).c_str());
+    ImGui::Text(tr("rrr.ik_count"), ik.count);
+    if (ik.count == 0) textWrappedDisabledF("%s", trText(rrr::describe(ik.reach)).c_str());
     for (int i = 0; i < ik.count; ++i) {
       char label[160];
       const rrr::Working& iw = ik.working[i];
       std::snprintf(label, sizeof label, "(%s, %s, %s):  θ = (%.3f, %.3f, %.3f) %s##rik%d", signLabel(iw[0]),
                     signLabel(iw[1]), signLabel(iw[2]), ik.pose[i].q(0) * k, ik.pose[i].q(1) * k, ik.pose[i].q(2) * k, u, i);
+      if (!fitsLine(label))
+        std::snprintf(label, sizeof label, "(%s, %s, %s): (%.2f, %.2f, %.2f)##rik%d", signLabel(iw[0]), signLabel(iw[1]),
+                      signLabel(iw[2]), ik.pose[i].q(0) * k, ik.pose[i].q(1) * k, ik.pose[i].q(2) * k, i);
       bool sel = true;
       for (int j = 0; j < 3; ++j) sel = sel && (iw[j] == Sign::Zero || iw[j] == w[j]);
       if (ImGui::Selectable(label, sel) && !sel) {
@@ -157,25 +164,29 @@ void App::drawRrrKinematicsTab() {
     }
   }
   ImGui::Separator();
-  ImGui::TextUnformatted("Show");
-  ImGui::Checkbox("ellipses", &opt_.showEllipses); ImGui::SameLine();
-  ImGui::Checkbox("curves", &opt_.showLoci); ImGui::SameLine();
-  ImGui::Checkbox("other solutions", &opt_.showGhosts);
+  ImGui::TextUnformatted(tr("kin.show"));
+  sameLineIfFits(checkboxWidth(tr("kin.show_ellipses")));
+  ImGui::Checkbox(trLabel("kin.show_ellipses", "rrr_ellipses").c_str(), &opt_.showEllipses);
+  sameLineIfFits(checkboxWidth(tr("rrr.show_curves")));
+  ImGui::Checkbox(trLabel("rrr.show_curves", "rrr_curves").c_str(), &opt_.showLoci);
+  sameLineIfFits(checkboxWidth(tr("kin.show_ghosts")));
+  ImGui::Checkbox(trLabel("kin.show_ghosts", "rrr_ghosts").c_str(), &opt_.showGhosts);
   float sx = static_cast<float>(opt_.ellipseScaleX), sq = static_cast<float>(opt_.ellipseScaleQ);
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10);
-  if (ImGui::SliderFloat("ellipse size (x, y)", &sx, 0.1f, 10.0f, "%.2f×", ImGuiSliderFlags_Logarithmic)) opt_.ellipseScaleX = sx;
+  if (ImGui::SliderFloat(trLabel("kin.size_xy", "rrr_size_xy").c_str(), &sx, 0.1f, 10.0f, "%.2f×", ImGuiSliderFlags_Logarithmic))
+    opt_.ellipseScaleX = sx;
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10);
-  if (ImGui::SliderFloat("ellipse size (θ1, θ2)", &sq, 0.1f, 10.0f, "%.2f×", ImGuiSliderFlags_Logarithmic)) opt_.ellipseScaleQ = sq;
+  if (ImGui::SliderFloat(trLabel("kin.size_q", "rrr_size_q").c_str(), &sq, 0.1f, 10.0f, "%.2f×", ImGuiSliderFlags_Logarithmic))
+    opt_.ellipseScaleQ = sq;
 }
 
 void App::drawRrrDesignTab() {
   rrr::Design d = lab_.rrrDesign();
   bool changed = false;
-  ImGui::TextWrapped("Leg i: base joint A_i, bars l1_i = |A_iB_i| and l2_i = |B_iC_i|, platform joint c_i "
-                     "(in the platform frame). All in m.");
+  ImGui::TextWrapped("%s", tr("rrr.design_intro"));
   for (std::size_t i = 0; i < 3; ++i) {
     ImGui::PushID(static_cast<int>(i));
-    ImGui::Text("Leg %zu", i + 1);
+    ImGui::Text(tr("rrr.leg"), i + 1);
     double ax = d.base[i].x(), ay = d.base[i].y(), cx = d.platform[i].x(), cy = d.platform[i].y();
     double l1 = d.l1[i], l2 = d.l2[i];
     const bool e0 = numberField("A x", ax, "%.5f", 5.5f);
@@ -200,16 +211,22 @@ void App::drawRrrDesignTab() {
     ImGui::PopID();
   }
   if (changed && lab_.setRrrDesign(d)) rrrMechFitted_ = false;
-  if (ImGui::Button("Default design##rrr")) {
+  if (ImGui::Button(trLabel("rrr.design_reset", "rrr_design_reset").c_str())) {
     lab_.resetRrrDesign();
     rrrMechFitted_ = false;
   }
   mark("rrr.design.reset");
-  ImGui::SameLine();
-  ImGui::TextDisabled("platform circumradius %.4g m", rrr::platformCircumradius(lab_.rrrDesign()));
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("rrr.design_reset_tip"));
+  char radius[96];
+  std::snprintf(radius, sizeof radius, tr("rrr.circumradius"), rrr::platformCircumradius(lab_.rrrDesign()));
+  sameLineIfFits(ImGui::CalcTextSize(radius).x);
+  ImGui::TextDisabled("%s", radius);
   const Message* m = lab_.lastMessage();
-  if (m && m->severity == Severity::Error && m->text.rfind("design not applied", 0) == 0)
-    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(palette(opt_.theme).error), "%s", m->text.c_str());
+  if (m && m->severity == Severity::Error && m->text.rfind("design not applied", 0) == 0) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(palette(opt_.theme).error));
+    ImGui::TextWrapped("%s", trText(m->text).c_str());
+    ImGui::PopStyleColor();
+  }
 }
 
 void App::drawRrrJacobianTab() {
@@ -217,32 +234,31 @@ void App::drawRrrJacobianTab() {
   const rrr::Kinetostatics& K = lab_.rrrKinetostatics();
   const SingularityKind kind = K.h.kind;
   const ImU32 kindCol = kind == SingularityKind::Regular ? pal.ok : kind == SingularityKind::Parallel ? pal.parallel : pal.serial;
-  ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kindCol), "Configuration: %s", singularityName(kind));
+  ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kindCol), tr("jac.configuration"), classificationText(kind), "");
   mark("rrr.classification");
-  ImGui::Text("det A %+.4e m⁴/rad   det B %+.4e m⁶/rad³", K.m.detA, K.m.detB);
-  ImGui::TextWrapped("proximity: parallel %.3g (σmin/σmax of A_h, depends on L), serial %.3g", K.h.parallelProximity,
-                     K.h.serialProximity);
+  ImGui::Text("det A %+.4e m⁴/rad", K.m.detA);
+  sameLineIfFits(ImGui::CalcTextSize("det B +0.0000e+00 m⁶/rad³").x + ImGui::GetFontSize());
+  ImGui::Text("det B %+.4e m⁶/rad³", K.m.detB);
+  textWrappedF(tr("rrr.proximity"), K.h.parallelProximity, K.h.serialProximity);
   // L
   ImGui::Separator();
   float L = static_cast<float>(lab_.rrrL());
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 11);
-  if (ImGui::SliderFloat("L [m]##rrrL", &L, kLSliderMin, kLSliderMax, "%.4f", ImGuiSliderFlags_Logarithmic))
+  if (ImGui::SliderFloat("L [m]###rrrL", &L, kLSliderMin, kLSliderMax, "%.4f", ImGuiSliderFlags_Logarithmic))
     lab_.setCharacteristicLength(static_cast<double>(L));
   mark("rrr.L");
-  helpMarker("The characteristic length L mixes the units: φ̇ → L·φ̇ (m/s) and m_z → m_z / L (N), so that "
-             "A_h = A·diag(1, 1, 1/L) has one unit and its singular values can be compared. det A_h = det A / L: "
-             "where det A = 0 does not depend on L; the ellipsoids, the condition number and every "
-             "\"distance to a singularity\" do.");
-  ImGui::SameLine();
-  if (ImGui::SmallButton("circumradius##rrrL")) lab_.resetCharacteristicLength();
+  helpMarker(tr("rrr.L_tip"));
+  sameLineIfFits(smallButtonWidth(tr("rrr.L_reset")));
+  if (ImGui::SmallButton(trLabel("rrr.L_reset", "rrrL_reset").c_str())) lab_.resetCharacteristicLength();
   mark("rrr.L.reset");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("rrr.L_reset_tip"));
   ImGui::Text("det A_h = det A / L = %+.4e m³", K.detAh);
-  ImGui::TextWrapped("Singular values of J_h = diag(1, 1, L)·J, in m/rad (m/s per rad/s):");
+  ImGui::TextWrapped("%s", tr("rrr.sigma_title"));
   sigmaText(K.sigma, K.sigmaUnbounded);
   mark("rrr.sigma");
-  if (K.sigmaUnbounded == 0 && K.sigma(2) > 0.0) ImGui::Text("  condition number σ1/σ3 = %.4g", K.sigma(0) / K.sigma(2));
-  else ImGui::TextDisabled("  condition number: ∞ (singular)");
-  ImGui::TextUnformatted("…and how they change with L:");
+  if (K.sigmaUnbounded == 0 && K.sigma(2) > 0.0) ImGui::Text(tr("rrr.condition"), K.sigma(0) / K.sigma(2));
+  else ImGui::TextDisabled("%s", tr("rrr.condition_inf"));
+  ImGui::TextUnformatted(tr("rrr.sigma_L"));
   if (ImGui::BeginTable("##sigmaL", 4, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_NoHostExtendX)) {
     ImGui::TableNextRow();
     ImGui::TableSetColumnIndex(0); ImGui::TextUnformatted("L [m]");
@@ -262,55 +278,56 @@ void App::drawRrrJacobianTab() {
     }
     ImGui::EndTable();
   }
-  ImGui::TextDisabled("σ_i are non-decreasing in L; σ1·σ2·σ3 = L·|det J|.");
+  textWrappedDisabledF("%s", tr("rrr.sigma_monotone"));
   // matrices
   ImGui::Separator();
-  matrix3("##rA", "A = ∂C/∂x (columns m, m, m²/rad)", &K.m.A, "");
-  matrix3("##rB", "B = ∂C/∂θ (m²/rad)", &K.m.B, "");
-  matrix3("##rJ", "J = −A⁻¹B (rows m/rad, m/rad, rad/rad)", K.J ? &*K.J : nullptr, "undefined: det A = 0 (parallel)");
-  matrix3("##rJi", "J_inv = −B⁻¹A", K.Jinv ? &*K.Jinv : nullptr, "undefined: det B = 0 (serial)");
+  matrix3("##rA", tr("rrr.matrix_a"), &K.m.A, "");
+  matrix3("##rB", tr("rrr.matrix_b"), &K.m.B, "");
+  matrix3("##rJ", tr("rrr.matrix_j"), K.J ? &*K.J : nullptr, tr("rrr.no_j"));
+  matrix3("##rJi", "J_inv = −B⁻¹A", K.Jinv ? &*K.Jinv : nullptr, tr("rrr.no_jinv"));
   // L-free answer
   ImGui::Separator();
   const rrr::TranslationalEllipses& T = lab_.rrrTranslational();
-  ImGui::TextUnformatted("Without L: translation at fixed orientation");
+  ImGui::TextWrapped("%s", tr("rrr.without_L"));
   if (T.velocityDefined)
-    ImGui::Text("  E_v semi-axes %.4g, %.4g m/s per rad/s", T.velocity.major.length, T.velocity.minor.length);
+    textWrappedF(tr("rrr.ev_axes"), T.velocity.major.length, T.velocity.minor.length);
   else
-    ImGui::TextDisabled("  E_v undefined (serial)");
+    ImGui::TextDisabled("%s", tr("rrr.ev_undefined"));
   if (T.forceDefined)
-    ImGui::Text("  E_f semi-axes %.4g, %.4g N per N·m", T.force.major.length, T.force.minor.length);
+    textWrappedF(tr("rrr.ef_axes"), T.force.major.length, T.force.minor.length);
   else
-    ImGui::TextDisabled("  E_f undefined (parallel)");
+    ImGui::TextDisabled("%s", tr("rrr.ef_undefined"));
   // statics
   ImGui::Separator();
-  ImGui::TextUnformatted("Statics: wrench at p");
+  ImGui::TextUnformatted(tr("rrr.statics"));
   rrr::Vec3 w = lab_.rrrSetup().wrench;
   double fx = w(0), fy = w(1), mz = w(2);
+  const float fieldW = ImGui::GetFontSize() * 5.0f + ImGui::GetStyle().ItemInnerSpacing.x;
   const bool a = numberField("f_x N##rw", fx, "%.4g", 5.0f);
   mark("rrr.wrench.fx");
-  ImGui::SameLine();
+  sameLineIfFits(fieldW + ImGui::CalcTextSize("f_y N").x);
   const bool b = numberField("f_y N##rw", fy, "%.4g", 5.0f);
-  ImGui::SameLine();
+  mark("rrr.wrench.fy");
+  sameLineIfFits(fieldW + ImGui::CalcTextSize("m_z N·m").x);
   const bool c = numberField("m_z N·m##rw", mz, "%.4g", 5.0f);
+  mark("rrr.wrench.mz");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("rrr.wrench_tip"));
   if (a || b || c) lab_.setRrrWrench(rrr::Vec3(fx, fy, mz));
   const rrr::Statics& st = lab_.rrrStatics();
   if (!st.parallel) {
-    ImGui::Text("τ = (%.4g, %.4g, %.4g) N·m balances it", st.s.tau(0), st.s.tau(1), st.s.tau(2));
+    textWrappedF(tr("rrr.tau_balances"), st.s.tau(0), st.s.tau(1), st.s.tau(2));
   } else {
-    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(pal.parallel), "Parallel singularity (rank A = %d):", st.rankA);
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(pal.parallel), tr("rrr.parallel_rank"), st.rankA);
     if (st.concurrent)
-      ImGui::TextWrapped("resisted: the wrenches whose force line passes through the instant centre O = (%.4f, %.4f) m, "
-                         "where the three distal bars meet", st.centre.x(), st.centre.y());
+      textWrappedF(tr("rrr.resisted_centre"), st.centre.x(), st.centre.y());
     else
-      ImGui::TextWrapped("resisted: the forces along (%.3f, %.3f) (perpendicular to the free translation)",
-                         st.forceDir.x(), st.forceDir.y());
+      textWrappedF(tr("rrr.resisted_dir"), st.forceDir.x(), st.forceDir.y());
     if (st.s.result == StaticsCase::NotResistible) {
-      ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(pal.error), "this wrench is NOT resisted: it works on the free twist (%.3g)",
-                         st.work);
+      textWrappedColoredF(pal.error, tr("rrr.not_resisted"), st.work);
     } else {
-      ImGui::Text("resisted by τ = (%.4g, %.4g, %.4g) N·m + s·(%.3f, %.3f, %.3f)", st.s.tau(0), st.s.tau(1), st.s.tau(2),
-                  st.s.basis(0, 0), st.s.basis(1, 0), st.s.basis(2, 0));
-      ImGui::TextDisabled("a whole line of torques (any s): the inputs can push against each other");
+      textWrappedF(tr("rrr.tau_line"), st.s.tau(0), st.s.tau(1), st.s.tau(2), st.s.basis(0, 0), st.s.basis(1, 0),
+                   st.s.basis(2, 0));
+      textWrappedDisabledF("%s", tr("rrr.tau_line_note"));
     }
   }
   mark("rrr.statics");

@@ -32,18 +32,29 @@ void App::drawStatusLine() {
     const rrr::Kinetostatics& rk = lab_.rrrKinetostatics();
     const ImU32 col = rk.h.kind == SingularityKind::Regular ? pal.ok
                     : rk.h.kind == SingularityKind::Parallel ? pal.parallel : pal.serial;
-    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(col), "3-RRR %s", singularityName(rk.h.kind));
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(col), "3-RRR %s", classificationText(rk.h.kind));
     mark("status.classification");
-    ImGui::SameLine();
-    ImGui::Text("det A %+.3e  det B %+.3e  L %.4g m", rk.m.detA, rk.m.detB, rk.L);
-    ImGui::SameLine();
-    ImGui::TextDisabled("slices %.2f ms  %.0f FPS %.2f ms", lab_.rrrSliceMs(), stats_.fps, stats_.lastFrameCpuMs);
+    auto fitsR = [](const char* text) { sameLineIfFits(ImGui::CalcTextSize(text).x); };
+    char line[160];
+    std::snprintf(line, sizeof line, "det A %+.3e  det B %+.3e", rk.m.detA, rk.m.detB);
+    fitsR(line);
+    ImGui::TextUnformatted(line);
+    std::snprintf(line, sizeof line, "L %.4g m", rk.L);
+    fitsR(line);
+    ImGui::TextUnformatted(line);
+    std::snprintf(line, sizeof line, tr("status.rrr_cost"), lab_.rrrSliceMs(), stats_.fps, stats_.lastFrameCpuMs);
+    fitsR(line);
+    ImGui::TextDisabled("%s", line);
     const Message* rm = lab_.lastMessage();
     if (rm && lab_.wallClock() - rm->wallTime < 8.0) {
-      ImGui::SameLine();
+      const std::string shown = trText(rm->text);
+      fitsR(shown.c_str());
       const ImU32 mc = rm->severity == Severity::Error ? pal.error : rm->severity == Severity::Warning ? pal.warning : pal.text;
-      ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(mc), "  %s", rm->text.c_str());
+      ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(mc));
+      ImGui::TextWrapped("%s", shown.c_str());  // a long message wraps on its own lines
+      ImGui::PopStyleColor();
     }
+    statusContentH_ = ImGui::GetCursorPosY() - ImGui::GetStyle().ItemSpacing.y;
     return;
   }
   const Kinetostatics& k = lab_.kinetostatics();

@@ -1,6 +1,6 @@
 // Issue 12: every screen a class has, in both languages. At the phone (390×844, touch, DPR 3),
 // the tablet (820×1180, touch, DPR 2), 1280×800 and 1920×1080, in English and Spanish, every
-// tab is visited by a click on it: the app's own counts of texts cut off by their box and of
+// tab of both robots is visited by a click on it: the app's own counts of texts cut off by their box and of
 // legends over a marker are 0 (state JSON "ui"). The language comes from ?lang=, from
 // navigator.language, and from a link's lab setting. Screenshots land in artifacts/.
 import { test, before, after } from 'node:test';
@@ -39,6 +39,24 @@ for (const v of kViewports)
         if ((v.name === 'phone' || v.name === 'laptop') && (tab === 'Kinematics' || tab === 'Lessons'))
           await saveArtifact(`screens-${v.name}-${lang}-${tab}.png`, await page.locator('#canvas').screenshot());
       }
+      // The 3-RRR's tabs and planes too (its own legends, numbers on the planes, 6 and 8 solutions),
+      // in both kinematics modes; its record / export row is the same as the five-bar's.
+      await clickWidget(page, 'robot.rrr');
+      await waitFrames(page, 3);
+      assert.equal((await state(page)).robot, '3-RRR');
+      for (const mode of ['forward', 'inverse'])
+        for (const tab of kTabs) {
+          await clickWidget(page, `tab.${tab}`);
+          if (tab === 'Kinematics') await clickWidget(page, `mode.${mode}`);
+          await waitFrames(page, 3);
+          s = await state(page);
+          assert.equal(s.tab, tab, `3-RRR: the click on tab.${tab} switched the tab`);
+          counts.push(`3-RRR ${mode} ${tab}: ${s.ui.clipped_texts}/${s.ui.covered_markers}`);
+          assert.equal(s.ui.clipped_texts, 0, `3-RRR ${mode} ${tab}: texts cut off in ${JSON.stringify(s.ui.clipped_in)}`);
+          assert.equal(s.ui.covered_markers, 0, `3-RRR ${mode} ${tab}: legend over a marker`);
+          if ((v.name === 'phone' || v.name === 'laptop') && mode === 'forward' && (tab === 'Kinematics' || tab === 'Jacobian'))
+            await saveArtifact(`screens-${v.name}-${lang}-rrr-${tab}.png`, await page.locator('#canvas').screenshot());
+        }
       console.log(`${v.name} ${lang} clipped/covered: ${counts.join(', ')}`);
       assert.deepEqual(log.errors, []);
       await context.close();

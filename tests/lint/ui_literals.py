@@ -24,7 +24,8 @@ LITERAL = re.compile(r'"((?:[^"\\\n]|\\.)*)"')
 PRINTF = re.compile(r"%[-+ #0]*[0-9*]*(?:\.[0-9*]+)?(?:hh|h|ll|l|z|j|t|L)?[diouxXeEfFgGaAcsp%]")
 WORD = re.compile(r"[A-Za-z]{2,}")
 # Symbols and units that are the same in every language (the paper's notation).
-ALLOWED = {"det", "rad", "inv", "fx", "fy", "eq", "PI", "CSV", "PNG", "SVG", "JSON", "FPS", "ms", "kg"}
+ALLOWED = {"det", "rad", "inv", "fx", "fy", "eq", "PI", "CSV", "PNG", "SVG", "JSON", "FPS", "ms", "kg",
+           "RRR"}  # the 3-RRR robot's name
 
 
 def call_args(text, start):

@@ -1,6 +1,6 @@
 // Issue 12, parts 1 and 7: the state JSON's "lang", "ui" and widget rectangles, the language as
 // a lab setting in saved files, and the layout's own counts — texts cut off by their box,
-// legends over a marker — in every tab, at every test viewport, in both languages.
+// legends over a marker — in every tab of both robots, at every test viewport, in both languages.
 #include "io/lessons.hpp"
 #include "ui/app.hpp"
 #include "ui/strings.hpp"
@@ -114,6 +114,22 @@ TEST_CASE("layout: no text cut off and no legend over a marker — every tab —
         INFO(v.width << "×" << v.height << " DPR " << v.scale << ", " << lang << ", lesson " << l.id << ", cut in " << s["ui"]["clipped_in"]);
         CHECK(s["ui"]["clipped_texts"] == 0);
         CHECK(s["ui"]["covered_markers"] == 0);
+      }
+      // The 3-RRR's tabs and planes, in both kinematics modes (the inverse one lists 8 solutions).
+      REQUIRE(app.lab().setRobot(Robot::Rrr));
+      for (const KinematicsMode m : {KinematicsMode::Forward, KinematicsMode::Inverse}) {
+        app.lab().setMode(m);
+        for (int t = 0; t < kTabCount; ++t) {
+          app.selectTab(static_cast<Tab>(t));
+          runFrames(app, 3, v.scale);
+          const nlohmann::json s = state(app);
+          INFO(v.width << "×" << v.height << " DPR " << v.scale << ", " << lang << ", 3-RRR, "
+                       << (m == KinematicsMode::Forward ? "forward" : "inverse") << ", tab " << s["tab"] << ", cut in "
+                       << s["ui"]["clipped_in"]);
+          CHECK(s["robot"] == "3-RRR");
+          CHECK(s["ui"]["clipped_texts"] == 0);
+          CHECK(s["ui"]["covered_markers"] == 0);
+        }
       }
     }
 }

@@ -124,7 +124,7 @@ TEST_CASE("strings: every lesson has its title, text and watch in every language
 TEST_CASE("strings: every key the UI sources name is in the English table") {
   static const std::regex key(
       "\"((panel|tab|class|word|opt|btn|mech|joint|legend|help|welcome|prop|kin|design|dyn|ctrl|sp|sps|force|"
-      "jac|lesson|lessons|edit|file|plots|map|status|msg)\\.[A-Za-z0-9_]+)\"");
+      "jac|lesson|lessons|edit|file|plots|map|status|msg|rec|rrr|a11y)\\.[A-Za-z0-9_]+)\"");
   // Widget names of the state JSON (mark("tab.Design"), widgets_["legend.joint"], the names in
   // clippedWhere_) are not keys.
   static const std::regex widgetNames("(mark|clippedWhere_\\.push_back)\\([^;]*\\);|widgets_\\[[^\\]]*\\]");
@@ -164,6 +164,14 @@ TEST_CASE("strings: Spanish messages and checks are translated — numbers keep 
   CHECK(trText("unknown words stay 3.5") == "unknown words stay 3.5");
   CHECK(std::string(tr("tab.kinematics")) == "Cinemática");
   CHECK(trLabel("btn.fit", "fit") == "Encuadrar###fit");
+  // The 3-RRR's messages (session, core) and the browser's reason why it cannot record.
+  CHECK(trText("drag stopped at the edge: stopped at the workspace boundary: leg 2 cannot reach: |C2 - A2| = 0.3512 m > "
+               "l1 + l2 = 0.35 m") ==
+        "arrastre detenido en el borde: detenido en el borde del espacio de trabajo: pata 2 no alcanza: |C2 - A2| = "
+        "0.3512 m > l1 + l2 = 0.35 m");
+  CHECK(trText("cannot record: this browser cannot record video (no MediaRecorder)") ==
+        "no se puede grabar: este navegador no puede grabar vídeo (no tiene MediaRecorder)");
+  CHECK(trText("undone: rotate platform") == "deshecho: girar la plataforma");
   REQUIRE(setLanguage("EN"));
   CHECK(trText("nothing to undo") == "nothing to undo");
   CHECK_FALSE(setLanguage("xx"));
