@@ -207,7 +207,7 @@ void App::drawRrrMechanismPanel() {
     const rrr::TranslationalEllipses& T = lab_.rrrTranslational();
     if (T.velocityDefined)
       drawEllipse(c, p, T.velocity, kRrrXdotToMetres * opt_.ellipseScaleX, pal.highlight, 1.6f * scale_,
-                  LineStyle::Solid, "E_v (φ fixed)");
+                  LineStyle::Solid, tr("rrr.ev_label"));
   }
   drawRrrRobot(c, d, s, pal.link, pal.joint, pal.jointOutline, faint(pal.link, 50u), 3.5f * scale_, true, pal.text);
   // platform frame origin p and the rotation handle

@@ -19,7 +19,7 @@ CALLS = re.compile(
     r"Button|SmallButton|Checkbox|RadioButton|Selectable|MenuItem|BeginMenu|BeginTabItem|Begin|"
     r"CollapsingHeader|TreeNode|SetTooltip|Combo|BeginCombo|InputText|InputDouble|InputFloat|InputInt|"
     r"SliderFloat|SliderInt|SliderScalar|DragFloat|DragScalar|DragInt|ProgressBar|OpenPopup|BeginPopupModal)"
-    r"|AddText|drawLabel|numberField|helpMarker|textWrappedF|textWrappedColoredF|textWrappedDisabledF)\s*\(")
+    r"|AddText|drawLabel|drawEllipse|numberField|helpMarker|textWrappedF|textWrappedColoredF|textWrappedDisabledF)\s*\(")
 LITERAL = re.compile(r'"((?:[^"\\\n]|\\.)*)"')
 PRINTF = re.compile(r"%[-+ #0]*[0-9*]*(?:\.[0-9*]+)?(?:hh|h|ll|l|z|j|t|L)?[diouxXeEfFgGaAcsp%]")
 WORD = re.compile(r"[A-Za-z]{2,}")
