@@ -4,7 +4,8 @@ file:// (a double-click, a USB stick, an LMS upload) with no server and no netwo
 
     make_single_html.py SITE_DIR OUT.html
 
-Inlined from SITE_DIR (the built site): style.css (<style>), fileio.js and boot.js (<script>),
+Inlined from SITE_DIR (the built site): style.css (<style>), every local script of index.html
+(fileio.js, textproxy.js, a11y.js, boot.js, … in their order, each a <script>),
 fivebar.js and fivebar.wasm as inert data blocks (<script type="text/plain"> and gzip + base64
 in <script type="application/octet-stream">) that boot.js turns into Module.wasmBinary and an
 inline script, and icon.svg as a data: URI. The font is already inside the wasm
@@ -48,8 +49,11 @@ def main() -> None:
     read = lambda name: (site / name).read_text(encoding="utf-8")
     index = read("index.html")
     style = raw_text_block(read("style.css"), "style.css")
-    fileio = raw_text_block(read("fileio.js"), "fileio.js")
-    boot = raw_text_block(read("boot.js"), "boot.js")
+    # The page's own scripts, in its order (boot.js last: it starts the app).
+    local = re.findall(r'<script src="([A-Za-z0-9_.-]+\.js)"></script>', index)
+    if not local or local[-1] != "boot.js":
+        sys.exit(f"make_single_html: web/index.html changed shape (local scripts {local}, boot.js not last)")
+    scripts = [raw_text_block(read(name), name) for name in local]
     code = raw_text_block(read("fivebar.js"), "fivebar.js")
     # gzip (mtime 0: the same bytes every build) + base64: the raw wasm in base64 alone is over
     # 1.5 MB; boot.js unpacks it with the browser's DecompressionStream.
@@ -57,7 +61,7 @@ def main() -> None:
     icon = "data:image/svg+xml;base64," + base64.b64encode((site / "icon.svg").read_bytes()).decode("ascii")
 
     csp = ("default-src 'none'; "
-           f"script-src {csp_hash(fileio)} {csp_hash(boot)} {csp_hash(code)} 'wasm-unsafe-eval'; "
+           f"script-src {' '.join(csp_hash(s) for s in scripts)} {csp_hash(code)} 'wasm-unsafe-eval'; "
            f"style-src {csp_hash(style)}; img-src data: blob:; connect-src 'none'; "
            "object-src 'none'; base-uri 'none'; form-action 'none'")
 
@@ -70,11 +74,11 @@ def main() -> None:
     html, n_css = re.subn(r'<link rel="stylesheet" href="style.css">',
                           lambda _m: f"<style>{style}</style>", html)
     blocks = (f'<script type="text/plain" id="fivebar-code">{code}</script>\n'
-              f'  <script type="application/octet-stream" id="fivebar-wasm" data-encoding="gzip">{wasm}</script>\n'
-              f"  <script>{fileio}</script>\n"
-              f"  <script>{boot}</script>")
-    html, n_js = re.subn(r'<script src="fileio.js"></script>\s*<script src="boot.js"></script>',
-                         lambda _m: blocks, html)
+              f'  <script type="application/octet-stream" id="fivebar-wasm" data-encoding="gzip">{wasm}</script>\n' +
+              "\n".join(f"  <script>{s}</script>" for s in scripts))
+    # The run of local script tags (only whitespace between them) becomes the inline blocks.
+    run = r"\s*".join(re.escape(f'<script src="{name}"></script>') for name in local)
+    html, n_js = re.subn(run, lambda _m: blocks, html)
     if (n_csp, n_icon, n_man, n_css, n_js) != (1, 1, 1, 1, 1):
         sys.exit("make_single_html: web/index.html changed shape (CSP, icon, manifest, stylesheet "
                  f"or scripts not found once: {(n_csp, n_icon, n_man, n_css, n_js)})")

@@ -7,13 +7,16 @@
 #include "ui/fonts.hpp"
 #include "ui/interaction.hpp"
 #include "ui/plot_events.hpp"
+#include "ui/strings.hpp"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // the current window's extent and the nav focus (issue 12)
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 
 namespace fivebar::ui {
 
@@ -147,11 +150,22 @@ void App::frame(double elapsedSeconds) {
     welcomeChecked_ = true;
     welcomeOpen_ = services_->remembersSettings() && services_->loadSetting(kWelcomeKey, "") != "dismissed";
   }
+  if (!languageChecked_ && services_) chooseStartLanguage();
+  if (pendingText_) {  // before the panels: the active field draws (and keeps) the proxy's text
+    applyActiveText(*pendingText_);
+    pendingText_.reset();
+  }
   handleKeyboard();
   widgets_.clear();
+  widgetIds_.clear();
+  clippedTexts_ = coveredMarkers_ = 0;
+  clippedWhere_.clear();
   figure_.beginFrame(opt_.theme, SvgFont{ImGui::GetFontSize(), ImGui::GetFont()->Ascent *
                                          (ImGui::GetFontSize() / ImGui::GetFont()->FontSize)});
   layoutAndDraw();
+  shownClippedWhere_ = clippedWhere_;
+  shownClippedTexts_ = clippedTexts_;
+  shownCoveredMarkers_ = coveredMarkers_;
   if (std::string svg = figure_.endFrame("Five-Bar Lab"); !svg.empty()) {
     lastSvg_ = std::move(svg);
     if (!figure_.fileName().empty() && services_) {
@@ -164,6 +178,7 @@ void App::frame(double elapsedSeconds) {
     applyDisplay(*pendingViews_, true);  // views in a scenario need the panels' rectangles first
     pendingViews_.reset();
   }
+  speakChanges();
   gestures_.clear();
   ++stats_.frames;
   stats_.lastFrameCpuMs = deterministic_ ? 0.0 :
@@ -182,6 +197,99 @@ DrawSink* App::panelSink(FigurePanel p, const Rect& rect) {
 void App::mark(const std::string& name) {
   const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
   widgets_[name] = Rect{Vec2(a.x, a.y), Vec2(b.x, b.y)};
+  widgetIds_[ImGui::GetItemID()] = name;
+}
+
+// Screen readers (issue 12, part 5): the classification when it changes, a lesson check when
+// it turns true, every refusal (error or warning) message, in the current language; and the
+// state as text at most once a second (kDescribeEverySeconds of wall time).
+void App::speakChanges() {
+  constexpr double kDescribeEverySeconds = 1.0;
+  std::string say;
+  const bool rrrRobot = lab_.robot() == Robot::Rrr;
+  const SingularityKind kind = rrrRobot ? lab_.rrrKinetostatics().h.kind : status_.kind;
+  if (!spokenKind_ || *spokenKind_ != kind) {
+    if (spokenKind_) say = classificationText(kind);
+    spokenKind_ = kind;
+  }
+  const bool holds = lab_.lesson() && lab_.lessonAttached() && lab_.lessonCheck().holds;
+  if (holds && !spokenHolds_) say += (say.empty() ? "" : ". ") + trText(lab_.lessonCheck().text);
+  spokenHolds_ = holds;
+  if (const Message* m = lab_.lastMessage(); m && m->wallTime != spokenMessageTime_) {
+    if (m->severity != Severity::Info && spokenMessageTime_ >= 0.0) say += (say.empty() ? "" : ". ") + trText(m->text);
+    spokenMessageTime_ = m->wallTime;
+  }
+  if (!say.empty()) {
+    lastAnnouncement_ = say;
+    if (services_) services_->announce(say);
+  }
+  const double now = lab_.wallClock();
+  if (services_ && now - describedAt_ >= kDescribeEverySeconds) {
+    describedAt_ = now;
+    char buf[512];
+    if (rrrRobot) {  // the 3-RRR: its inputs, its pose and its dets
+      const rrr::Pose& rp = lab_.rrrPose();
+      const rrr::Kinetostatics& rk = lab_.rrrKinetostatics();
+      std::snprintf(buf, sizeof buf, tr("a11y.describe_rrr"),
+                    tr(lab_.mode() == KinematicsMode::Forward ? "kin.forward" : "kin.inverse"), classificationText(kind),
+                    rp.q(0), rp.q(1), rp.q(2), rp.x(0), rp.x(1), rp.x(2), rk.m.detA, rk.m.detB);
+      services_->describeState(buf);
+      return;
+    }
+    const Pose& p = lab_.pose();
+    const Kinetostatics& k = lab_.kinetostatics();
+    const Vec2 tau = lab_.simState().tau;
+    std::snprintf(buf, sizeof buf, tr("a11y.describe"),
+                  tr(lab_.mode() == KinematicsMode::Forward ? "kin.forward" : "kin.inverse"), classificationText(status_.kind),
+                  p.q.x(), p.q.y(), p.p.x(), p.p.y(), k.m.detA, k.m.detB, tau.x(), tau.y());
+    services_->describeState(buf);
+  }
+}
+
+App::TextField App::activeTextField() const {
+  TextField f;
+  const ImGuiContext* g = GImGui;
+  if (!g || !g->ActiveId || g->InputTextState.ID != g->ActiveId) return f;
+  f.id = g->ActiveId;
+  const ImGuiInputTextState& st = g->InputTextState;
+  f.text = st.InitialTextA.Size > 0 ? std::string(st.InitialTextA.Data) : std::string();
+  // Number fields (InputDouble) start with a number: the phone shows its decimal keypad.
+  char* end = nullptr;
+  std::strtod(f.text.c_str(), &end);
+  f.numeric = !f.text.empty() && end && *end == '\0';
+  return f;
+}
+
+bool App::textFieldAt(const Vec2& p) const {
+  for (const auto& [name, r] : widgets_)
+    if (name.rfind("field.", 0) == 0 && r.contains(p)) return true;
+  return false;
+}
+
+// The active field's text becomes `utf8` (cut to its buffer), the cursor at its end; ImGui
+// copies it to the field's own buffer when it draws the field (imgui_widgets.cpp, InputTextEx).
+void App::applyActiveText(const std::string& utf8) {
+  ImGuiContext& g = *GImGui;
+  if (!g.ActiveId || g.InputTextState.ID != g.ActiveId) return;
+  ImGuiInputTextState& st = g.InputTextState;
+  const int cap = std::max(1, st.BufCapacityA);
+  std::string text = utf8.substr(0, static_cast<std::size_t>(cap - 1));
+  const int n = ImTextCountCharsFromUtf8(text.c_str(), text.c_str() + text.size());
+  if (st.TextW.Size < n + 1) st.TextW.resize(n + 1);
+  st.CurLenW = ImTextStrFromUtf8(st.TextW.Data, st.TextW.Size, text.c_str(), text.c_str() + text.size());
+  st.CurLenA = static_cast<int>(text.size());
+  st.Stb.cursor = st.Stb.select_start = st.Stb.select_end = st.CurLenW;
+  st.CursorAnimReset();
+}
+
+// An item that reaches past the right edge of its window's box is cut off there (the windows
+// never scroll sideways): one count per window, measured from ImGui's own extent of the items.
+void App::countOverflow() {
+  const ImGuiWindow* w = ImGui::GetCurrentWindowRead();
+  if (w && !w->ScrollbarX && w->DC.CursorMaxPos.x > w->WorkRect.Max.x + 1.0f) {
+    ++clippedTexts_;
+    clippedWhere_.push_back(w->Name);
+  }
 }
 
 // Every edit made while the pointer is held (a drag, a slider) or a field is active joins
@@ -209,6 +317,7 @@ void App::handleKeyboard() {
     else if (ch == 'r' || ch == 'R') lab_.reset();
     else if (ch == 'f' || ch == 'F') { mechFitted_ = jointFitted_ = rrrMechFitted_ = rrrJointFitted_ = false; mechUserView_ = false; }
     else if (ch == '?' || ch == 'h' || ch == 'H') welcomeOpen_ = true;
+    else if (ch == 'v' || ch == 'V') toggleRecording();  // issue 17: a video (Rec / Stop)
     else if (ch == 'm' || ch == 'M')
       lab_.setMode(lab_.mode() == KinematicsMode::Forward ? KinematicsMode::Inverse : KinematicsMode::Forward);
     else if (ch >= '1' && ch < '1' + kTabCount) requestTab_ = ch - '1';
@@ -218,7 +327,10 @@ void App::handleKeyboard() {
 void App::layoutAndDraw() {
   const ImVec2 ds = ImGui::GetIO().DisplaySize;
   const float s = scale_;
-  const float statusH = ImGui::GetFrameHeight() + 2.0f * ImGui::GetStyle().WindowPadding.y;
+  // The status line wraps on a narrow screen: as high as it was last frame (≥ one line, ≤ a third).
+  const float statusLineH = std::clamp(statusContentH_ - ImGui::GetStyle().WindowPadding.y, ImGui::GetFrameHeight(),
+                                       std::max(ImGui::GetFrameHeight(), ds.y / 3.0f));
+  const float statusH = statusLineH + 2.0f * ImGui::GetStyle().WindowPadding.y;
   const float h = std::max(1.0f, ds.y - statusH);
   const bool portrait = ds.x < ds.y * 0.9f;
   float ctrlW = portrait ? ds.x : std::clamp(ds.x * 0.3f, 330.0f * s, 520.0f * s);
@@ -239,29 +351,39 @@ void App::layoutAndDraw() {
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(2 * s, 2 * s));
   const bool rrrRobot = lab_.robot() == Robot::Rrr;
   place(0, 0, mechW, panelH);
-  const char* mechTitle = rrrRobot ? "Mechanism  (x, y) [m], workspace at the current φ###mechanism" : "Mechanism  (x, y) [m]";
-  if (ImGui::Begin(mechTitle, nullptr, fixed | ImGuiWindowFlags_NoScrollbar))
+  const std::string mechTitle = trLabel(rrrRobot ? "panel.mechanism_rrr" : "panel.mechanism", "mechanism");
+  if (ImGui::Begin(mechTitle.c_str(), nullptr, fixed | ImGuiWindowFlags_NoScrollbar)) {
     rrrRobot ? drawRrrMechanismPanel() : drawMechanismPanel();
+    countOverflow();
+  }
   ImGui::End();
   place(mechW, 0, areaW - mechW, panelH);
-  const char* jointTitle = rrrRobot ? (opt_.degrees ? "Joint slice  (θ1, θ2) at θ3 [°]###joint" : "Joint slice  (θ1, θ2) at θ3 [rad]###joint")
-                         : opt_.degrees ? "Joint space  (θ1, θ2) [°]###joint" : "Joint space  (θ1, θ2) [rad]###joint";
-  if (ImGui::Begin(jointTitle, nullptr, fixed | ImGuiWindowFlags_NoScrollbar)) rrrRobot ? drawRrrJointPanel() : drawJointPanel();
+  const std::string jointTitle =
+      trLabel(rrrRobot ? (opt_.degrees ? "panel.joint_rrr_deg" : "panel.joint_rrr_rad")
+                       : (opt_.degrees ? "panel.joint_deg" : "panel.joint_rad"), "joint");
+  if (ImGui::Begin(jointTitle.c_str(), nullptr, fixed | ImGuiWindowFlags_NoScrollbar)) {
+    rrrRobot ? drawRrrJointPanel() : drawJointPanel();
+    countOverflow();
+  }
   ImGui::End();
   ImGui::PopStyleVar();
   if (plots) {
     place(0, panelH, areaW, plotsH);
-    if (ImGui::Begin("Plots  θd (green), θ (red), τ (blue)###plots", nullptr, fixed | ImGuiWindowFlags_NoScrollbar))
+    if (ImGui::Begin(trLabel("panel.plots", "plots").c_str(), nullptr, fixed | ImGuiWindowFlags_NoScrollbar)) {
       drawPlotsWindow();
+      countOverflow();
+    }
     ImGui::End();
   }
   if (portrait) place(0, areaH, ds.x, h - areaH);
   else place(areaW, 0, ctrlW, h);
-  if (ImGui::Begin("Control panel", nullptr, fixed)) drawControlPanel();
+  if (ImGui::Begin(trLabel("panel.control", "control").c_str(), nullptr, fixed)) { drawControlPanel(); countOverflow(); }
   ImGui::End();
   place(0, h, ds.x, statusH);
-  if (ImGui::Begin("##status", nullptr, fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar))
+  if (ImGui::Begin("##status", nullptr, fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar)) {
     drawStatusLine();
+    countOverflow();
+  }
   ImGui::End();
   if (welcomeOpen_) drawWelcomeCard();
 }
@@ -324,6 +446,7 @@ void App::showLoaded(const Scenario& s, const LabSettings& display) {
 LabSettings App::displaySettings() const {
   LabSettings l;
   l.tab = tabName(tab_);
+  l.lang = language();
   l.degrees = opt_.degrees;
   l.theme = opt_.theme == ThemeKind::Dark ? "dark" : "light";
   l.showPlots = opt_.showPlots;
@@ -359,6 +482,14 @@ void App::applyDisplay(const LabSettings& l, bool viewsOnly) {
       if (*l.tab == kTabNames[i]) { requestTab_ = i; ok = true; }
     if (!ok) lab_.post("scenario: lab.tab ignored (no tab '" + *l.tab + "')", Severity::Warning);
   }
+  if (l.lang) {
+    if (setLanguage(*l.lang)) {
+      languageFromDocument_ = true;
+      if (services_) services_->showLanguage(language());
+    } else {  // a code the string table does not have
+      lab_.post("scenario: lab.lang ignored (no language '" + *l.lang + "')", Severity::Warning);
+    }
+  }
   if (l.degrees) opt_.degrees = *l.degrees;
   if (l.theme) {
     opt_.theme = *l.theme == "dark" ? ThemeKind::Dark : ThemeKind::Light;
@@ -380,6 +511,7 @@ std::string App::stateJson() const {
   j["design"] = {{"l1", d.l1}, {"l2", d.l2}, {"l3", d.l3}, {"l4", d.l4}, {"l5", d.l5}};
   j["mode"] = modeName(lab_.mode());
   j["tab"] = tabName(tab_);
+  j["lang"] = language();
   j["configuration"] = {{"theta", vec(s.q)},
                         {"P", vec(s.p)},
                         {"B1", vec(s.b1)},
@@ -475,6 +607,23 @@ std::string App::stateJson() const {
   json w = json::object();
   for (const auto& [name, r] : widgets_) w[name] = rect(r);
   j["widgets"] = w;
+  {  // issue 12: what the layout measured in the last frame, and where the keyboard is
+    std::string focus;
+    if (GImGui) {
+      const ImGuiContext& g = *GImGui;
+      const ImGuiID id = g.ActiveId && ImGui::GetIO().WantTextInput ? g.ActiveId
+                         : !g.NavDisableHighlight ? g.NavId : 0;
+      if (id) {
+        const auto it = widgetIds_.find(id);
+        char hex[24];
+        std::snprintf(hex, sizeof hex, "id:%08x", id);
+        focus = it != widgetIds_.end() ? it->second : std::string(hex);
+      }
+    }
+    j["ui"] = {{"clipped_texts", shownClippedTexts_}, {"covered_markers", shownCoveredMarkers_},
+               {"nav_focus", focus}, {"clipped_in", shownClippedWhere_}, {"announced", lastAnnouncement_},
+               {"text_input", GImGui ? ImGui::GetIO().WantTextInput : false}};
+  }
   return j.dump();
 }
 

@@ -29,7 +29,12 @@ namespace fivebar::ui {
 
 enum class Tab { Kinematics = 0, Design, Dynamics, Control, Jacobian, Lessons };
 constexpr int kTabCount = 6;
-const char* tabName(Tab t);
+const char* tabName(Tab t);  // stable id ("Kinematics"): lab settings, state JSON, widget names
+// Shown texts, in the current language (strings.hpp): a tab's label (shortName: for a narrow
+// panel), a classification, a lesson's "title" / "text" / "watch".
+const char* tabLabel(Tab t, bool shortName);
+const char* classificationText(SingularityKind k);
+std::string lessonText(const Lesson& l, const char* field);
 
 enum class Drag { None, P, Link1, Link4, Robot, PanMechanism, PanJoint, RrrPlatform, RrrRotate, RrrInput };
 
@@ -122,8 +127,22 @@ class App {
   // the run is the same either way), the video then offered as "<lesson id>.webm".
   bool startRecording();
   void stopRecording();
+  void toggleRecording();  // Rec / Stop, key V
   bool playLessonToEnd(const std::string& id, double speed, bool record);
   bool recording() const { return recording_; }
+
+  // The on-screen keyboard (issue 12, part 3): the platform mirrors the active ImGui text field
+  // into a DOM <input>. activeTextField() says which field is being edited (id 0: none), with
+  // its text when the edit began; replaceActiveText() puts the DOM input's text into it (at the
+  // next frame, before the panels draw); textFieldAt() is true over a number or text field.
+  struct TextField {
+    unsigned id = 0;
+    bool numeric = false;
+    std::string text;
+  };
+  TextField activeTextField() const;
+  void replaceActiveText(const std::string& utf8) { pendingText_ = utf8; }
+  bool textFieldAt(const Vec2& p) const;
 
  private:
   void handleKeyboard();
@@ -141,7 +160,12 @@ class App {
   void drawFileSection();
   void drawPlotsWindow();
   void drawStatusLine();
-  void drawLegend(bool mechanism, const Rect& r);
+  void drawLegend(bool mechanism, const Rect& r, const std::vector<Vec2>& markers,
+                  const std::vector<Rect>& avoid = {});
+  void drawLegendButton(bool mechanism);
+  void countOverflow();
+  void applyActiveText(const std::string& utf8);
+  void speakChanges();  // screen readers: announcements and the state description  // the current window's items wider than its box → clippedTexts_
   // issue 13: classification, proximity map, force draft, welcome card
   void updateClassification();
   void refreshProximityMaps();
@@ -155,12 +179,13 @@ class App {
   void drawRobotSelector();
   void drawRrrMechanismPanel();
   void drawRrrJointPanel();
-  void drawRrrLegend(bool mechanism, const Rect& r);
   void fitRrrMechanism(const Rect& r);
   void drawRrrKinematicsTab();
   void drawRrrDesignTab();
   void drawRrrJacobianTab();
   void drawRrrNoDynamics();
+  void drawLanguageMenu();
+  void chooseStartLanguage();  // once: ?lang, else the document's, else remembered, else the system's
   void fitMechanism(const Rect& r);
   void fitJoint(const Rect& r);
   void applyDisplay(const LabSettings& s, bool viewsOnly);
@@ -235,6 +260,22 @@ class App {
   double recordStartWall_ = 0.0;
   int recordSpeedIndex_ = 2;  // kRecordSpeeds[2] = 1×
   std::optional<std::string> recordSupport_;
+  bool languageChecked_ = false, languageFromDocument_ = false;
+  // issue 12: legends [mechanism, joint]: -1 automatic, 0 folded, 1 unfolded by the student
+  int legendChoice_[2] = {-1, -1};
+  bool legendOpen_[2] = {false, false};
+  Rect legendHeader_[2];
+  int clippedTexts_ = 0, coveredMarkers_ = 0;        // counted while drawing the frame
+  float statusContentH_ = 0.0f;  // px the status line took in the last frame (it wraps on a phone)
+  int shownClippedTexts_ = 0, shownCoveredMarkers_ = 0;  // of the last complete frame
+  std::vector<std::string> clippedWhere_, shownClippedWhere_;  // the windows (or "tabs", "legend.…")
+  std::map<unsigned, std::string> widgetIds_;        // ImGui id → widget name (nav focus)
+  std::optional<std::string> pendingText_;           // the text proxy's value for the active field
+  // screen readers: what was last announced, and when the description was last written
+  std::optional<SingularityKind> spokenKind_;
+  bool spokenHolds_ = false;
+  double spokenMessageTime_ = -1.0, describedAt_ = -1e9;
+  std::string lastAnnouncement_;
 };
 
 }  // namespace fivebar::ui
