@@ -71,7 +71,7 @@ constexpr const char* kLessonDetachedNote =
 // Dynamics and Control tabs of the 3-RRR: one line until the UI has them (issue 16, part 5);
 // the session runs the 3-RRR (Start works) and no longer posts it.
 constexpr const char* kRrrNoDynamicsNote =
-    "the 3-RRR's dynamics and control come with the dynamics (issue 16): it has kinematics, Jacobians and statics for now";
+    "the 3-RRR runs (Start, space; Pause; Reset) and its four lessons run with simulate --lesson; its Dynamics and Control panels and its plots are not in the lab yet";
 
 class Session {
  public:

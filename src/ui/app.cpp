@@ -529,10 +529,13 @@ std::string App::stateJson() const {
   j["force"] = vec(lab_.force());
   j["torque"] = vec(lab_.simState().tau);
   j["time"] = lab_.simTime();
+  const bool rrrShown = lab_.robot() == Robot::Rrr;
   j["simulation"] = {{"active", lab_.simulationActive()}, {"running", lab_.running()},
                      {"time", lab_.simTime()}, {"speed", lab_.speed()}, {"steps", lab_.stepsTaken()},
-                     {"energy", lab_.simOutputs().energy},
-                     {"constraint_error", lab_.simOutputs().constraintError},
+                     // of the robot in use (the 3-RRR's own outputs when it is shown)
+                     {"energy", rrrShown ? lab_.rrrSimOutputs().energy : lab_.simOutputs().energy},
+                     {"constraint_error",
+                      rrrShown ? lab_.rrrSimOutputs().constraintError : lab_.simOutputs().constraintError},
                      {"control", controlTypeName(lab_.model().control.type)}};
   int counts[2][2] = {{0, 0}, {0, 0}};  // [plane][kind]
   for (const LocusCurve& c : lab_.loci().curves)

@@ -218,7 +218,7 @@ void App::drawRrrMechanismPanel() {
   drawLabel(c, c.toScreen(p) + Vec2(6 * scale_, 4 * scale_), pal.text, "p");
   drawLabel(c, c.toScreen(h) + Vec2(8 * scale_, -8 * scale_), pal.text, tr("rrr.turn"));
   // the wrench's force at p, and at a parallel singularity where the resisted forces pass
-  const rrr::Vec3& wr = lab_.rrrSetup().wrench;
+  const rrr::Vec3& wr = lab_.rrrSimState().wrench;  // the run's, as the statics use
   const Vec2 f = wr.head<2>();
   if (f.norm() > 0.0) {
     const double len = std::min(kRrrMaxArrowMetres, f.norm() * kRrrWrenchMetresPerNewton);

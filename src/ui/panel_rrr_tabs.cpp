@@ -300,7 +300,7 @@ void App::drawRrrJacobianTab() {
   // statics
   ImGui::Separator();
   ImGui::TextUnformatted(tr("rrr.statics"));
-  rrr::Vec3 w = lab_.rrrSetup().wrench;
+  rrr::Vec3 w = lab_.rrrSimState().wrench;  // the run's (the document's at t = 0), as the statics use
   double fx = w(0), fy = w(1), mz = w(2);
   const float fieldW = ImGui::GetFontSize() * 5.0f + ImGui::GetStyle().ItemInnerSpacing.x;
   const bool a = numberField("f_x N##rw", fx, "%.4g", 5.0f);
