@@ -69,18 +69,21 @@ step "wasm benchmarks (node)"
 "${prio[@]}" $FIVEBAR_NODE build/web/fivebar_bench.js >"$out/wasm.txt"
 step "command line end to end: 20 s PI-D at 1 kHz output, vs Simbody"
 # best wall time of N whole processes (start to last byte written), in ms
+# (bash's own clock: timing with two `date` processes added ~9 ms to every figure; the block
+# runs at the real-time priority itself, so the timed command starts with no chrt exec)
 best_ms() {
   local n=$1 best=""; shift
   for _ in $(seq "$n"); do
-    local t0 t1 ms
-    t0=$(date +%s%N); "${prio[@]}" "$@" >/dev/null; t1=$(date +%s%N)
-    ms=$(( (t1 - t0) / 1000 ))
-    if [ -z "$best" ] || [ "$ms" -lt "$best" ]; then best=$ms; fi
+    local t0 t1 us
+    t0=${EPOCHREALTIME/[.,]/}; "$@" >/dev/null; t1=${EPOCHREALTIME/[.,]/}
+    us=$(( t1 - t0 ))
+    if [ -z "$best" ] || [ "$us" -lt "$best" ]; then best=$us; fi
   done
   python3 -c "print($best / 1000.0)"
 }
 cli_scn=tests/bench/pid_20s_1khz.json
-{
+(
+  if [ ${#prio[@]} -gt 0 ]; then chrt -f -p 50 $BASHPID >/dev/null; fi
   echo "cli_headless_ms $(best_ms 7 build/native/fivebar-headless simulate --scenario $cli_scn --csv "$out/cli.csv")"
   echo "headless_startup_ms $(best_ms 7 build/native/fivebar-headless lessons)"
   echo "gl_startup_ms $(best_ms 7 build/native/fivebar-headless-gl --help)"
@@ -91,7 +94,7 @@ cli_scn=tests/bench/pid_20s_1khz.json
   echo "cli_cpu_ms $( { time build/native/fivebar-headless simulate --scenario $cli_scn --csv "$out/cli.csv" \
       >/dev/null 2>&1; } 2>&1 | awk '{print ($1 + $2) * 1000}')"
   echo "realtime_priority $((${#prio[@]} > 0))"
-} >"$out/cli.txt"
+) >"$out/cli.txt"
 step "headless OSMesa render, 1280x800"
 build/native/fivebar-headless render --png "$out/render.png" --width 1280 --height 800 --frames 120 \
   >"$out/render.txt"
