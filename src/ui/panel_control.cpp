@@ -278,7 +278,7 @@ void App::drawDynamicsTab() {
   for (int i = 0; i < 4; ++i) {
     char label[96];
     std::snprintf(label, sizeof label, tr("dyn.mass"), i + 1);
-    char id[16];
+    char id[24];  // "###mass" and any int: g++ -O1 checks the worst case
     std::snprintf(id, sizeof id, "###mass%d", i + 1);
     changed |= numberField((std::string(label) + id).c_str(), p.mass[static_cast<size_t>(i)], "%.6g");
     mark("field.mass" + std::to_string(i + 1));
