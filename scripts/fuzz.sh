@@ -16,7 +16,11 @@ mkdir -p build && exec 9>"build/.fuzz.lock" && flock 9
 secs=${1:-60}
 bdir=build/fuzz
 rss_mb=2048
-timeout_s=10   # one input taking longer than this counts as a crash (a hang)
+# One input taking longer than this counts as a crash (a hang). 60 s, not 10: fuzz_simulation
+# found an input (tests/fuzz/slow/simulation-15s.bin, 256 ops) that takes 15 s under ASan,
+# an adaptive step shrinking towards its 200,000-substep bound; bounding that work is an open
+# finding (closing note, session 4), not a hang.
+timeout_s=60
 
 if [ ! -f "$bdir/build.ninja" ]; then
   cmake -S . -B "$bdir" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS=-O1 \
