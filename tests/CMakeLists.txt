@@ -15,6 +15,9 @@ target_link_libraries(fivebar_tests PRIVATE fivebar_catch_main fivebar_core
                       $<TARGET_NAME_IF_EXISTS:fivebar_io> fivebar_session $<TARGET_NAME_IF_EXISTS:fivebar_ui>
                       fivebar_flags)
 target_compile_definitions(fivebar_tests PRIVATE FIVEBAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+if(FIVEBAR_SANITIZE)  # a quarter of the random cases (test_budget.hpp)
+  target_compile_definitions(fivebar_tests PRIVATE FIVEBAR_SANITIZED=1)
+endif()
 # std::regex inlined at -O1 (the sanitizer build) trips g++ 12's -Wmaybe-uninitialized inside
 # std::function (a false positive of the compiler, not of this test).
 set_source_files_properties(unit/test_ui_strings.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

@@ -1,6 +1,7 @@
 // 3-RRR position kinematics (rrr/kinematics.hpp, rrr/continuation.hpp): the design check,
 // IK's 8 branches, FK∘IK = id, every FK solution against a brute-force φ scan, continuation
 // and drags that never break the robot.
+#include "test_budget.hpp"
 #include "fivebar/rrr/continuation.hpp"
 #include "fivebar/rrr/kinematics.hpp"
 #include "fivebar/rrr/mechanism.hpp"
@@ -102,7 +103,7 @@ TEST_CASE("rrr FK: every solution of a brute-force phi scan is found / each foun
   for (int k = 0; k < kRandomDesigns; ++k) {
     const Design d = k == 0 ? Design{} : randomDesign(rng);
     const double r = platformCircumradius(d);
-    for (int s = 0; s < kInputSetsPerDesign; ++s) {
+    for (int s = 0; s < fivebar::test::budget(kInputSetsPerDesign); ++s) {
       const Pose start = randomPose(d, rng);
       const ForwardSolutions fk = solveForward(d, start.q);
       std::vector<Vec3> bf = bruteForward(d, start.q, kBruteSamples);
@@ -133,7 +134,7 @@ TEST_CASE("rrr FK: every solution of a brute-force phi scan is found / each foun
   std::printf("rrr FK: %ld input sets over %d designs: %ld solutions found, brute force %ld "
               "(%ld sets needed the 16x finer scan); solutions per set 1..6: %d %d %d %d %d %d\n",
               sets, kRandomDesigns, found, brute, extraVerified, hist[1], hist[2], hist[3], hist[4], hist[5], hist[6]);
-  CHECK(sets >= 1000);
+  CHECK(sets >= fivebar::test::budget(1000));
   CHECK(found == brute);
 }
 

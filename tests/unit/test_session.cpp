@@ -2,6 +2,7 @@
 // and a seeded property test over random session actions — after each action save → load
 // gives an equal session, save → load → continue equals continue bit for bit, and undo of
 // everything returns the first document, redo of everything the last.
+#include "test_budget.hpp"
 #include "io/lessons.hpp"
 #include "io/permalink.hpp"
 #include "io/scenario.hpp"
@@ -47,7 +48,7 @@ void requireSameSession(const Session& a, const Session& b) {
 
 int actionCount() {
   const char* env = std::getenv("FIVEBAR_SESSION_ACTIONS");
-  return env ? std::max(1, std::atoi(env)) : kPropertyActions;
+  return env ? std::max(1, std::atoi(env)) : test::budget(kPropertyActions);
 }
 
 }  // namespace
