@@ -36,8 +36,9 @@ inline Mat2 adjugate(const Mat2& a) {
   r << a(1, 1), -a(0, 1), -a(1, 0), a(0, 0);
   return r;
 }
-// a⁻¹ from its determinant (the caller has checked det ≠ 0).
-inline Mat2 inverse2(const Mat2& a, double det) { return adjugate(a) / det; }
+// a⁻¹ from its determinant (the caller has checked det ≠ 0); one division, not four (the
+// mass blocks are inverted at every integrator stage).
+inline Mat2 inverse2(const Mat2& a, double det) { return adjugate(a) * (1.0 / det); }
 
 }  // namespace fivebar
 

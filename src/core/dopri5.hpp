@@ -37,9 +37,13 @@ constexpr double kA[7][6] = {
 constexpr double kE[7] = {71.0 / 57600.0,    0.0,         -71.0 / 16695.0, 71.0 / 1920.0,
                           -17253.0 / 339200.0, 22.0 / 525.0, -1.0 / 40.0};
 
+// std::fmax's result (a NaN argument is ignored), inlined: g++ calls libm's fmax for it
+// without -ffinite-math-only, 60 calls per substep in the error norm.
+inline double fmaxInline(double a, double b) { return (a != a || b > a) ? b : a; }
+
 // One component of the error norm.
 inline double scaled(double e, double a, double b, double tol) {
-  return std::fabs(e) / (tol * std::fmax(1.0, std::fmax(std::fabs(a), std::fabs(b))));
+  return std::fabs(e) / (tol * fmaxInline(1.0, fmaxInline(std::fabs(a), std::fabs(b))));
 }
 
 // The controller's factor for the next size: 0.9 · err^(−1/5), bounded; err = 0 grows most.
@@ -91,7 +95,7 @@ Result macroStep(System& sys, Eigen::Matrix<double, N, 1>& x, double dt, double 
     for (int j = 0; j < 7; ++j)
       if (kE[j] != 0.0) e += (hs * kE[j]) * k[j];
     double err = 0.0;
-    for (int i = 0; i < N; ++i) err = std::fmax(err, scaled(e[i], x[i], x1[i], tol));
+    for (int i = 0; i < N; ++i) err = fmaxInline(err, scaled(e[i], x[i], x1[i], tol));
     if (!(err == err)) err = std::numeric_limits<double>::infinity();  // NaN: reject, shrink
     const double fac = growth(err);
     if (err <= 1.0) {

@@ -42,6 +42,7 @@ using dopri5::kMaxShrink;
 using dopri5::kMaxSubsteps;
 using dopri5::kMinSubstepFraction;
 using dopri5::kStretch;
+using dopri5::fmaxInline;
 using dopri5::scaled;
 
 struct Deriv {
@@ -168,10 +169,10 @@ bool trialDopri(const Model& m, const State& s, const Terms& t1, const Vars& x0,
   const double tol = m.tolerance;
   err = 0.0;
   for (int i = 0; i < 4; ++i) {
-    err = std::fmax(err, scaled(e.q[i], x0.q[i], x1.q[i], tol));
-    err = std::fmax(err, scaled(e.qd[i], x0.qd[i], x1.qd[i], tol));
+    err = fmaxInline(err, scaled(e.q[i], x0.q[i], x1.q[i], tol));
+    err = fmaxInline(err, scaled(e.qd[i], x0.qd[i], x1.qd[i], tol));
   }
-  for (int i = 0; i < 2; ++i) err = std::fmax(err, scaled(e.z[i], x0.z[i], x1.z[i], tol));
+  for (int i = 0; i < 2; ++i) err = fmaxInline(err, scaled(e.z[i], x0.z[i], x1.z[i], tol));
   if (!(err == err)) err = std::numeric_limits<double>::infinity();  // NaN: reject, shrink
   return true;
 }

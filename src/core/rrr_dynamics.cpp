@@ -82,6 +82,8 @@ Constants makeConstants(const Design& d, const DynamicsParams& p) {
   }
   k.mp = p.platformMass;
   k.ig = platformInertia(d, p);
+  k.invMp = 1.0 / k.mp;
+  k.invIg = 1.0 / k.ig;
   k.g = platformCentroid(d);
   return k;
 }
@@ -92,7 +94,7 @@ int angleIndex(int j) { return j < 6 ? j : kPhi; }  // trig slot j → q9 index
 
 void factorS(Terms& t) {
   double smax = 0.0;
-  for (int i = 0; i < 6; ++i) smax = std::fmax(smax, t.S(i, i));
+  for (int i = 0; i < 6; ++i) smax = t.S(i, i) > smax ? t.S(i, i) : smax;  // fmax, inlined (NaN ignored)
   t.regular = smax > 0.0;
   for (int j = 0; j < 6; ++j) {
     double dj = t.S(j, j);
@@ -129,8 +131,8 @@ void finishTerms(const Design& d, const Constants& k, Terms& t) {
   const double mp = k.mp;
   t.Mp << mp, 0.0, -mp * t.rg.y(), 0.0, mp, mp * t.rg.x(), -mp * t.rg.y(), mp * t.rg.x(),
       k.ig + mp * t.rg.squaredNorm();
-  t.invMass = 1.0 / mp;
-  t.invInertia = 1.0 / k.ig;
+  t.invMass = k.invMp;
+  t.invInertia = k.invIg;
   t.u = Vec2(-t.rg.y(), t.rg.x());
   for (int i = 0; i < 3; ++i) t.v[i] = Vec2(-(t.rg.y() - t.rc[i].y()), t.rg.x() - t.rc[i].x());
   for (int i = 0; i < 3; ++i)

@@ -47,6 +47,7 @@ struct Constants {
   double a[3], b[3];
   double leg11[3], leg12k[3], leg22[3];  // M_i entries: m1a²/3 + m2a², ½ m2 a b, m2 b²/3
   double mp = 0.0, ig = 0.0;             // platform mass, inertia about the centroid
+  double invMp = 0.0, invIg = 0.0;       // their reciprocals
   Vec2 g = Vec2::Zero();                 // centroid, platform frame
 };
 Constants makeConstants(const Design& d, const DynamicsParams& p);
