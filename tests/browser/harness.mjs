@@ -92,13 +92,24 @@ export async function state(page) {
 }
 
 // Waits until the app has drawn at least `n` more frames than now (or n in total at start).
+// One round trip: the page counts the frames itself, from its own animation frames. Under
+// SwiftShader a page.evaluate waits for the frame in progress (0.2–0.8 s at DPR 3), so the
+// harness spends round trips, not frames: three per wait made the browser suite twice as long.
 export async function waitFrames(page, n = 2, timeout = 30000) {
-  await page.waitForFunction(() => typeof Module !== 'undefined' && Module.calledRun === true &&
-                                   typeof Module.ccall === 'function', null, { timeout });
-  const start = (await state(page)).frames;
-  const target = start < n ? n : start + n;
-  await page.waitForFunction((t) => JSON.parse(Module.ccall('fivebar_state_json', 'string', [], [])).frames >= t,
-                             target, { timeout });
+  await page.evaluate(([n, timeout]) => new Promise((resolve, reject) => {
+    const t0 = performance.now();
+    let target = -1;
+    const tick = () => {
+      if (typeof Module !== 'undefined' && Module.calledRun === true && typeof Module.ccall === 'function') {
+        const frames = JSON.parse(Module.ccall('fivebar_state_json', 'string', [], [])).frames;
+        if (target < 0) target = frames < n ? n : frames + n;
+        if (frames >= target) return resolve();
+      }
+      if (performance.now() - t0 > timeout) return reject(new Error(`waitFrames(${n}): no frame for ${timeout} ms`));
+      requestAnimationFrame(tick);
+    };
+    tick();
+  }), [n, timeout]);
 }
 
 export function offOrigin(requests) {
@@ -176,8 +187,11 @@ export function screenToWorld(s, panel, p) {
 export function centreOf(rect) { return [0.5 * (rect[0] + rect[2]), 0.5 * (rect[1] + rect[3])]; }
 
 // Canvas px → page CSS px (they differ at devicePixelRatio ≠ 1).
+// The ratio is the context's (fixed for a page's life): asked once per page.
+const pageDpr = new WeakMap();
 async function toPage(page, p) {
-  const dpr = await page.evaluate(() => window.devicePixelRatio);
+  if (!pageDpr.has(page)) pageDpr.set(page, await page.evaluate(() => window.devicePixelRatio));
+  const dpr = pageDpr.get(page);
   return [p[0] / dpr, p[1] / dpr];
 }
 
@@ -205,10 +219,34 @@ export async function click(page, at) {
   await waitFrames(page, 2);
 }
 
+// The widget's rectangle once it is the same on two frames in a row (a tab bar or a window
+// can still be moving for a frame or two after a robot switch or a resize: a click at the
+// rectangle of the frame before would land on its neighbour). One round trip.
+const kMissingFrames = 8;  // frames without the widget before it is declared not on screen
+export async function stableWidget(page, name, timeout = 30000) {
+  const found = await page.evaluate(([name, timeout, kMissingFrames]) => new Promise((resolve) => {
+    const t0 = performance.now();
+    let last = null, lastFrame = -1, framesWithout = 0;
+    const tick = () => {
+      const s = JSON.parse(Module.ccall('fivebar_state_json', 'string', [], []));
+      const r = s.widgets[name];
+      if (s.frames !== lastFrame) {
+        if (r && last && r.every((v, i) => v === last[i])) return resolve({ rect: r });
+        last = r || null;
+        lastFrame = s.frames;
+        framesWithout = r ? 0 : framesWithout + 1;
+      }
+      if (framesWithout > kMissingFrames || performance.now() - t0 > timeout) return resolve({ rect: null, have: Object.keys(s.widgets) });
+      requestAnimationFrame(tick);
+    };
+    tick();
+  }), [name, timeout, kMissingFrames]);
+  if (!found.rect) throw new Error(`widget ${name} is not on screen (have: ${found.have.join(', ')})`);
+  return found.rect;
+}
+
 export async function clickWidget(page, name) {
-  const s = await state(page);
-  if (!s.widgets[name]) throw new Error(`widget ${name} is not on screen (have: ${Object.keys(s.widgets).join(', ')})`);
-  await click(page, centreOf(s.widgets[name]));
+  await click(page, centreOf(await stableWidget(page, name)));
 }
 
 export async function typeKey(page, key) {
