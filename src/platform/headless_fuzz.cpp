@@ -83,6 +83,7 @@ int runUiFuzz(const FuzzOptions& opt) {
     io.DisplaySize = ImVec2(1280, 800);
     const auto t0 = std::chrono::steady_clock::now();
     long checks = 0, rrrRunning = 0;  // frames the 3-RRR ran
+    long rrrDynTabs = 0;              // frames in the 3-RRR's Dynamics or Control tab (issue 16)
     for (long f = 0; f < opt.frames && failures < 5; ++f) {
       if (f % 500 == 0 && f > 0) {  // a random resize, sometimes tiny, sometimes portrait
         io.DisplaySize = ImVec2(static_cast<float>(uni(120, 2400)), static_cast<float>(uni(90, 1600)));
@@ -112,6 +113,7 @@ int runUiFuzz(const FuzzOptions& opt) {
       }
       if (lab.robot() == Robot::Rrr) {
         rrrRunning += lab.running();
+        rrrDynTabs += app.tab() == ui::Tab::Dynamics || app.tab() == ui::Tab::Control;
         const rrr::Pose& rp = lab.rrrPose();
         const double gap = rrr::closureError(lab.rrrDesign(), rp);
         const Check st = rrr::checkState(rrrModel(lab.rrrSetup()), lab.rrrSimState());
@@ -138,8 +140,9 @@ int runUiFuzz(const FuzzOptions& opt) {
     }
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("fuzz: %ld frames, %ld input events, %ld state checks, %ld sim steps, %ld frames of a running "
-                "3-RRR, %zu messages, %d failures, %.1f s (%.3f ms/frame)\n",
-                opt.frames, fuzzer.events(), checks, app.lab().stepsTaken(), rrrRunning, app.lab().messages().size(),
+                "3-RRR, %ld frames in its Dynamics or Control tab, %zu messages, %d failures, %.1f s (%.3f ms/frame)\n",
+                opt.frames, fuzzer.events(), checks, app.lab().stepsTaken(), rrrRunning, rrrDynTabs,
+                app.lab().messages().size(),
                 failures, s, 1e3 * s / static_cast<double>(std::max(1L, opt.frames)));
   }
   ImGui::DestroyContext(ctx);

@@ -68,10 +68,10 @@ constexpr double kMaxFrameSeconds = 0.25;  // wall time taken into account per f
 constexpr const char* kLessonDetachedNote =
     "you changed the setup: the check is off; Restart lesson runs it again";
 
-// Dynamics and Control tabs of the 3-RRR: one line until the UI has them (issue 16, part 5);
-// the session runs the 3-RRR (Start works) and no longer posts it.
+// What the lab does not show of the 3-RRR yet (issue 16, part 5): its Dynamics and Control
+// tabs are in the lab (panel_rrr_dynamics.cpp); the plots window still shows this line.
 constexpr const char* kRrrNoDynamicsNote =
-    "the 3-RRR runs (Start, space; Pause; Reset) and its four lessons run with simulate --lesson; its Dynamics and Control panels and its plots are not in the lab yet";
+    "the 3-RRR runs (Start, space; Pause; Reset; its Dynamics and Control tabs) and its four lessons run with simulate --lesson; its plots are not in the lab yet";
 
 class Session {
  public:

@@ -92,6 +92,22 @@ nlohmann::json rrrStateJson(const Session& lab) {
                   {"case", st.s.result == StaticsCase::Unique ? "unique"
                            : st.s.result == StaticsCase::Line ? "line" : "not_resistible"},
                   {"concurrent", st.concurrent}, {"centre", vec(st.centre)}, {"work", st.work}};
+  // issue 16: the run (Dynamics and Control tabs): its state and the setup it runs with
+  const rrr::State& rs = lab.rrrSimState();
+  const rrr::Outputs& ro = lab.rrrSimOutputs();
+  const rrr::DynamicsParams& dy = sc.dynamics;
+  const rrr::ControlParams& cp = sc.control;
+  auto a3 = [](const std::array<double, 3>& a) { return json{a[0], a[1], a[2]}; };
+  j["run"] = {{"t", rs.t}, {"theta", vec3(rs.q.head<3>())}, {"pose", vec3(rs.q.tail<3>())},
+              {"omega", vec3(rs.qd.head<3>())}, {"setpoint", vec3(rs.setpoint)}, {"wrench", vec3(rs.wrench)},
+              {"tau", vec3(rs.tau)}, {"energy", ro.energy}, {"constraint_error", ro.constraintError},
+              {"saturated", ro.control.saturated}, {"regularised", ro.control.regularised}};
+  j["dynamics"] = {{"l1_mass", a3(dy.l1Mass)}, {"l2_mass", a3(dy.l2Mass)}, {"platform_mass", dy.platformMass},
+                   {"platform_inertia_given", dy.platformInertia.has_value()},
+                   {"platform_inertia", rrr::platformInertia(d, dy)},  // the one the run uses
+                   {"friction", {{"A", a3(dy.friction.A)}, {"B", a3(dy.friction.B)}, {"C", a3(dy.friction.C)}}}};
+  j["control"] = {{"type", controlTypeName(cp.type)}, {"P", a3(cp.P)}, {"I", a3(cp.I)}, {"D", a3(cp.D)},
+                  {"torque_limit", a3(cp.torqueLimit)}};
   return j;
 }
 

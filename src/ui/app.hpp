@@ -183,7 +183,12 @@ class App {
   void drawRrrKinematicsTab();
   void drawRrrDesignTab();
   void drawRrrJacobianTab();
-  void drawRrrNoDynamics();
+  // the 3-RRR's Dynamics and Control tabs (issue 16): panel_rrr_dynamics.cpp
+  void drawRunControls();  // Start / Pause, Reset, t, speed: both robots' Control tab
+  void drawRrrDynamicsTab();
+  void drawRrrControlTab();
+  void drawRrrSetpointEntry();
+  void drawRrrWrenchEntry();
   void drawLanguageMenu();
   void chooseStartLanguage();  // once: ?lang, else the document's, else remembered, else the system's
   void fitMechanism(const Rect& r);
@@ -244,6 +249,8 @@ class App {
   bool rrrMechFitted_ = false, rrrJointFitted_ = false;
   Vec2 rrrGrabOffset_ = Vec2::Zero();  // p − pointer at the grab, m
   int rrrDragLeg_ = 0;
+  rrr::Vec3 rrrWrenchDraft_ = rrr::Vec3::Zero();  // the wrench being typed, applied with Apply / Enter
+  bool rrrWrenchDraftEdited_ = false;
   // issue 17: vector figures
   FigureCapture figure_;
   std::string lastSvg_;

@@ -122,13 +122,14 @@ void App::drawControlPanel() {
       switch (tab_) {
         case Tab::Kinematics: rrrRobot ? drawRrrKinematicsTab() : drawKinematicsTab(); break;
         case Tab::Design: rrrRobot ? drawRrrDesignTab() : drawDesignTab(); break;
-        case Tab::Dynamics: rrrRobot ? drawRrrNoDynamics() : drawDynamicsTab(); break;
-        case Tab::Control: rrrRobot ? drawRrrNoDynamics() : drawControlTab(); break;
+        case Tab::Dynamics: rrrRobot ? drawRrrDynamicsTab() : drawDynamicsTab(); break;
+        case Tab::Control: rrrRobot ? drawRrrControlTab() : drawControlTab(); break;
         case Tab::Jacobian: rrrRobot ? drawRrrJacobianTab() : drawJacobianTab(); break;
         case Tab::Lessons: drawLessonsTab(); break;
       }
       countOverflow();
       ImGui::EndChild();
+      mark("control.tab_area");  // the tab's scrolling region: tests scroll a widget into it
       ImGui::EndTabItem();
     }
   }
@@ -294,8 +295,8 @@ void App::drawDynamicsTab() {
   if (ImGui::Button(trLabel("dyn.paper", "dyn_paper").c_str())) lab_.setDynamics(DynamicsParams{});
 }
 
-void App::drawControlTab() {
-  const Palette& pal = palette(opt_.theme);
+// Start / Pause, Reset, the simulated time and the speed: the robot in use's run.
+void App::drawRunControls() {
   if (lab_.running()) {
     if (ImGui::Button(trLabel("ctrl.pause", "start_pause").c_str())) lab_.pause();
   } else {
@@ -316,6 +317,11 @@ void App::drawControlTab() {
                          ImGuiSliderFlags_Logarithmic))
     lab_.setSpeed(speed);
   mark("control.speed");
+}
+
+void App::drawControlTab() {
+  const Palette& pal = palette(opt_.theme);
+  drawRunControls();
   ImGui::Separator();
   drawSetpointEntry();
   ImGui::Separator();

@@ -240,10 +240,11 @@ void App::drawLegend(bool mechanism, const Rect& r, const std::vector<Vec2>& mar
       {pal.parallel, kParallelStyle, "rrr.legend_parallel", "rrr.help_parallel_joint", false},
       {pal.velocity, kVelocityStyle, "rrr.legend_qdot", "rrr.help_qdot", false},
       {pal.forceEll, kForceStyle, "rrr.legend_tau", "rrr.help_tau", false},
+      {pal.setpoint, LineStyle::Solid, "legend.setpoint", "rrrdyn.help_setpoint", false},
   };
   const bool rrrRobot = lab_.robot() == Robot::Rrr;
   const Entry* items = rrrRobot ? (mechanism ? rrrMech : rrrJoint) : mechanism ? mech : joint;
-  const int n = rrrRobot ? (mechanism ? 6 : 4) : 7;
+  const int n = rrrRobot ? (mechanism ? 6 : 5) : 7;
   const int which = mechanism ? 0 : 1;
   const float s = scale_;
   const float lh = ImGui::GetTextLineHeight() + 2.0f * s;

@@ -9,7 +9,10 @@
 // the platform (rotate), or in forward mode a leg's input bar; a drag that would leave the
 // reachable set stops at its edge and the status line says why.
 // Joint panel: the slice (θ1, θ2) at the current θ3 with the ROBOT point, E_q̇ and E_τ
-// projected on it; drag ROBOT (forward mode) to move θ1, θ2 with θ3 kept.
+// projected on it; drag ROBOT (forward mode) to move θ1, θ2 with θ3 kept. In the Control tab a
+// click sets the setpoint θd = (θ1, θ2, θ3 of the robot), on a curve's exact vertex when the
+// click is near one (rrr_wrench_helpers.hpp); θd is a cross here and a ghost robot (its
+// assembly nearest the robot) in the mechanism panel, with the wrench being typed as a dashed arrow.
 // Texts from the string table (rrr.*); the numbers' lines at the top wrap to the panel's width,
 // and the legend (App::drawLegend) takes a corner free of the joints, p, the handle, ROBOT and
 // those lines.
@@ -17,6 +20,7 @@
 #include "ui/draw2d.hpp"
 #include "ui/interaction.hpp"
 #include "ui/rrr_interaction.hpp"
+#include "ui/rrr_wrench_helpers.hpp"
 #include "ui/strings.hpp"
 #include "ui/widgets.hpp"
 
@@ -25,6 +29,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 namespace fivebar::ui {
 
@@ -37,6 +42,7 @@ constexpr double kRrrQdotToRad = 0.04;     // rad per (rad/s per m/s)
 constexpr double kRrrTauToRad = 4.0;       // rad per (N·m per N)
 constexpr double kRrrWrenchMetresPerNewton = 0.01;
 constexpr double kRrrMaxArrowMetres = 0.15;
+constexpr double kRrrSetpointShownRad = 1e-6;  // the setpoint ghost shows once θd differs from θ by this
 
 ImU32 faint(ImU32 c, unsigned alpha) { return (c & 0x00FFFFFFu) | (alpha << 24); }
 
@@ -193,6 +199,23 @@ void App::drawRrrMechanismPanel() {
         if (!same(ik.pose[k])) drawRrrRobot(c, d, ik.pose[k], pal.ghost, pal.ghost, pal.ghost, 0, 1.6f * scale_, false, 0);
     }
   }
+  // the pose at the setpoint θd (its assembly nearest the robot), once it differs from the robot's
+  std::optional<Vec2> setpointP;
+  {
+    const rrr::Vec3& spq = lab_.rrrSimState().setpoint;
+    const rrr::ForwardSolutions fk = rrr::solveForward(d, spq);
+    int best = -1;
+    for (int k = 0; k < fk.count; ++k)
+      if (best < 0 || (fk.pose[k].x - s.x).norm() < (fk.pose[best].x - s.x).norm()) best = k;
+    if (best >= 0 && (lab_.simulationActive() || tab_ == Tab::Control) && (spq - s.q).norm() > kRrrSetpointShownRad) {
+      drawRrrRobot(c, d, fk.pose[best], faint(pal.setpoint, 170u), pal.setpoint, pal.setpoint, 0, 1.6f * scale_, false, 0);
+      setpointP = fk.pose[best].x.head<2>();
+      const ImVec2 sp = toIm(c.toScreen(*setpointP));
+      const float k = 5.0f * scale_;
+      c.dl->AddLine(ImVec2(sp.x - k, sp.y - k), ImVec2(sp.x + k, sp.y + k), pal.setpoint, 2.0f * scale_);
+      c.dl->AddLine(ImVec2(sp.x - k, sp.y + k), ImVec2(sp.x + k, sp.y - k), pal.setpoint, 2.0f * scale_);
+    }
+  }
   const Vec2 p = s.x.head<2>();
   if (opt_.showEllipses) {
     const EllipsoidsN<3>& E = lab_.rrrEllipsoids();
@@ -223,6 +246,12 @@ void App::drawRrrMechanismPanel() {
   if (f.norm() > 0.0) {
     const double len = std::min(kRrrMaxArrowMetres, f.norm() * kRrrWrenchMetresPerNewton);
     drawArrow(c, p, p + len * f.normalized(), pal.forceArrow, 3.0f * scale_);
+  }
+  // the wrench being typed (Control tab, not applied yet): a dashed arrow
+  if (rrrWrenchDraftEdited_ && rrrWrenchDraft_.head<2>().norm() > 0.0 && rrrWrenchDraft_.allFinite()) {
+    const Vec2 fd = rrrWrenchDraft_.head<2>();
+    const double len = std::min(kRrrMaxArrowMetres, fd.norm() * kRrrWrenchMetresPerNewton);
+    drawSegment(c, p, p + len * fd.normalized(), pal.forceArrow, 2.0f * scale_, LineStyle::Dashed);
   }
   const rrr::Statics& st = lab_.rrrStatics();
   if (st.parallel && st.concurrent && st.centre.allFinite()) {
@@ -261,6 +290,7 @@ void App::drawRrrMechanismPanel() {
       for (const Vec2& m : {d.base[i], s.b[i], s.c[i]}) markers.push_back(c.toScreen(m));
     markers.push_back(c.toScreen(p));
     markers.push_back(c.toScreen(h));
+    if (setpointP) markers.push_back(c.toScreen(*setpointP));
     drawLegend(true, r, markers, {info});
   }
   c.dl->PopClipRect();
@@ -286,9 +316,26 @@ void App::drawRrrJointPanel() {
   const Vec2 robotW(rrr::wrapPi(s.q.x()), rrr::wrapPi(s.q.y()));
   const bool forward = lab_.mode() == KinematicsMode::Forward;
   const bool nearRobot = (rrrJointView_.toScreen(robotW, r) - mouse).norm() <= kHandleRadiusPx * scale_;
+  const bool settingSetpoint = tab_ == Tab::Control;
   if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && drag_ == Drag::None) {
-    if (nearRobot && forward) drag_ = Drag::Robot;
-    else lab_.post(forward ? "drag ROBOT to move θ1, θ2 (θ3 kept)" : "forward mode moves ROBOT here (press M)", Severity::Info);
+    if (settingSetpoint) {
+      RrrSnappedSetpoint sp = snapRrrSetpoint(lab_.rrrJointSlice(), s.q, rrrJointView_, r, mouse,
+                                              opt_.snapSetpoint ? kSnapRadiusPx * scale_ : 0.0);
+      if (lab_.setRrrSetpoint(sp.q)) {
+        const double k = opt_.degrees ? 180.0 / kPi : 1.0;
+        char buf[200];
+        std::snprintf(buf, sizeof buf,
+                      !sp.onCurve ? "setpoint (%.6f, %.6f, %.6f) %s, free (not on a locus)"
+                      : sp.kind == LocusKind::Serial ? "setpoint (%.6f, %.6f, %.6f) %s on the serial locus (exact)"
+                                                     : "setpoint (%.6f, %.6f, %.6f) %s on the parallel locus (exact)",
+                      sp.q.x() * k, sp.q.y() * k, sp.q.z() * k, opt_.degrees ? "°" : "rad");
+        lab_.post(buf);
+      }
+    } else if (nearRobot && forward) {
+      drag_ = Drag::Robot;
+    } else {
+      lab_.post(forward ? "drag ROBOT to move θ1, θ2 (θ3 kept)" : "forward mode moves ROBOT here (press M)", Severity::Info);
+    }
   }
   if (drag_ == Drag::Robot) {
     if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
@@ -298,7 +345,8 @@ void App::drawRrrJointPanel() {
       lab_.rrrMoveInputs(rrr::Vec3(unwrapNear(w.x(), s.q.x()), unwrapNear(w.y(), s.q.y()), s.q.z()));
     }
   }
-  if ((nearRobot && forward && hovered) || drag_ == Drag::Robot) ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
+  if ((nearRobot && forward && hovered) || drag_ == Drag::Robot || (hovered && settingSetpoint))
+    ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
 
   Canvas c{panelSink(FigurePanel::Joint, r), r, &rrrJointView_, scale_, (pal.canvas & 0x00FFFFFFu) | 0xB4000000u};
   planeSink_ = c.dl;
@@ -317,6 +365,12 @@ void App::drawRrrJointPanel() {
                 "E_τ(L)");
   }
   const float k = 7.0f * scale_;
+  // the setpoint θd: a cross (shape, not only colour), at its wrapped (θ1d, θ2d)
+  const rrr::Vec3& spq = lab_.rrrSimState().setpoint;
+  const Vec2 spS = c.toScreen(Vec2(rrr::wrapPi(spq.x()), rrr::wrapPi(spq.y())));
+  const ImVec2 spI = toIm(spS);
+  c.dl->AddLine(ImVec2(spI.x - k, spI.y - k), ImVec2(spI.x + k, spI.y + k), pal.setpoint, 2.5f * scale_);
+  c.dl->AddLine(ImVec2(spI.x - k, spI.y + k), ImVec2(spI.x + k, spI.y - k), pal.setpoint, 2.5f * scale_);
   const ImVec2 rp = toIm(c.toScreen(robotW));
   c.dl->AddRectFilled(ImVec2(rp.x - k * 0.6f, rp.y - k * 0.6f), ImVec2(rp.x + k * 0.6f, rp.y + k * 0.6f), pal.robot);
   drawLabel(c, Vec2(rp.x + k, rp.y - k * 2.4f), pal.text, tr("joint.robot"));
@@ -327,7 +381,7 @@ void App::drawRrrJointPanel() {
   const float maxW = std::max(40.0f * scale_, static_cast<float>(r.size().x()) - fitW - 16.0f * scale_);
   const Vec2 at(r.min.x() + 6 * scale_, r.min.y() + 4 * scale_);
   const float infoH = drawWrappedLabel(c, at, pal.text, buf, maxW);
-  if (opt_.showLegend) drawLegend(false, r, {Vec2(rp.x, rp.y)}, {Rect{at, at + Vec2(maxW, infoH)}});
+  if (opt_.showLegend) drawLegend(false, r, {Vec2(rp.x, rp.y), spS}, {Rect{at, at + Vec2(maxW, infoH)}});
   c.dl->PopClipRect();
   ImGui::SetCursorScreenPos(ImVec2(static_cast<float>(r.max.x()) - fitW - 4.0f * scale_, static_cast<float>(r.min.y() + 4 * scale_)));
   if (ImGui::SmallButton(trLabel("btn.fit", "fit_joint").c_str())) rrrJointFitted_ = false;

@@ -74,8 +74,6 @@ void App::drawRobotSelector() {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("rrr.rrr_tip"));
 }
 
-void App::drawRrrNoDynamics() { ImGui::TextWrapped("%s", trText(kRrrNoDynamicsNote).c_str()); }
-
 void App::drawRrrKinematicsTab() {
   int mode = lab_.mode() == KinematicsMode::Forward ? 0 : 1;
   ImGui::TextUnformatted(tr("kin.mode"));

@@ -53,6 +53,10 @@ void UiFuzzer::inject(ImGuiIO& io, App& app) {
   // Switch robots now and then (issue 15), as the selector does, so every panel, tab and drag
   // of both robots gets the same nonsense.
   if (chance(0.004)) app.lab().setRobot(app.lab().robot() == Robot::FiveBar ? Robot::Rrr : Robot::FiveBar);
+  // Jump to a tab now and then (the tab row is one thin strip a random click rarely hits), so
+  // every tab of either robot — the 3-RRR's Dynamics and Control tabs too (issue 16) — gets
+  // its share of clicks and typing.
+  if (chance(0.01)) app.selectTab(static_cast<Tab>(static_cast<int>(uniform(0, kTabCount)) % kTabCount));
   // Two-pointer gestures: pan and pinch about a random point.
   if (chance(0.04)) {
     const Vec2 c(uniform(0, size.x()), uniform(0, size.y()));

@@ -83,6 +83,24 @@ bool numberField(const char* label, double& v, const char* fmt, float widthEm) {
   return false;
 }
 
+bool numberFields3(const char* title, const char* id, std::array<double, 3>& v, const char* const labels[3],
+                   const char* fmt, float widthEm, const std::function<void(int)>& after) {
+  if (title && *title) textWrappedF("%s", title);
+  bool changed = false;
+  ImGui::PushID(id);
+  for (int i = 0; i < 3; ++i) {
+    const float w = ImGui::GetFontSize() * widthEm + ImGui::GetStyle().ItemInnerSpacing.x +
+                    ImGui::CalcTextSize(labels[i], nullptr, true).x;
+    if (i > 0) sameLineIfFits(w);
+    ImGui::PushID(i);
+    changed |= numberField(labels[i], v[static_cast<std::size_t>(i)], fmt, widthEm);
+    ImGui::PopID();
+    if (after) after(i);
+  }
+  ImGui::PopID();
+  return changed;
+}
+
 void sameLineIfFits(float width) {
   const ImGuiStyle& st = ImGui::GetStyle();
   const float lastRight = ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x;

@@ -4,6 +4,9 @@
 
 #include <imgui.h>
 
+#include <array>
+#include <functional>
+
 namespace fivebar::ui {
 
 // printf-formatted text that wraps at the window's edge instead of running past it (issue 12:
@@ -18,6 +21,12 @@ void helpMarker(const char* text);
 // A number field that commits when the edit ends (Enter, Tab or a click elsewhere), so
 // half-typed numbers ("0.") never reach the lab; shows 0 for a non-finite value.
 bool numberField(const char* label, double& v, const char* fmt = "%.6g", float widthEm = 7.5f);
+
+// Three number fields of one quantity (one per leg or joint of the 3-RRR), after a title line:
+// field i labelled labels[i] (its ImGui id from `id` and i), on one line when they fit, else
+// wrapped. `after(i)` runs right after field i (to mark it). True when one was committed.
+bool numberFields3(const char* title, const char* id, std::array<double, 3>& v, const char* const labels[3],
+                   const char* fmt = "%.4g", float widthEm = 5.0f, const std::function<void(int)>& after = {});
 
 // SameLine() when an item `width` px wide still fits on the current line, else a new line:
 // rows of toggles that wrap on a narrow control panel instead of being cut off.
