@@ -115,7 +115,17 @@ void Session::post(const std::string& text, Severity s) {
   if (messages_.size() > 64) messages_.erase(messages_.begin(), messages_.begin() + 32);
 }
 
-const Lesson* Session::lesson() const { return doc_.lesson.empty() ? nullptr : findLesson(doc_.lesson); }
+const Lesson* Session::lesson() const { return doc_.lesson.empty() ? nullptr : findAnyLesson(doc_.lesson); }
+
+bool Session::rrrLessonAttached() const { return lessonAttached() && lesson()->scenario.robot == Robot::Rrr; }
+
+void Session::restartLessonWatch() {
+  const Lesson* l = lesson();
+  const bool rrrLesson = l && l->scenario.robot == Robot::Rrr;
+  watch_ = l && !rrrLesson ? LessonWatch(*l) : LessonWatch();
+  rrrWatch_ = rrrLesson ? RrrLessonWatch(*l) : RrrLessonWatch();
+  lessonCheck_ = LessonCheck{};
+}
 
 // ---- the edit machinery ------------------------------------------------------------------
 
@@ -147,11 +157,7 @@ void Session::commit(Document doc, ScenarioRun run, EditKind kind) {
     ++runId_;
     recordSample();
   }
-  if (lessonChanged || kind == EditKind::Restart) {
-    const Lesson* l = lesson();
-    watch_ = l ? LessonWatch(*l) : LessonWatch();
-    lessonCheck_ = LessonCheck{};
-  }
+  if (lessonChanged || kind == EditKind::Restart) restartLessonWatch();
   refresh();
 }
 
@@ -204,11 +210,7 @@ void Session::restore(const UndoEntry& e) {
     ++runId_;
     if (doc_.setup.robot == Robot::Rrr ? rrrSamples_.empty() : plots_.empty()) recordSample();
   }
-  if (lessonChanged || e.kind == EditKind::Restart) {
-    const Lesson* l = lesson();
-    watch_ = l ? LessonWatch(*l) : LessonWatch();
-    lessonCheck_ = LessonCheck{};
-  }
+  if (lessonChanged || e.kind == EditKind::Restart) restartLessonWatch();
   refresh();
 }
 
@@ -257,7 +259,7 @@ void Session::refresh() {
   solveStatics(kin_, run_.state.force, statics_);
   fk_ = solveForward(d, pose_.q);
   ik_ = solveInverse(d, pose_.p);
-  if (lessonAttached()) lessonCheck_ = watch_.update(doc_.setup.model, run_.state, &pose_);
+  if (lessonAttached() && !rrrLessonAttached()) lessonCheck_ = watch_.update(doc_.setup.model, run_.state, &pose_);
   if (doc_.setup.robot == Robot::Rrr) refreshRrr();
 }
 
@@ -276,7 +278,11 @@ void Session::recordRrrSample() {
   const std::int64_t every = std::max<std::int64_t>(1, std::llround(ui::kPlotPeriod / sc.dt));
   if (lastRrrSampleStep_ >= 0 && s.step - lastRrrSampleStep_ < every && s.step >= lastRrrSampleStep_) return;
   lastRrrSampleStep_ = s.step;
-  rrrSamples_.push(rrr::observe(rrrModel(sc), s));
+  const rrr::Model m = rrrModel(sc);
+  rrrSamples_.push(rrr::observe(m, s));
+  // a control lesson's check on every sample, as `simulate --lesson` (a kinematic one reads the
+  // shown pose: refreshRrr)
+  if (rrrLessonAttached() && !lesson()->kinematic) lessonCheck_ = rrrWatch_.update(m, s, nullptr, characteristicLength(sc));
 }
 
 void Session::recordSample() {
@@ -302,7 +308,7 @@ void Session::recordSample() {
   plots_.push(p);
   trace_.push(Vec2(s.q[kTheta1], s.q[kTheta2]));
   samples_.push(observe(m, s));
-  if (lessonAttached()) lessonCheck_ = watch_.update(m, s, &pose_);
+  if (lessonAttached() && !rrrLessonAttached()) lessonCheck_ = watch_.update(m, s, &pose_);
 }
 
 // ---- the run -----------------------------------------------------------------------------
@@ -374,6 +380,7 @@ void Session::reset() {
   clearPlots();
   ++runId_;
   watch_.reset();
+  rrrWatch_.reset();
   lessonCheck_ = LessonCheck{};
   recordSample();
   refresh();
@@ -625,7 +632,7 @@ bool Session::load(const Scenario& s, const std::string& label, LabSettings* dis
     post("scenario: lab.speed ignored (must be between 0.05 and 20)", Severity::Warning);
     lab.speed.reset();
   }
-  if (lab.lesson && !findLesson(*lab.lesson)) {
+  if (lab.lesson && !findAnyLesson(*lab.lesson)) {
     post("scenario: lab.lesson ignored (no lesson '" + *lab.lesson + "')", Severity::Warning);
     lab.lesson.reset();
   }
@@ -693,7 +700,7 @@ Scenario Session::save(const LabSettings& display) const {
 }
 
 bool Session::startLesson(const std::string& id) {
-  const Lesson* l = findLesson(id);
+  const Lesson* l = findAnyLesson(id);  // either robot's: the lesson's file switches the robot
   if (!l) {
     post("no lesson '" + id + "'", Severity::Error);
     return false;
@@ -721,11 +728,19 @@ bool Session::closeLesson() {
   if (doc_.lesson.empty()) return false;
   const bool ok = edit("close lesson", EditKind::Live, "", [&](Document& doc, ScenarioRun& r) {
     Scenario& s = doc.setup;
-    std::vector<Event> kept;
-    for (const Event& e : s.events)
-      if (eventStep(s, e) <= 0) kept.push_back(e);  // the start stays; the timeline goes
-    s.events = kept;
-    r.nextEvent = kept.size();
+    if (s.robot == Robot::Rrr) {  // a 3-RRR lesson: the same rule on its timeline
+      std::vector<RrrEvent> kept;
+      for (const RrrEvent& e : s.rrr.events)
+        if (rrrEventStep(s.rrr, e) <= 0) kept.push_back(e);
+      s.rrr.events = kept;
+      r.rrr.nextEvent = std::min(r.rrr.nextEvent, kept.size());
+    } else {
+      std::vector<Event> kept;
+      for (const Event& e : s.events)
+        if (eventStep(s, e) <= 0) kept.push_back(e);  // the start stays; the timeline goes
+      s.events = kept;
+      r.nextEvent = kept.size();
+    }
     doc.lesson.clear();
     doc.lessonAttached = false;
     return Check{};

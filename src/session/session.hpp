@@ -41,6 +41,7 @@
 #include "fivebar/statics.hpp"
 #include "io/lab_settings.hpp"
 #include "io/lessons.hpp"
+#include "io/rrr_lessons.hpp"
 #include "io/scenario.hpp"
 #include "session/document.hpp"
 #include "session/undo.hpp"
@@ -208,7 +209,7 @@ class Session {
   const Ring<PlotSample>& plots() const { return plots_; }
   const Ring<Vec2>& trace() const { return trace_; }
   const Ring<Outputs>& samples() const { return samples_; }  // for the CSV export
-  const Lesson* lesson() const;                // the lesson the setup came from, or nullptr
+  const Lesson* lesson() const;                // the lesson the setup came from (either robot's), or nullptr
   bool lessonAttached() const { return doc_.lessonAttached && lesson() != nullptr; }
   const LessonCheck& lessonCheck() const { return lessonCheck_; }
 
@@ -231,6 +232,8 @@ class Session {
   bool stepOnce();
   void clearPlots();
   void detachLesson(Document& d);
+  void restartLessonWatch();  // a new lesson or a restarted run: its watch from scratch
+  bool rrrLessonAttached() const;  // an attached lesson of the 3-RRR
   bool moveTo(const Vec2& target, DragMode how);
   Check restartFrom(Document& d, ScenarioRun& r) const;  // r's part of d's robot = the start of d
   std::int64_t robotStep() const { return doc_.setup.robot == Robot::Rrr ? run_.rrr.state.step : run_.state.step; }
@@ -262,6 +265,7 @@ class Session {
   long lociVersion_ = 0;
   Outputs out_;
   LessonWatch watch_;
+  RrrLessonWatch rrrWatch_;  // the 3-RRR's lessons (rrr_lessons.hpp): the check of the robot's own run
   LessonCheck lessonCheck_;
   // derived, 3-RRR (refreshRrr)
   rrr::Pose rrrPose_;

@@ -133,7 +133,8 @@ bool Session::setRobot(Robot r) {
   running_ = false;
   const bool ok = edit("robot", EditKind::Setting, "robot not changed: ", [&](Document& doc, ScenarioRun&) {
     doc.setup.robot = r;
-    if (r == Robot::Rrr) detachLesson(doc);  // the lessons are the five-bar's
+    const Lesson* l = doc.lesson.empty() ? nullptr : findAnyLesson(doc.lesson);
+    if (l && l->scenario.robot != r) detachLesson(doc);  // a lesson checks its own robot's run
     RrrScenario probe = doc.setup.rrr;
     return resolveRrrStart(probe);
   });
@@ -145,6 +146,7 @@ bool Session::rrrSetStart(const char* label, const rrr::Pose& next, bool byPose,
   return edit(label, EditKind::Restart, "", [&](Document& doc, ScenarioRun& r) {
     setPoseStart(doc.setup.rrr, next, byPose, w);
     clearRrrStartSetpoint(doc.setup.rrr);
+    detachLesson(doc);
     return restartFrom(doc, r);  // resolves the new start
   });
 }
@@ -184,6 +186,7 @@ bool Session::setRrrDesign(const rrr::Design& d) {
     setPoseStart(doc.setup.rrr, next, byPose, w);
     clearRrrStartSetpoint(doc.setup.rrr);
     dropped = dropUnreachableRrrEvents(doc.setup.rrr);
+    detachLesson(doc);
     return restartFrom(doc, r);
   });
   if (ok && dropped > 0)
@@ -290,7 +293,7 @@ bool Session::resetCharacteristicLength() {
 
 // An edit of the running experiment (Live): at t = 0 `change` edits the document and the run
 // restarts from it; later it edits the run's state only (Reset forgets it). change(scenario,
-// state, atStart) validates; the lesson rule does not apply (the lessons are the five-bar's).
+// state, atStart) validates; as the five-bar's edits, it detaches a lesson's check.
 template <class F>
 bool Session::rrrLiveEdit(const char* label, const char* refusal, F&& change) {
   return edit(label, EditKind::Live, refusal, [&](Document& doc, ScenarioRun& r) {
@@ -298,6 +301,7 @@ bool Session::rrrLiveEdit(const char* label, const char* refusal, F&& change) {
     rrr::State st = r.rrr.state;
     const Check c = change(doc.setup.rrr, st, atStart);
     if (!c.ok) return c;
+    detachLesson(doc);
     if (atStart) return restartFrom(doc, r);
     r.rrr.state = st;
     return Check{};
@@ -376,6 +380,9 @@ void Session::refreshRrr() {
   rrr::solveStatics(rrrKin_, st.wrench, rrrStatics_);  // the run's wrench (the document's at t = 0)
   rrrFk_ = rrr::solveForward(d, rrrPose_.q);
   rrrIk_ = rrr::solveInverse(d, rrrPose_.x);
+  // a kinematic lesson (d) reads the shown pose at the L in use; a control lesson's check is
+  // fed by every sample (recordRrrSample) and by the current state here
+  if (rrrLessonAttached()) lessonCheck_ = rrrWatch_.update(rrrModel(s), st, &rrrPose_, rrrKin_.L);
   rrrAssembly_ = -1;
   double best = 1e300;
   for (int k = 0; k < rrrFk_.count; ++k) {

@@ -7,6 +7,7 @@
 #include "ui/fonts.hpp"
 #include "ui/interaction.hpp"
 #include "ui/plot_events.hpp"
+#include "ui/plot_series.hpp"
 #include "ui/strings.hpp"
 
 #include <imgui.h>
@@ -337,7 +338,8 @@ void App::layoutAndDraw() {
   if (!portrait && ctrlW > ds.x * 0.5f) ctrlW = ds.x * 0.5f;
   const float areaW = portrait ? ds.x : ds.x - ctrlW;
   const float areaH = portrait ? h * 0.58f : h;
-  const bool plots = opt_.showPlots && lab_.robot() == Robot::FiveBar;  // the 3-RRR has no run to plot yet
+  const bool plots = opt_.showPlots;  // either robot's run (plot_series.hpp)
+  if (!plots) plotsRect_ = Rect{};   // the state JSON's panels.plots: nothing shown
   const float plotsH = plots ? std::max(120.0f * s, areaH * 0.3f) : 0.0f;
   const float panelH = std::max(1.0f, areaH - plotsH);
   const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
@@ -560,6 +562,33 @@ std::string App::stateJson() const {
     json evj = json::array();
     for (const PlotEvent& e : ev) evj.push_back({{"t", e.t}, {"kind", e.kind == PlotEventKind::Setpoint ? "setpoint" : "force"}});
     j["plots"]["events"] = evj;
+    // issue 16: the plots of the robot shown — what they draw and each series' newest value
+    // (for the 3-RRR, its samples and events replace the five-bar's above)
+    PlotData pd;
+    if (rrrShown) {
+      const Ring<rrr::Outputs>& rs = lab_.rrrSamples();
+      buildRrrPlots(rs, rs.empty() ? 0 : rs.size() - 1, rs.size(), pd);
+      std::vector<PlotEvent> rev;
+      findRrrPlotEvents(rs, 0, rs.size(), rev);
+      json revj = json::array();
+      for (const PlotEvent& e : rev) revj.push_back({{"t", e.t}, {"kind", e.kind == PlotEventKind::Setpoint ? "setpoint" : "force"}});
+      j["plots"]["samples"] = rs.size();
+      j["plots"]["stride"] = 1;
+      j["plots"]["first_t"] = rs.empty() ? 0.0 : rs[0].t;
+      j["plots"]["events"] = revj;
+      const TimeRange rtr = plotWindow_.range(rs.empty() ? 0.0 : rs.back().t, lab_.speed());
+      j["plots"]["window"] = rtr.span();
+      j["plots"]["range"] = {rtr.t0, rtr.t1};
+    } else {
+      const Ring<PlotSample>& ps = lab_.plots();
+      buildFiveBarPlots(ps, ps.empty() ? 0 : ps.size() - 1, ps.size(), nullptr, pd);
+    }
+    json last = json::object();
+    for (const PlotSeries& ser : pd.series) last[ser.name] = ser.v.empty() ? 0.0 : ser.v.back();
+    j["plots"]["robot"] = robotName(lab_.robot());
+    j["plots"]["boxes"] = pd.boxes.size();
+    j["plots"]["columns"] = pd.columns;
+    j["plots"]["last"] = last;
   }
   // issue 13: where the setpoint lies, the one classification rule, the proximity map.
   {

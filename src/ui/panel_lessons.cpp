@@ -2,6 +2,7 @@
 // file, a link, a CSV and a picture. Files and links go through PlatformServices.
 #include "io/csv.hpp"
 #include "io/permalink.hpp"
+#include "io/rrr_lessons.hpp"
 #include "ui/app.hpp"
 #include "ui/strings.hpp"
 #include "ui/widgets.hpp"
@@ -55,7 +56,7 @@ bool App::openLink(const std::string& fragment) {
 }
 
 bool App::loadLesson(const std::string& id) {
-  const Lesson* l = findLesson(id);
+  const Lesson* l = findAnyLesson(id);  // either robot's (rrr_lessons.hpp)
   if (!l) {
     lab_.post("no lesson '" + id + "'", Severity::Error);
     return false;
@@ -117,28 +118,40 @@ void App::drawLessonBanner() {
   ImGui::PopStyleColor();
 }
 
+// Both robots' lessons (io: lessons(), rrrLessons()), the robot shown first, each group under
+// its robot's name; a lesson of the other robot switches the robot when it starts (its file
+// holds the robot, as a loaded scenario does).
 void App::drawLessonsTab() {
   ImGui::TextWrapped("%s", tr("lessons.intro"));
-  for (const Lesson& l : lessons()) {
-    const bool active = lab_.lesson() && lab_.lesson()->id == l.id;
-    // A wrapped title: the selectable spans the lines it takes.
-    const std::string title = lessonText(l, "title");
-    const float wrapW = ImGui::GetContentRegionAvail().x;
-    const ImVec2 size(0.0f, ImGui::CalcTextSize(title.c_str(), nullptr, false, wrapW).y);
-    ImGui::PushID(l.id.c_str());
-    const ImVec2 at = ImGui::GetCursorScreenPos();
-    if (ImGui::Selectable("##title", active || selectedLesson_ == l.id, 0, size)) selectedLesson_ = l.id;
-    ImGui::GetWindowDrawList()->AddText(ImGui::GetFont(), ImGui::GetFontSize(), at,
-                                        ImGui::GetColorU32(ImGuiCol_Text), title.c_str(), nullptr, wrapW);
-    ImGui::PopID();
-    mark("lesson." + l.id);
-    if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) loadLesson(l.id);
+  const Robot shown = lab_.robot();
+  for (const Robot group : {shown, shown == Robot::Rrr ? Robot::FiveBar : Robot::Rrr}) {
+    ImGui::Spacing();
+    textWrappedDisabledF("%s", tr(group == Robot::Rrr ? "lessons.robot_rrr" : "lessons.robot_fivebar"));
+    for (const Lesson* lp : allLessons()) {
+      const Lesson& l = *lp;
+      if (l.scenario.robot != group) continue;
+      const bool active = lab_.lesson() && lab_.lesson()->id == l.id;
+      // A wrapped title: the selectable spans the lines it takes.
+      const std::string title = lessonText(l, "title");
+      const float wrapW = ImGui::GetContentRegionAvail().x;
+      const ImVec2 size(0.0f, ImGui::CalcTextSize(title.c_str(), nullptr, false, wrapW).y);
+      ImGui::PushID(l.id.c_str());
+      const ImVec2 at = ImGui::GetCursorScreenPos();
+      if (ImGui::Selectable("##title", active || selectedLesson_ == l.id, 0, size)) selectedLesson_ = l.id;
+      ImGui::GetWindowDrawList()->AddText(ImGui::GetFont(), ImGui::GetFontSize(), at,
+                                          ImGui::GetColorU32(ImGuiCol_Text), title.c_str(), nullptr, wrapW);
+      ImGui::PopID();
+      mark("lesson." + l.id);
+      if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) loadLesson(l.id);
+    }
   }
-  const Lesson* sel = findLesson(selectedLesson_);
+  const Lesson* sel = findAnyLesson(selectedLesson_);
   if (!sel) return;
   ImGui::Separator();
   ImGui::TextWrapped("%s", lessonText(*sel, "text").c_str());
   ImGui::TextWrapped(tr("lessons.watch"), lessonText(*sel, "watch").c_str());
+  if (sel->scenario.robot != shown)
+    textWrappedDisabledF("%s", tr(sel->scenario.robot == Robot::Rrr ? "lessons.robot_switch_rrr" : "lessons.robot_switch_fivebar"));
   if (ImGui::Button(trLabel("lessons.start", "lesson_start").c_str())) loadLesson(sel->id);
   mark("lesson.start");
   drawRecordLessonRow(sel->id);  // issue 17

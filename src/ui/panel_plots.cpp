@@ -1,13 +1,16 @@
-// Plots window (paper Fig. 2b): θdi (green) and θi (red) above, τi (blue) below, for i = 1, 2.
+// Plots window (paper Fig. 2b) of the robot shown: for each joint i, θdi (green) and θi (red)
+// above, τi (blue) below; the 3-RRR adds its wrench (fx, fy above, mz below). What is plotted is
+// data (plot_series.hpp, one builder per robot); one routine here draws any box of it.
 // The time axis is a PlotWindow (plot_window.hpp): the whole run by default, or a fixed window
 // that scales with the speed; the wheel zooms in time about the pointer, a drag pans, a
 // double-click goes back. Tick labels are laid out from their measured text (ticks.hpp); every
 // setpoint or force change is a labelled vertical marker (plot_events.hpp); hovering reads the
-// values.
+// values. Pause freezes the window's end; the record goes on.
 #include "ui/app.hpp"
 #include "ui/draw2d.hpp"
 #include "ui/plot_decimate.hpp"
 #include "ui/plot_events.hpp"
+#include "ui/plot_series.hpp"
 #include "ui/strings.hpp"
 #include "ui/widgets.hpp"
 #include "ui/ticks.hpp"
@@ -17,13 +20,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 namespace fivebar::ui {
 
 namespace {
-
-enum class Series { Angle, Torque };
 
 struct PlotArea {
   Rect r;
@@ -36,45 +38,71 @@ struct PlotArea {
 double textWidth(const std::string& s) { return ImGui::CalcTextSize(s.c_str()).x; }
 double textHeight(const std::string&) { return ImGui::GetTextLineHeight(); }
 
-struct PlotInput {
-  const Ring<PlotSample>* ring;
-  std::size_t first, last;
-  const PlotSample* tail;  // the newest sample when the decimating ring did not store it
-  const std::vector<PlotEvent>* events;
-};
+ImU32 roleColour(const Palette& pal, PlotRole role) {
+  switch (role) {
+    case PlotRole::Setpoint: return pal.plotSetpoint;
+    case PlotRole::Angle: return pal.plotTheta;
+    case PlotRole::Torque: return pal.plotTau;
+    case PlotRole::ForceX: return pal.forceArrow;
+    case PlotRole::ForceY: return pal.velocity;
+    case PlotRole::Moment: return pal.forceArrow;
+  }
+  return pal.text;
+}
 
-void drawOnePlot(DrawSink* dl, const Palette& pal, const PlotInput& in, int joint, Series series, const Rect& r,
-                 double t0, double t1, float scale, const char* title, bool degrees, double hoverT, bool timeLabels) {
+const char* roleUnit(PlotRole role) {
+  switch (role) {
+    case PlotRole::Torque:
+    case PlotRole::Moment: return " [N·m]";
+    case PlotRole::ForceX:
+    case PlotRole::ForceY: return " [N]";
+    default: return "";
+  }
+}
+
+// One box of the grid: its series over [t0, t1], y from their range, the title as the legend
+// (each name in its line's colour), the event markers and the hover line.
+void drawPlotBox(DrawSink* dl, const Palette& pal, const PlotData& d, const PlotBox& box, const Rect& r, double t0,
+                 double t1, float scale, bool degrees, double hoverT, bool timeLabels) {
   dl->AddRectFilled(toIm(r.min), toIm(r.max), pal.canvas);
   dl->AddRect(toIm(r.min), toIm(r.max), pal.gridMajor);
-  const Ring<PlotSample>& ring = *in.ring;
-  const double k = series == Series::Angle && degrees ? 180.0 / kPi : 1.0;
+  const double k = box.angle && degrees ? 180.0 / kPi : 1.0;
   double lo = 1e300, hi = -1e300;
-  auto extend = [&](const PlotSample& s) {
-    if (series == Series::Angle) {
-      lo = std::min({lo, s.theta[joint] * k, s.thetaD[joint] * k});
-      hi = std::max({hi, s.theta[joint] * k, s.thetaD[joint] * k});
-    } else {
-      lo = std::min(lo, s.tau[joint]);
-      hi = std::max(hi, s.tau[joint]);
+  for (int si : box.series)
+    for (double v : d.series[static_cast<std::size_t>(si)].v) {
+      lo = std::min(lo, v * k);
+      hi = std::max(hi, v * k);
     }
-  };
-  for (std::size_t i = in.first; i < in.last; ++i) extend(ring[i]);
-  if (in.tail) extend(*in.tail);
   if (!(lo <= hi) || !std::isfinite(lo) || !std::isfinite(hi)) { lo = -1; hi = 1; }
-  const double pad = std::max((hi - lo) * 0.08, series == Series::Angle ? 1e-3 * k : 1e-4);
+  const double pad = std::max((hi - lo) * 0.08, box.angle ? 1e-3 * k : 1e-4);
   lo -= pad;
   hi += pad;
   const PlotArea a{r, t0, t1, lo, hi};
   const float th = ImGui::GetTextLineHeight();
+  // The title (the legend): right of the y labels where it fits, else as far left as it must.
+  std::vector<std::pair<std::string, ImU32>> words;
+  double titleW = 0.0;
+  for (std::size_t i = 0; i < box.series.size(); ++i) {
+    const PlotSeries& s = d.series[static_cast<std::size_t>(box.series[i])];
+    std::string w = s.name + (i + 1 < box.series.size() ? "," : roleUnit(s.role));
+    if (i + 1 < box.series.size()) w += " ";
+    titleW += textWidth(w);
+    words.emplace_back(std::move(w), roleColour(pal, s.role));
+  }
+  const double titleX = std::max(r.min.x() + 2.0 * scale, std::min(r.min.x() + 60.0 * scale, r.max.x() - titleW - 2.0 * scale));
+  const std::vector<Tick> yTicks = layoutTicks(lo, hi, r.size().y(), textHeight, 4.0 * scale, 5);
+  double labelW = 0.0;
+  for (const Tick& tk : yTicks) labelW = std::max(labelW, textWidth(tk.label));
   // y ticks: labels from their measured height, never overlapping; on the lower row the
-  // bottom line is the time labels', so y labels stay above it.
+  // bottom line is the time labels', so y labels stay above it; under a title that reaches
+  // over the labels' column, they stay below it.
   const double yLabelsBottom = timeLabels ? r.max.y() - th - 2.0 * scale : r.max.y();
-  for (const Tick& tk : layoutTicks(lo, hi, r.size().y(), textHeight, 4.0 * scale, 5)) {
+  const double yLabelsTop = titleX < r.min.x() + 2.0 * scale + labelW + 4.0 * scale ? r.min.y() + th + 2.0 * scale : r.min.y();
+  for (const Tick& tk : yTicks) {
     const Vec2 p = a.toScreen(t0, tk.value);
     dl->AddLine(toIm(p), toIm(Vec2(r.max.x(), p.y())), pal.grid);
     const double y = p.y() - 0.5 * th;  // centred on its line; a label that would not fit is left out
-    if (y < r.min.y() || y + th > yLabelsBottom) continue;
+    if (y < yLabelsTop || y + th > yLabelsBottom) continue;
     dl->AddText(ImVec2(static_cast<float>(r.min.x() + 2 * scale), static_cast<float>(y)), pal.textDim, tk.label.c_str());
   }
   // t ticks along the bottom edge (labels only on the lower row of plots)
@@ -86,10 +114,14 @@ void drawOnePlot(DrawSink* dl, const Palette& pal, const PlotInput& in, int join
     if (x < r.min.x() + 2.0 * scale) continue;
     dl->AddText(ImVec2(static_cast<float>(x), static_cast<float>(r.max.y()) - th - 1.0f), pal.textDim, tk.label.c_str());
   }
-  dl->AddText(ImVec2(static_cast<float>(r.min.x() + 60 * scale), static_cast<float>(r.min.y() + 2 * scale)), pal.text, title);
   dl->PushClipRect(toIm(r.min), toIm(r.max), true);
+  float x = static_cast<float>(titleX);
+  for (const auto& [w, col] : words) {
+    dl->AddText(ImVec2(x, static_cast<float>(r.min.y() + 2 * scale)), col, w.c_str());
+    x += static_cast<float>(textWidth(w));
+  }
   // Event markers: a vertical dotted line with its label ("θd" setpoint, "f" force).
-  for (const PlotEvent& e : *in.events) {
+  for (const PlotEvent& e : d.events) {
     if (e.t < t0 || e.t > t1) continue;
     const ImU32 col = e.kind == PlotEventKind::Setpoint ? pal.plotSetpoint : pal.forceArrow;
     const Vec2 top = a.toScreen(e.t, hi), bottom = a.toScreen(e.t, lo);
@@ -98,22 +130,17 @@ void drawOnePlot(DrawSink* dl, const Palette& pal, const PlotInput& in, int join
     dl->AddText(ImVec2(static_cast<float>(top.x() + 3 * scale), static_cast<float>(r.min.y() + th + 3 * scale)), col,
                 label);
   }
-  // Through every sample in the window, the tail included, reduced to what each pixel column
-  // shows (plot_decimate.hpp: at 20× the window holds ~12,000 samples).
+  // Through every sample of the window, reduced to what each pixel column shows
+  // (plot_decimate.hpp: at 20× the window holds ~12,000 samples).
   std::vector<ImVec2> pts, shown;
-  auto line = [&](auto value, ImU32 col) {
+  for (int si : box.series) {
+    const PlotSeries& s = d.series[static_cast<std::size_t>(si)];
     pts.clear();
     shown.clear();
-    for (std::size_t i = in.first; i < in.last; ++i) pts.push_back(toIm(a.toScreen(ring[i].t, value(ring[i]))));
-    if (in.tail && !pts.empty()) pts.push_back(toIm(a.toScreen(in.tail->t, value(*in.tail))));
+    for (std::size_t i = 0; i < s.v.size() && i < d.t.size(); ++i) pts.push_back(toIm(a.toScreen(d.t[i], s.v[i] * k)));
     decimateColumns(pts.data(), static_cast<int>(pts.size()), static_cast<float>(r.min.x()), 1.0f, shown);
+    const ImU32 col = roleColour(pal, s.role);
     for (std::size_t i = 1; i < shown.size(); ++i) dl->AddLine(shown[i - 1], shown[i], col, 1.8f * scale);
-  };
-  if (series == Series::Angle) {
-    line([&](const PlotSample& s) { return s.thetaD[joint] * k; }, pal.plotSetpoint);
-    line([&](const PlotSample& s) { return s.theta[joint] * k; }, pal.plotTheta);
-  } else {
-    line([&](const PlotSample& s) { return s.tau[joint]; }, pal.plotTau);
   }
   if (std::isfinite(hoverT) && hoverT >= t0 && hoverT <= t1) {
     const Vec2 top = a.toScreen(hoverT, hi), bottom = a.toScreen(hoverT, lo);
@@ -122,15 +149,42 @@ void drawOnePlot(DrawSink* dl, const Palette& pal, const PlotInput& in, int join
   dl->PopClipRect();
 }
 
+// The hover read-out: the sample nearest t, one line per box, then the series no box draws.
+std::string hoverText(const PlotData& d, double t, bool degrees) {
+  std::size_t best = 0;
+  for (std::size_t i = 0; i < d.t.size(); ++i)
+    if (std::fabs(d.t[i] - t) < std::fabs(d.t[best] - t)) best = i;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "t = %.3f s", d.t[best]);
+  std::string out = buf;
+  std::vector<bool> inBox(d.series.size(), false);
+  auto value = [&](std::size_t si, bool angle) {
+    const PlotSeries& s = d.series[si];
+    const double v = s.v[best] * (angle && degrees ? 180.0 / kPi : 1.0);
+    std::snprintf(buf, sizeof buf, angle ? "%s %.5f" : "%s %+.4g", s.name.c_str(), v);
+    return std::string(buf);
+  };
+  for (const PlotBox& b : d.boxes) {
+    out += "\n";
+    for (std::size_t i = 0; i < b.series.size(); ++i) {
+      const std::size_t si = static_cast<std::size_t>(b.series[i]);
+      inBox[si] = true;
+      out += (i ? "  " : "") + value(si, b.angle);
+    }
+    if (!b.series.empty()) out += roleUnit(d.series[static_cast<std::size_t>(b.series.back())].role);
+  }
+  std::string rest;
+  for (std::size_t si = 0; si < d.series.size(); ++si)
+    if (!inBox[si]) rest += (rest.empty() ? "" : "  ") + value(si, false) + roleUnit(d.series[si].role);
+  if (!rest.empty()) out += "\n" + rest;
+  return out;
+}
+
 }  // namespace
 
 void App::drawPlotsWindow() {
-  if (lab_.robot() == Robot::Rrr) {  // no run to plot before the 3-RRR's dynamics (issue 16)
-    ImGui::TextWrapped("%s", kRrrNoDynamicsNote);
-    return;
-  }
   const Palette& pal = palette(opt_.theme);
-  const Ring<PlotSample>& ring = lab_.plots();
+  const bool rrrRobot = lab_.robot() == Robot::Rrr;
   ImGui::Checkbox(trLabel("plots.pause", "pause").c_str(), &opt_.plotsPaused);
   mark("plots.pause");
   ImGui::SameLine();
@@ -174,14 +228,19 @@ void App::drawPlotsWindow() {
   const bool hovered = ImGui::IsItemHovered();
   // The time window: pause freezes "now" where it was.
   static double frozenEnd = 0.0;
-  const PlotSample* tail = ring.latestUnstored();
-  const double latest = tail ? tail->t : ring.empty() ? 0.0 : ring.back().t;
+  const Ring<PlotSample>& ring = lab_.plots();
+  const Ring<rrr::Outputs>& rrrRing = lab_.rrrSamples();
+  const PlotSample* tail = rrrRobot ? nullptr : ring.latestUnstored();
+  const double latest = rrrRobot ? (rrrRing.empty() ? 0.0 : rrrRing.back().t)
+                                 : tail ? tail->t : ring.empty() ? 0.0 : ring.back().t;
   if (!opt_.plotsPaused) frozenEnd = latest;
   const float gap = 4.0f * scale_;
-  const float cw = (sz.x - gap) * 0.5f, ch = (sz.y - gap) * 0.5f;
+  const int cols = rrrRobot ? 4 : 2, rows = 2;
+  const float cw = (sz.x - gap * static_cast<float>(cols - 1)) / static_cast<float>(cols);
+  const float ch = (sz.y - gap * static_cast<float>(rows - 1)) / static_cast<float>(rows);
   const ImGuiIO& io = ImGui::GetIO();
   const Vec2 mouse(io.MousePos.x, io.MousePos.y);
-  // Pointer → time: the column under the pointer (two plots side by side).
+  // Pointer → time: the column under the pointer (the plots side by side share the axis).
   auto timeAt = [&](const TimeRange& range, double x) {
     const double fx = std::clamp(std::fmod(x - p0.x, cw + gap) / cw, 0.0, 1.0);
     return range.t0 + fx * range.span();
@@ -194,41 +253,27 @@ void App::drawPlotsWindow() {
   if (hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) plotWindow_.resetZoom();
   win = plotWindow_.range(frozenEnd, lab_.speed());
   const double t0 = win.t0, t1 = win.t1;
-  std::size_t first = 0, last = ring.size();
-  while (first < last && ring[first].t < t0) ++first;
-  if (first > 0) --first;  // one sample before the window, so the line reaches its left edge
-  while (last > first && ring[last - 1].t > t1) --last;
-  if (last < ring.size()) ++last;
-  const PlotSample* shownTail = tail && tail->t <= t1 && last == ring.size() ? tail : nullptr;
-  std::vector<PlotEvent> events;
-  findPlotEvents(ring, 0, ring.size(), events);
-  if (tail && !ring.empty()) {  // a change in the newest, not yet stored, sample
-    const PlotSample& b = ring.back();
-    if (b.thetaD[0] != tail->thetaD[0] || b.thetaD[1] != tail->thetaD[1]) events.push_back({tail->t, PlotEventKind::Setpoint});
-    if (b.force[0] != tail->force[0] || b.force[1] != tail->force[1]) events.push_back({tail->t, PlotEventKind::Force});
+  static PlotData data;  // reused frame to frame (its columns keep their memory)
+  std::size_t first = 0, last = 0;
+  if (rrrRobot) {
+    plotWindowIndices(rrrRing, t0, t1, first, last);
+    buildRrrPlots(rrrRing, first, last, data);
+  } else {
+    plotWindowIndices(ring, t0, t1, first, last);
+    const PlotSample* shownTail = tail && tail->t <= t1 && last == ring.size() ? tail : nullptr;
+    buildFiveBarPlots(ring, first, last, shownTail, data);
   }
-  const PlotInput in{&ring, first, last, shownTail, &events};
   DrawSink* dl = panelSink(FigurePanel::Plots, plotsRect_);
   double hoverT = NAN;
   if (hovered) hoverT = timeAt(win, mouse.x());
-  const char* titles[2][2] = {{"θ1d, θ1", "θ2d, θ2"}, {"τ1 [N·m]", "τ2 [N·m]"}};
-  for (int row = 0; row < 2; ++row)
-    for (int joint = 0; joint < 2; ++joint) {
-      const Rect r{Vec2(p0.x + joint * (cw + gap), p0.y + row * (ch + gap)),
-                   Vec2(p0.x + joint * (cw + gap) + cw, p0.y + row * (ch + gap) + ch)};
-      drawOnePlot(dl, pal, in, joint, row == 0 ? Series::Angle : Series::Torque, r, t0, t1, scale_,
-                  titles[row][joint], opt_.degrees, hoverT, row == 1);
-    }
-  if (hovered && std::isfinite(hoverT) && last > first) {
-    std::size_t best = first;
-    for (std::size_t i = first; i < last; ++i)
-      if (std::fabs(ring[i].t - hoverT) < std::fabs(ring[best].t - hoverT)) best = i;
-    const PlotSample& s = ring[best];
-    const double k = opt_.degrees ? 180.0 / kPi : 1.0;
-    ImGui::SetTooltip("t = %.3f s\nθ1d %.5f  θ1 %.5f\nθ2d %.5f  θ2 %.5f\nτ1 %+.3e  τ2 %+.3e N·m\nf = (%.4g, %.4g) N",
-                      s.t, s.thetaD[0] * k, s.theta[0] * k, s.thetaD[1] * k, s.theta[1] * k, s.tau[0], s.tau[1],
-                      s.force[0], s.force[1]);
+  for (std::size_t b = 0; b < data.boxes.size(); ++b) {
+    const int row = static_cast<int>(b) / data.columns, col = static_cast<int>(b) % data.columns;
+    const float x = p0.x + static_cast<float>(col) * (cw + gap), y = p0.y + static_cast<float>(row) * (ch + gap);
+    drawPlotBox(dl, pal, data, data.boxes[b], Rect{Vec2(x, y), Vec2(x + cw, y + ch)}, t0, t1, scale_, opt_.degrees,
+                hoverT, row == rows - 1);
   }
+  if (hovered && std::isfinite(hoverT) && !data.t.empty())
+    ImGui::SetTooltip("%s", hoverText(data, hoverT, opt_.degrees).c_str());
 }
 
 }  // namespace fivebar::ui

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <string>
 
 namespace fivebar::ui {
 
@@ -64,7 +65,8 @@ bool App::playLessonToEnd(const std::string& id, double speed, bool record) {
   if (recording_) stopRecording();
   if (!loadLesson(id)) return false;  // from t = 0, its check attached
   if (!lab_.setSpeed(speed)) return false;
-  playback_ = LessonPlayback{id, lab_.document().setup.duration, record, -1};
+  const Scenario& sc = lab_.document().setup;  // the lesson's robot's duration (a 3-RRR lesson: its own)
+  playback_ = LessonPlayback{id, sc.robot == Robot::Rrr ? sc.rrr.duration : sc.duration, record, -1};
   if (record && !startRecording()) {
     playback_.reset();
     return false;
@@ -91,7 +93,8 @@ void App::updatePlayback(double elapsedSeconds) {
     return;
   }
   // The frame that would pass the end runs to it exactly (the same steps as any other run).
-  const double dt = lab_.document().setup.model.dt;
+  const Scenario& sc = lab_.document().setup;
+  const double dt = sc.robot == Robot::Rrr ? sc.rrr.dt : sc.model.dt;
   if (lab_.running() && lab_.simTime() + std::max(0.0, elapsedSeconds) * lab_.speed() >= p.end - 0.5 * dt) {
     lab_.runUntil(p.end);
     p.stopIn = kFramesAfterEnd;
@@ -147,6 +150,13 @@ void App::drawRecordProgress() {
 
 void App::drawRecordLessonRow(const std::string& id) {
   const std::string& why = recordingUnsupported();
+  // issue 16: the lesson played to its end at the chosen speed, not recorded (the same run)
+  sameLineIfFits(ImGui::CalcTextSize(tr("lessons.play")).x + 2.0f * ImGui::GetStyle().FramePadding.x);
+  ImGui::BeginDisabled(recording_);
+  if (ImGui::Button(trLabel("lessons.play", "lesson_play").c_str())) playLessonToEnd(id, kRecordSpeeds[recordSpeedIndex_], false);
+  ImGui::EndDisabled();
+  mark("lesson.play");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("lessons.play_tip"));
   ImGui::BeginDisabled(!why.empty() || recording_);
   if (ImGui::Button(trLabel("rec.lesson", "lesson_record").c_str()))
     playLessonToEnd(id, kRecordSpeeds[recordSpeedIndex_], true);
@@ -159,7 +169,13 @@ void App::drawRecordLessonRow(const std::string& id) {
   const float comboW = ImGui::GetFontSize() * 5;
   sameLineIfFits(comboW + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(tr("rec.speed")).x);
   ImGui::SetNextItemWidth(comboW);
-  ImGui::Combo(trLabel("rec.speed", "record_speed").c_str(), &recordSpeedIndex_, kRecordSpeedNames, kRecordSpeedCount);
+  if (ImGui::BeginCombo(trLabel("rec.speed", "record_speed").c_str(), kRecordSpeedNames[recordSpeedIndex_])) {
+    for (int i = 0; i < kRecordSpeedCount; ++i) {  // each choice named, so a test taps it as a student does
+      if (ImGui::Selectable(kRecordSpeedNames[i], i == recordSpeedIndex_)) recordSpeedIndex_ = i;
+      mark("lesson.record_speed." + std::to_string(i));
+    }
+    ImGui::EndCombo();
+  }
   mark("lesson.record_speed");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("rec.speed_tip"));
   if (!why.empty()) textWrappedDisabledF(tr("rec.unsupported"), trText(why).c_str());  // said on touch screens too

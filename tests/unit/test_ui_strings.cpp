@@ -4,11 +4,14 @@
 // their numbers (decimal point) and the lab setting "lang" round-trips.
 #include "io/lab_settings.hpp"
 #include "io/lessons.hpp"
+#include "io/rrr_lessons.hpp"
+#include "io/timeline.hpp"
 #include "ui/app.hpp"
 #include "ui/strings.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -105,8 +108,9 @@ TEST_CASE("strings: every lesson has its title, text and watch in every language
   LanguageGuard guard;
   for (const std::string& code : languageCodes()) {
     REQUIRE(setLanguage(code));
-    for (const Lesson& l : lessons())
+    for (const Lesson* lp : allLessons())  // both robots' (the 3-RRR's: rrr_lessons.hpp)
       for (const char* field : {"title", "text", "watch"}) {
+        const Lesson& l = *lp;
         INFO("language " << code << ", lesson " << l.id << "." << field);
         const std::string key = "lesson." + l.id + "." + field;
         if (code == "en") {  // English is the catalogue's own text
@@ -189,4 +193,40 @@ TEST_CASE("strings: the lab setting lang round-trips — a bad code is ignored w
   CHECK_FALSE(bad.lang.has_value());
   REQUIRE(ignored.size() == 1);
   CHECK(ignored[0] == "lab.lang ignored (unknown or invalid)");
+}
+
+TEST_CASE("strings: the 3-RRR lessons' live checks read in Spanish - no English word left") {
+  LanguageGuard guard;
+  // Every shape of check text each lesson shows on its own run (before the force, while the
+  // robot is disturbed, at the end), with the units lesson at three L.
+  std::set<std::string> texts;
+  for (const Lesson& l : rrrLessons()) {
+    RrrLessonWatch w(l);
+    if (l.kinematic) {
+      const rrr::Model m = rrrModel(l.scenario.rrr);
+      rrr::State s;
+      std::size_t next = 0;
+      REQUIRE(rrrStartState(l.scenario.rrr, s, next).ok);
+      for (double L : {0.0, kRrrUnitsShortL, 0.2}) texts.insert(w.update(m, s, nullptr, L).text);
+      continue;
+    }
+    const Check c = runRrrScenario(l.scenario.rrr, [&](const rrr::Model& m, const rrr::State& s) {
+      const LessonCheck k = w.update(m, s);
+      const double ms = std::round(s.t * 100.0);
+      if (static_cast<long>(ms) % 100 == 0) texts.insert(k.text);  // once a simulated second
+    });
+    REQUIRE(c.ok);
+  }
+  REQUIRE(texts.size() > 8);
+  static const std::regex english(
+      "\\b(the|not|yet|force|comes|need|growing|keeps|over|last|reached|balances|balanced|can|this|wrench|"
+      "setpoint|torque|distance|looks|near|every|tried|below|depending|changed|three|all|is|at|of|on|and|with|"
+      "from|judged|growth|in)\\b");
+  REQUIRE(setLanguage("es"));
+  for (const std::string& t : texts) {
+    const std::string es = trText(t);
+    INFO(t << "\n→ " << es);
+    CHECK_FALSE(std::regex_search(es, english));
+  }
+  WARN("3-RRR checks translated: " << texts.size());
 }
