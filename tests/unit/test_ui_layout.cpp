@@ -2,6 +2,7 @@
 // a lab setting in saved files, and the layout's own counts — texts cut off by their box,
 // legends over a marker — in every tab of both robots, at every test viewport, in both languages.
 #include "io/lessons.hpp"
+#include "io/rrr_lessons.hpp"
 #include "ui/app.hpp"
 #include "ui/strings.hpp"
 
@@ -106,8 +107,10 @@ TEST_CASE("layout: no text cut off and no legend over a marker — every tab —
         CHECK(s["ui"]["clipped_texts"] == 0);
         CHECK(s["ui"]["covered_markers"] == 0);
       }
-      // The paper's figures as lessons (their tabs and poses), too.
-      for (const Lesson& l : lessons()) {
+      // The paper's figures as lessons (their tabs and poses), too; then the 3-RRR's (issue 16:
+      // each switches the robot; its plots show, 2 × 4 boxes).
+      for (const Lesson* lp : allLessons()) {
+        const Lesson& l = *lp;
         REQUIRE(app.loadLesson(l.id));
         runFrames(app, 3, v.scale);
         const nlohmann::json s = state(app);
