@@ -204,8 +204,7 @@ int runRender(const std::vector<std::string>& args) {
       return 2;
     }
     opt.scenarioText = fivebar::serialiseScenario(lesson->scenario);
-    // A 3-RRR lesson renders as its scenario: the lab's Lessons tab runs only the five-bar's yet.
-    if (lesson->scenario.robot == fivebar::Robot::FiveBar) opt.lessonId = lesson->id;
+    opt.lessonId = lesson->id;  // either robot's: the lab runs its check (issue 16)
   }
   if (!scenarioPath.empty()) {
     if (!readFile(scenarioPath, opt.scenarioText, error)) {
