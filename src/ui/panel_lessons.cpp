@@ -65,6 +65,7 @@ bool App::loadLesson(const std::string& id) {
   const LabSettings display = readLabSettings(l->scenario.lab, ignored);
   if (!lab_.startLesson(id)) return false;
   showLoaded(l->scenario, display);
+  spokenHolds_ = false;  // its check is said when it holds, even at once (rrr-d-units after a held check)
   return true;
 }
 

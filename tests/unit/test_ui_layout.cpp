@@ -136,3 +136,32 @@ TEST_CASE("layout: no text cut off and no legend over a marker — every tab —
       }
     }
 }
+
+TEST_CASE("layout: a 3-RRR lesson's check is said when it turns true - a new lesson's at once too - in Spanish") {
+  for (const char* lang : {"en", "es"}) {
+    ImGuiFixture imgui;
+    REQUIRE(setLanguage(lang));
+    App app;
+    runFrames(app, 2);
+    REQUIRE(app.loadLesson("rrr-a-serial-force"));
+    runFrames(app, 2);
+    nlohmann::json s = state(app);
+    CHECK(s["robot"] == "3-RRR");
+    CHECK(s["lesson"]["holds"] == false);
+    REQUIRE(app.lab().runUntil(app.lab().rrrSetup().duration));
+    runFrames(app, 2);
+    s = state(app);
+    INFO(lang << ": " << s["ui"]["announced"] << " / " << s["lesson"]["check"]);
+    REQUIRE(s["lesson"]["holds"] == true);
+    const std::string said = s["ui"]["announced"];
+    CHECK(said == trText(s["lesson"]["check"].get<std::string>()));
+    CHECK(said.find(std::string(lang) == "es" ? "|τ| = " : "τ → 0: ") != std::string::npos);
+    // the units lesson holds at once, after a held check: said all the same
+    REQUIRE(app.loadLesson("rrr-d-units"));
+    runFrames(app, 2);
+    s = state(app);
+    REQUIRE(s["lesson"]["holds"] == true);
+    const std::string units = s["ui"]["announced"];
+    CHECK(units.find(std::string(lang) == "es" ? "según L" : "depending on L") != std::string::npos);
+  }
+}
