@@ -125,6 +125,7 @@ void App::drawLessonBanner() {
 void App::drawLessonsTab() {
   ImGui::TextWrapped("%s", tr("lessons.intro"));
   const Robot shown = lab_.robot();
+  bool picked = false;  // a lesson chosen this frame: its text and buttons are scrolled into view
   for (const Robot group : {shown, shown == Robot::Rrr ? Robot::FiveBar : Robot::Rrr}) {
     ImGui::Spacing();
     textWrappedDisabledF("%s", tr(group == Robot::Rrr ? "lessons.robot_rrr" : "lessons.robot_fivebar"));
@@ -138,7 +139,10 @@ void App::drawLessonsTab() {
       const ImVec2 size(0.0f, ImGui::CalcTextSize(title.c_str(), nullptr, false, wrapW).y);
       ImGui::PushID(l.id.c_str());
       const ImVec2 at = ImGui::GetCursorScreenPos();
-      if (ImGui::Selectable("##title", active || selectedLesson_ == l.id, 0, size)) selectedLesson_ = l.id;
+      if (ImGui::Selectable("##title", active || selectedLesson_ == l.id, 0, size)) {
+        picked = selectedLesson_ != l.id;
+        selectedLesson_ = l.id;
+      }
       ImGui::GetWindowDrawList()->AddText(ImGui::GetFont(), ImGui::GetFontSize(), at,
                                           ImGui::GetColorU32(ImGuiCol_Text), title.c_str(), nullptr, wrapW);
       ImGui::PopID();
@@ -156,6 +160,7 @@ void App::drawLessonsTab() {
   if (ImGui::Button(trLabel("lessons.start", "lesson_start").c_str())) loadLesson(sel->id);
   mark("lesson.start");
   drawRecordLessonRow(sel->id);  // issue 17
+  if (picked) ImGui::SetScrollHereY(1.0f);  // a long list (both robots' lessons) on a short panel
 }
 
 void App::drawFileSection() {

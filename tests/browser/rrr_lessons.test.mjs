@@ -32,22 +32,41 @@ async function recordAnnouncements(page) {
 async function tap(page, name, touch) {
   if (!touch) return clickWidget(page, name);
   const s = await state(page);
-  if (!s.widgets[name]) throw new Error(`widget ${name} is not on screen`);
+  if (!s.widgets[name]) throw new Error(`widget ${name} is not on screen (have: ${Object.keys(s.widgets).join(', ')})`);
   const [x, y] = centreOf(s.widgets[name]);
   const dpr = await page.evaluate(() => window.devicePixelRatio);
   await page.touchscreen.tap(x / dpr, y / dpr);
   await waitFrames(page, 3);
 }
 
+// Scrolls the control panel back to its top (the wheel over its lower right corner: the panel
+// is on the right in landscape, at the bottom in portrait), where its tab bar is.
+async function scrollControlTop(page) {
+  const s = await state(page);
+  const dpr = await page.evaluate(() => window.devicePixelRatio);
+  const x = (s.display[0] - 20) / dpr, y = (s.widgets['status.classification'][1] - 20) / dpr;
+  await page.mouse.move(x, y);
+  await waitFrames(page, 2);
+  for (let i = 0; i < 4; i++) { await page.mouse.wheel(0, -2000); await waitFrames(page, 2); }
+}
+
 // Picks the lesson, 20×, Play to the end; waits for the end of the playback.
 async function playLesson(page, id, touch = false) {
+  await scrollControlTop(page);
   await tap(page, 'tab.Lessons', touch);  // a control lesson's file opens the Control tab
+  await scrollControlTop(page);
   await tap(page, `lesson.${id}`, touch);
+  await waitFrames(page, 3);  // the list scrolls the chosen lesson's buttons into view
+  const s0 = await state(page);
+  const bottom = s0.widgets['status.classification'][1];
+  for (const w of ['lesson.play', 'lesson.record_speed'])
+    assert.ok(s0.widgets[w] && s0.widgets[w][3] <= bottom, `${w} on screen: ${s0.widgets[w]} (status line at ${bottom})`);
   await tap(page, 'lesson.record_speed', touch);
   await tap(page, `lesson.record_speed.${kSpeed20}`, touch);
   await tap(page, 'lesson.play', touch);
   let s = await state(page);
-  assert.equal(s.recording.playing, id, `playing ${id}`);
+  // playing, or already at its end (the units lesson lasts 1 s: 0.05 s of wall time at 20×)
+  assert.ok(s.recording.playing === id || (s.recording.playing === '' && s.lesson?.id === id), `playing ${id}`);
   assert.equal(s.robot, '3-RRR', 'the lesson switched the lab to the 3-RRR');
   assert.equal(s.simulation.speed, 20);
   await page.waitForFunction(() => JSON.parse(Module.ccall('fivebar_state_json', 'string', [], [])).recording.playing === '',
