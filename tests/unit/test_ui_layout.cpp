@@ -2,6 +2,7 @@
 // a lab setting in saved files, and the layout's own counts — texts cut off by their box,
 // legends over a marker — in every tab of both robots, at every test viewport, in both languages.
 #include "io/lessons.hpp"
+#include "io/rrr_lessons.hpp"
 #include "ui/app.hpp"
 #include "ui/strings.hpp"
 
@@ -106,8 +107,10 @@ TEST_CASE("layout: no text cut off and no legend over a marker — every tab —
         CHECK(s["ui"]["clipped_texts"] == 0);
         CHECK(s["ui"]["covered_markers"] == 0);
       }
-      // The paper's figures as lessons (their tabs and poses), too.
-      for (const Lesson& l : lessons()) {
+      // The paper's figures as lessons (their tabs and poses), too; then the 3-RRR's (issue 16:
+      // each switches the robot; its plots show, 2 × 4 boxes).
+      for (const Lesson* lp : allLessons()) {
+        const Lesson& l = *lp;
         REQUIRE(app.loadLesson(l.id));
         runFrames(app, 3, v.scale);
         const nlohmann::json s = state(app);
@@ -132,4 +135,33 @@ TEST_CASE("layout: no text cut off and no legend over a marker — every tab —
         }
       }
     }
+}
+
+TEST_CASE("layout: a 3-RRR lesson's check is said when it turns true - a new lesson's at once too - in Spanish") {
+  for (const char* lang : {"en", "es"}) {
+    ImGuiFixture imgui;
+    REQUIRE(setLanguage(lang));
+    App app;
+    runFrames(app, 2);
+    REQUIRE(app.loadLesson("rrr-a-serial-force"));
+    runFrames(app, 2);
+    nlohmann::json s = state(app);
+    CHECK(s["robot"] == "3-RRR");
+    CHECK(s["lesson"]["holds"] == false);
+    REQUIRE(app.lab().runUntil(app.lab().rrrSetup().duration));
+    runFrames(app, 2);
+    s = state(app);
+    INFO(lang << ": " << s["ui"]["announced"] << " / " << s["lesson"]["check"]);
+    REQUIRE(s["lesson"]["holds"] == true);
+    const std::string said = s["ui"]["announced"];
+    CHECK(said == trText(s["lesson"]["check"].get<std::string>()));
+    CHECK(said.find(std::string(lang) == "es" ? "|τ| = " : "τ → 0: ") != std::string::npos);
+    // the units lesson holds at once, after a held check: said all the same
+    REQUIRE(app.loadLesson("rrr-d-units"));
+    runFrames(app, 2);
+    s = state(app);
+    REQUIRE(s["lesson"]["holds"] == true);
+    const std::string units = s["ui"]["announced"];
+    CHECK(units.find(std::string(lang) == "es" ? "según L" : "depending on L") != std::string::npos);
+  }
 }
