@@ -15,8 +15,8 @@ const kViews = [
   { name: 'phone', width: 390, height: 844, dpr: 3, touch: true },
 ];
 // The whole student flow (typing, a run, the helpers, a click in the slice) at the laptop in
-// English and at the phone in Spanish; the other two only open both tabs, check the layout and
-// run (the machine is shared: a phone frame at DPR 3 costs several laptop frames).
+// English and at the phone in Spanish. The layout of both tabs at every viewport in both
+// languages is screens.test.mjs's (a phone frame at DPR 3 costs several laptop frames).
 const kFull = new Set(['laptop en', 'phone es']);
 const kSetpointStep = 0.1;  // rad added to θ1d
 const kForce = 2.0;         // N typed as f_x
@@ -86,7 +86,7 @@ function layoutClean(s, where) {
 }
 
 for (const v of kViews)
-  for (const lang of ['en', 'es'])
+  for (const lang of ['en', 'es'].filter((l) => kFull.has(`${v.name} ${l}`)))
     test(`3-RRR Dynamics and Control at ${v.name} ${v.width}x${v.height}, ${lang}: type, apply, run`, async () => {
       const { context, page, log } = await openApp(browser, server.url, { ...v, query: `?lang=${lang}` });
       await clickWidget(page, 'robot.rrr');
