@@ -71,7 +71,7 @@ void frameOnce() {
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(static_cast<float>(fbw), static_cast<float>(fbh));
   io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
-  fivebar::platform::applyTouchToImGui();
+  fivebar::platform::applyInputQueue();  // mouse, touch, keys: one frame's transitions (issue 12)
   fivebar::platform::applyTextProxy();  // the on-screen keyboard's text and keys (issue 12)
 #endif
   if (h.fuzzer) h.fuzzer->inject(ImGui::GetIO(), h.app);

@@ -2,11 +2,15 @@
 
 #include "platform/app_host.hpp"
 #include "ui/app.hpp"
+#include "ui/input_queue.hpp"
 
 #include <emscripten.h>
 #include <emscripten/html5.h>
 
 #include <imgui.h>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
 
 #include <cfloat>
 #include <cstdlib>
@@ -55,17 +59,45 @@ EM_JS(void, detachGlfwTouchListeners, (), {
 
 namespace {
 
+// Every pointer, button and key transition goes through one queue (ui/input_queue.hpp):
+// ImGui 1.86 reads the input state once per frame, so a press and a release between two frames
+// (a quick tap, a click at ~15 fps) would be one frame down at best, and a tap on a tab right
+// after another tab is lost (the pointer moved and pressed in the same frame).
+ui::InputQueue g_input;
+ui::InputQueue::State g_inputState;
+bool g_pointerSeen = false;  // no position before the first move: keep the backend's
+
 struct TouchState {
   std::map<long, fivebar::Vec2> active;  // identifier → canvas px
+  bool down = false;                     // one finger on the canvas, as the left button
   fivebar::Vec2 pointer = fivebar::Vec2::Zero();
-  bool down = false;        // one finger on the canvas
-  bool justPressed = false; // pressed since the last frame (keep it down for one frame)
-  bool releaseFrame = false;
-  bool hidePointer = false;
   fivebar::Vec2 lastCentroid = fivebar::Vec2::Zero();
   double lastSpread = 0.0;
 };
 TouchState g_touch;
+
+void queueMove(const fivebar::Vec2& p) {
+  g_input.move(static_cast<float>(p.x()), static_cast<float>(p.y()));
+  g_pointerSeen = true;
+}
+
+void fingerUp(bool hidePointer) {
+  if (g_touch.down) g_input.button(0, false);
+  g_touch.down = false;
+  if (hidePointer) g_input.move(-FLT_MAX, -FLT_MAX);  // the finger left: nothing stays hovered
+}
+
+void onGlfwCursor(GLFWwindow*, double x, double y) { queueMove(fivebar::Vec2(x, y)); }
+void onGlfwButton(GLFWwindow*, int button, int action, int) { g_input.button(button, action == GLFW_PRESS); }
+void onGlfwKey(GLFWwindow*, int key, int, int action, int) {
+  if (action != GLFW_REPEAT) g_input.key(key, action == GLFW_PRESS);  // ImGui repeats held keys itself
+}
+
+// A touch screen (a phone, a tablet): taller hit targets, swipe to scroll (issue 12).
+EM_JS(int, jsTouchScreen, (), {
+  try { return (navigator.maxTouchPoints > 0 || window.matchMedia('(pointer: coarse)').matches) ? 1 : 0; }
+  catch (e) { return 0; }
+});
 
 EM_JS(void, jsProxyFocus, (int numeric), {
   if (typeof fivebarProxyFocus === 'function') fivebarProxyFocus(numeric !== 0);
@@ -81,13 +113,17 @@ EM_BOOL onTouch(int type, const EmscriptenTouchEvent* e, void*) {
     else g_touch.active[t.identifier] = p;
   }
   TouchState& s = g_touch;
+  if (fivebar::ui::App* app = currentApp(); app && !app->touchScreen()) app->setTouchScreen(true);  // a finger came
   if (s.active.size() == 1) {
     const fivebar::Vec2 p = s.active.begin()->second;
-    if (!s.down && type == EMSCRIPTEN_EVENT_TOUCHSTART) { s.justPressed = true; s.down = true; }
+    queueMove(p);
+    if (!s.down && type == EMSCRIPTEN_EVENT_TOUCHSTART) {
+      g_input.button(0, true);
+      s.down = true;
+    }
     s.pointer = p;
-    s.hidePointer = false;
   } else if (s.active.size() == 2) {
-    s.down = false;  // a pinch is not a drag
+    fingerUp(false);  // a pinch is not a drag
     const fivebar::Vec2 a = s.active.begin()->second, b = std::next(s.active.begin())->second;
     const fivebar::Vec2 centroid = 0.5 * (a + b);
     const double spread = (a - b).norm();
@@ -102,8 +138,7 @@ EM_BOOL onTouch(int type, const EmscriptenTouchEvent* e, void*) {
     // iOS opens its keyboard only then; the field itself activates in the next frames.
     const fivebar::ui::App* app = currentApp();
     if (type == EMSCRIPTEN_EVENT_TOUCHEND && app && app->textFieldAt(s.pointer)) jsProxyFocus(1);
-    if (s.down || s.justPressed) s.releaseFrame = true;
-    s.down = false;
+    fingerUp(true);
     s.lastSpread = 0.0;
   }
   return EM_TRUE;  // no emulated mouse events, no page scroll or zoom
@@ -164,22 +199,17 @@ void syncTextProxy() {
   g_proxyField = f.id;
 }
 
-void applyTouchToImGui() {
-  TouchState& s = g_touch;
+void applyInputQueue() {
   ImGuiIO& io = ImGui::GetIO();
-  if (s.down || s.justPressed) {
-    io.MousePos = ImVec2(static_cast<float>(s.pointer.x()), static_cast<float>(s.pointer.y()));
-    io.MouseDown[0] = true;
-    s.justPressed = false;
-  } else if (s.releaseFrame) {
-    io.MousePos = ImVec2(static_cast<float>(s.pointer.x()), static_cast<float>(s.pointer.y()));
-    io.MouseDown[0] = false;
-    s.releaseFrame = false;
-    s.hidePointer = true;
-  } else if (s.hidePointer) {
-    io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);  // the finger left: nothing stays hovered
-    s.hidePointer = false;
-  }
+  g_input.releaseFrame(g_inputState);
+  if (g_pointerSeen) io.MousePos = ImVec2(g_inputState.x, g_inputState.y);
+  for (int i = 0; i < ui::InputQueue::kButtons; ++i) io.MouseDown[i] = g_inputState.buttons[static_cast<std::size_t>(i)];
+  const auto down = [](int k) { return g_inputState.keys[static_cast<std::size_t>(k)]; };
+  for (int k = 0; k < ui::InputQueue::kKeys; ++k) io.KeysDown[k] = down(k);
+  io.KeyCtrl = down(GLFW_KEY_LEFT_CONTROL) || down(GLFW_KEY_RIGHT_CONTROL);
+  io.KeyShift = down(GLFW_KEY_LEFT_SHIFT) || down(GLFW_KEY_RIGHT_SHIFT);
+  io.KeyAlt = down(GLFW_KEY_LEFT_ALT) || down(GLFW_KEY_RIGHT_ALT);
+  io.KeySuper = down(GLFW_KEY_LEFT_SUPER) || down(GLFW_KEY_RIGHT_SUPER);
 }
 
 EM_JS(unsigned, readFuzzSeed, (), {
@@ -337,6 +367,14 @@ void afterFrameDrawn() {
 
 void installWebHandlers() {
   detachGlfwTouchListeners();
+  // The pointer, its buttons and the keys go to the queue instead of straight into ImGui
+  // (these replace the backend's callbacks; applyInputQueue() feeds ImGui once per frame).
+  if (ui::App* app = currentApp()) app->setTouchScreen(jsTouchScreen() != 0);
+  if (GLFWwindow* w = glfwGetCurrentContext()) {
+    glfwSetCursorPosCallback(w, onGlfwCursor);
+    glfwSetMouseButtonCallback(w, onGlfwButton);
+    glfwSetKeyCallback(w, onGlfwKey);
+  }
   emscripten_set_touchstart_callback("#canvas", nullptr, EM_TRUE, onTouch);
   emscripten_set_touchmove_callback("#canvas", nullptr, EM_TRUE, onTouch);
   emscripten_set_touchend_callback("#canvas", nullptr, EM_TRUE, onTouch);

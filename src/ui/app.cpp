@@ -6,6 +6,7 @@
 #include "io/scenario.hpp"
 #include "ui/fonts.hpp"
 #include "ui/interaction.hpp"
+#include "ui/keyboard_nav.hpp"
 #include "ui/plot_events.hpp"
 #include "ui/strings.hpp"
 
@@ -123,6 +124,8 @@ bool App::setScale(float s) {
   return true;
 }
 
+void App::setTouchScreen(bool on) { touch_ = on; }
+
 std::array<float, 3> App::clearColor() const {
   const Palette& p = palette(opt_.theme);
   return {p.clear[0], p.clear[1], p.clear[2]};
@@ -156,6 +159,7 @@ void App::frame(double elapsedSeconds) {
     pendingText_.reset();
   }
   handleKeyboard();
+  if (touch_) updateTouch(touchPress_, scale_, lab_.wallClock());  // swipe, tap-and-hold (issue 12)
   widgets_.clear();
   widgetIds_.clear();
   clippedTexts_ = coveredMarkers_ = 0;
@@ -246,6 +250,14 @@ void App::speakChanges() {
   }
 }
 
+// A tooltip was drawn in the last frame (ImGui's tooltip windows are "##Tooltip_NN").
+bool App::tooltipShown() const {
+  if (!GImGui) return false;
+  for (const ImGuiWindow* w : GImGui->Windows)
+    if ((w->Flags & ImGuiWindowFlags_Tooltip) && w->Active) return true;
+  return false;
+}
+
 App::TextField App::activeTextField() const {
   TextField f;
   const ImGuiContext* g = GImGui;
@@ -308,15 +320,23 @@ void App::handleKeyboard() {
     if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z), false)) io.KeyShift ? lab_.redo() : lab_.undo();
     else if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Y), false)) lab_.redo();
   }
-  if (io.WantTextInput || io.KeyCtrl || io.KeyAlt || io.KeySuper) return;
+  // issue 12: Tab / arrows / Enter / Space reach and press every control (keyboard_nav.hpp);
+  // Tab enters the open overlay first, else the control panel.
+  tabAndEnter(keysHelpOpen_ ? "###keys_help" : welcomeOpen_ ? "###welcome" : "###control");
+  if (io.WantTextInput || io.KeyCtrl || io.KeyAlt || io.KeySuper) return;  // a field keeps its keys
+  if (keysHelpOpen_ && ImGui::IsKeyPressed(io.KeyMap[ImGuiKey_Escape], false)) keysHelpOpen_ = false;
   // Typed characters, not key codes: ImGui 1.86 has no portable names for letters and
   // digits, and characters behave the same under GLFW, the browser and the headless fuzzer.
+  // Space runs / pauses unless the focus ring is on a control: then it presses that control
+  // (Esc takes the ring away, and so does a click).
+  const bool spacePresses = focusRingShown();
   for (int i = 0; i < io.InputQueueCharacters.Size; ++i) {
     const ImWchar ch = io.InputQueueCharacters[i];
-    if (ch == ' ') lab_.togglePause();
+    if (ch == ' ') { if (!spacePresses) lab_.togglePause(); }
+    else if (ch == '?') keysHelpAppearing_ = keysHelpOpen_ = true;
     else if (ch == 'r' || ch == 'R') lab_.reset();
     else if (ch == 'f' || ch == 'F') { mechFitted_ = jointFitted_ = rrrMechFitted_ = rrrJointFitted_ = false; mechUserView_ = false; }
-    else if (ch == '?' || ch == 'h' || ch == 'H') welcomeOpen_ = true;
+    else if (ch == 'h' || ch == 'H') welcomeOpen_ = true;
     else if (ch == 'v' || ch == 'V') toggleRecording();  // issue 17: a video (Rec / Stop)
     else if (ch == 'm' || ch == 'M')
       lab_.setMode(lab_.mode() == KinematicsMode::Forward ? KinematicsMode::Inverse : KinematicsMode::Forward);
@@ -386,6 +406,8 @@ void App::layoutAndDraw() {
   }
   ImGui::End();
   if (welcomeOpen_) drawWelcomeCard();
+  if (keysHelpOpen_) drawKeysHelp();
+  drawFocusRing(scale_, ImGui::GetColorU32(ImGuiCol_NavHighlight));
 }
 
 void App::panAndZoom(View2D& v, const Rect& r, bool hovered, Drag panKind, bool wheelZooms) {
@@ -625,7 +647,10 @@ std::string App::stateJson() const {
     }
     j["ui"] = {{"clipped_texts", shownClippedTexts_}, {"covered_markers", shownCoveredMarkers_},
                {"nav_focus", focus}, {"clipped_in", shownClippedWhere_}, {"announced", lastAnnouncement_},
-               {"text_input", GImGui ? ImGui::GetIO().WantTextInput : false}};
+               {"text_input", GImGui ? ImGui::GetIO().WantTextInput : false}, {"keys_help", keysHelpOpen_},
+               {"touch", touch_}, {"tooltip", tooltipShown()},
+               {"touch_gesture", !touchPress_.tracking ? "none" : touchPress_.swiping ? (touchPress_.window ? "swipe" : "swipe?")
+                                 : touchPress_.held ? "hold" : touchPress_.window ? "press" : "press_noscroll"}};
   }
   return j.dump();
 }

@@ -16,6 +16,7 @@
 #include "ui/proximity_shading.hpp"
 #include "ui/platform_services.hpp"
 #include "ui/theme.hpp"
+#include "ui/touch_input.hpp"
 #include "ui/view.hpp"
 #include "ui/workspace_fill.hpp"
 
@@ -141,6 +142,11 @@ class App {
     std::string text;
   };
   TextField activeTextField() const;
+  // Touch screens (issue 12, part 2): swipe to scroll and tap-and-hold for a tooltip
+  // (touch_input.hpp). The web platform says when the screen is one.
+  void setTouchScreen(bool on);
+  bool touchScreen() const { return touch_; }
+  bool tooltipShown() const;  // a tooltip was drawn in the last frame
   void replaceActiveText(const std::string& utf8) { pendingText_ = utf8; }
   bool textFieldAt(const Vec2& p) const;
 
@@ -174,6 +180,7 @@ class App {
   void drawSetpointEntry();
   void drawSetpointStatics();
   void drawWelcomeCard();
+  void drawKeysHelp();  // issue 12: the help overlay of every key (? key, "?" button), panel_keys.cpp
   void panAndZoom(View2D& v, const Rect& r, bool hovered, Drag panKind, bool wheelZooms = true);
   // the 3-RRR (issue 15): panel_rrr_planes.cpp, panel_rrr_tabs.cpp
   void drawRobotSelector();
@@ -239,6 +246,9 @@ class App {
   Branch mapBranch_{Sign::Zero, Sign::Zero, Sign::Zero};
   double mapCostMs_ = 0.0;
   bool welcomeOpen_ = false, welcomeChecked_ = false;
+  bool keysHelpOpen_ = false, keysHelpAppearing_ = false;  // issue 12: the help overlay of the keys
+  bool touch_ = false;      // issue 12: a touch screen (hit targets, swipe, tap-and-hold)
+  TouchPress touchPress_;
   // the 3-RRR's views and drags (its planes are not the five-bar's: (−π, π]² joint slice)
   View2D rrrMechView_, rrrJointView_;
   bool rrrMechFitted_ = false, rrrJointFitted_ = false;

@@ -87,6 +87,10 @@ void App::drawControlPanel() {
   if (ImGui::SmallButton(trLabel("opt.help", "help").c_str())) welcomeOpen_ = true;
   mark("options.help");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("opt.help_tip"));
+  sameLineIfFits(smallButtonWidth("?"));
+  if (ImGui::SmallButton("?###keys")) keysHelpAppearing_ = keysHelpOpen_ = true;  // issue 12: every key
+  mark("options.keys");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("keys.button_tip"));
   drawLanguageMenu();
   drawRobotSelector();
   drawFileSection();
@@ -117,7 +121,8 @@ void App::drawControlPanel() {
     mark(std::string("tab.") + tabName(static_cast<Tab>(i)));
     if (open) {
       tab_ = static_cast<Tab>(i);
-      ImGui::BeginChild("##tab", ImVec2(0, 0), false);
+      // Flattened: the keyboard tabs from the tab bar into the tab's controls and back.
+      ImGui::BeginChild("##tab", ImVec2(0, 0), false, ImGuiWindowFlags_NavFlattened);
       const bool rrrRobot = lab_.robot() == Robot::Rrr;
       switch (tab_) {
         case Tab::Kinematics: rrrRobot ? drawRrrKinematicsTab() : drawKinematicsTab(); break;

@@ -49,6 +49,10 @@ void applyImGuiStyle(ThemeKind k, float scale) {
   style.WindowBorderSize = 1.0f;
   style.ItemSpacing = ImVec2(8, 5);
   style.Colors[ImGuiCol_WindowBg] = ImGui::ColorConvertU32ToFloat4(palette(k).background);
+  // The keyboard's focus ring (issue 12): amber on the dark theme, dark brown on the light one,
+  // apart from the blue of ImGui's buttons, tabs and fields on both (keyboard_nav.cpp draws it).
+  style.Colors[ImGuiCol_NavHighlight] = ImGui::ColorConvertU32ToFloat4(
+      k == ThemeKind::Dark ? rgba(255, 200, 60) : rgba(150, 60, 0));
   style.ScaleAllSizes(scale);
   ImGui::GetStyle() = style;
 }
