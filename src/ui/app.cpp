@@ -159,7 +159,9 @@ void App::frame(double elapsedSeconds) {
     pendingText_.reset();
   }
   handleKeyboard();
-  if (touch_) updateTouch(touchPress_, scale_, lab_.wallClock());  // swipe, tap-and-hold (issue 12)
+  // Touch (issue 12): swipe, tap-and-hold; never while the finger drags a handle of a view.
+  if (drag_ != Drag::None) touchPress_.tracking = false;
+  else if (touch_) updateTouch(touchPress_, scale_, lab_.wallClock());
   widgets_.clear();
   widgetIds_.clear();
   clippedTexts_ = coveredMarkers_ = 0;
@@ -649,8 +651,8 @@ std::string App::stateJson() const {
                {"nav_focus", focus}, {"clipped_in", shownClippedWhere_}, {"announced", lastAnnouncement_},
                {"text_input", GImGui ? ImGui::GetIO().WantTextInput : false}, {"keys_help", keysHelpOpen_},
                {"touch", touch_}, {"tooltip", tooltipShown()},
-               {"touch_gesture", !touchPress_.tracking ? "none" : touchPress_.swiping ? (touchPress_.window ? "swipe" : "swipe?")
-                                 : touchPress_.held ? "hold" : touchPress_.window ? "press" : "press_noscroll"}};
+               {"touch_gesture", !touchPress_.tracking ? "none" : touchPress_.swiping ? "swipe"
+                                 : touchPress_.held ? "hold" : "press"}};
   }
   return j.dump();
 }
