@@ -26,6 +26,7 @@ void updateTouch(TouchPress& t, float scale, double now) {
     t.startX = io.MousePos.x;
     t.startY = io.MousePos.y;
     t.startTime = now;
+    t.startFrame = g.FrameCount;
     t.window = scrollableAt(g.HoveredWindow);
     return;
   }
@@ -47,7 +48,8 @@ void updateTouch(TouchPress& t, float scale, double now) {
     ImGui::SetScrollY(w, std::fmax(0.0f, std::fmin(w->ScrollMax.y, w->Scroll.y - io.MouseDelta.y)));
     return;
   }
-  if (!t.held && !editing && now - t.startTime >= kHoldSeconds && std::hypot(dx, dy) <= slop) {
+  if (!t.held && !editing && now - t.startTime >= kHoldSeconds && g.FrameCount - t.startFrame >= kHoldMinFrames &&
+      std::hypot(dx, dy) <= slop) {
     t.held = true;  // the tooltip shows (hover not blocked), and the release presses nothing
     if (g.ActiveId != 0) ImGui::ClearActiveID();
   }

@@ -11,6 +11,7 @@ const kSwipeCss = 150;           // CSS px the finger travels up
 const kMinScrollCss = 60;        // CSS px the panel must follow (it stops at its end)
 const kSwipeSteps = 5;           // touch moves of the flick
 const kHoldMs = 700;             // > the app's 500 ms tap-and-hold
+const kHoldFrames = 12;          // > its 10 frames (kHoldMinFrames)
 
 let server, browser;
 before(async () => { server = await serveSite(); browser = await launchBrowser(); });
@@ -46,7 +47,7 @@ for (const lang of ['en', 'es'])
     await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: css(at[0]), y: css(at[1]) }] });
     await waitFrames(page, 2);
     await page.waitForTimeout(kHoldMs);
-    await waitFrames(page, 2);
+    await waitFrames(page, kHoldFrames);
     assert.equal((await state(page)).ui.tooltip, true, 'the held finger shows the tooltip');
     await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
     await waitFrames(page, 4);
