@@ -40,6 +40,12 @@ if(EMSCRIPTEN)
               ${_im}/backends/imgui_impl_opengl3.cpp)
   target_compile_definitions(imgui_backend_web PUBLIC IMGUI_IMPL_OPENGL_ES3)
   target_link_libraries(imgui_backend_web PUBLIC imgui_core)
+  # Size (issue 12: wasm + js within 450 KB gzip): the file formats and the session, off the
+  # frame's hot path, are built for size. The UI and ImGui at -Os too saved 40 KB more but
+  # doubled the frame time at 20x speed (4.2 -> 8.6 ms): they and the core keep -O3.
+  foreach(_t fivebar_io fivebar_session)
+    target_compile_options(${_t} PRIVATE -Os)
+  endforeach()
   add_executable(fivebar_web src/platform/glfw_main.cpp src/platform/web_canvas.cpp)
   target_link_libraries(fivebar_web PRIVATE fivebar_ui imgui_backend_web fivebar_flags)
   target_link_options(fivebar_web PRIVATE
