@@ -8,7 +8,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { serveSite, launchBrowser, openApp, state, waitFrames, saveArtifact, centreOf, click, clickWidget,
-         allFinite } from './harness.mjs';
+         stableWidget, allFinite } from './harness.mjs';
 
 const kViews = [
   { name: 'laptop', width: 1280, height: 800, dpr: 1, touch: false },
@@ -47,7 +47,10 @@ async function scrollTo(page, v, name) {
 }
 
 async function press(page, v, name) {
-  const r = await scrollTo(page, v, name);
+  await scrollTo(page, v, name);
+  // where the field settles once the wheel's scroll is over (it may still move a frame)
+  const r = await stableWidget(page, name);
+  assert.ok(inside(r, (await state(page)).widgets['control.tab_area']), `${name} stays inside the tab`);
   let [x, y] = centreOf(r);
   // a number field's rectangle holds its label on the right: press in the box, near its left end
   if (name.startsWith('field.')) x = r[0] + Math.min(12 * v.dpr, 0.25 * (r[2] - r[0]));
@@ -63,6 +66,7 @@ async function press(page, v, name) {
 async function typeInto(page, v, name, text) {
   await press(page, v, name);
   assert.equal(await page.evaluate(() => document.activeElement && document.activeElement.id), 'fivebar-text-proxy');
+  assert.equal((await state(page)).ui.nav_focus, name, 'the tap activated this field');
   await page.keyboard.type(text);
   await waitFrames(page, 2);
   await page.keyboard.press('Enter');
