@@ -114,7 +114,8 @@ test('render --svg-panel: one panel, print colours by default; bad values are re
     assert.ok(!svg.includes('fill="#141418"'), 'no dark canvas');
   }
   const plots = await readFile(join(dir, 'plots.svg'), 'utf8');
-  for (const title of ['θ1d, θ1', 'θ2d, θ2', 'τ1 [N·m]', 'τ2 [N·m]']) assert.ok(plots.includes(`>${title}</text>`), title);
+  // each box's title names its lines, each name in its line's colour (plot_series.hpp)
+  for (const title of ['θ1d, ', 'θ1', 'θ2d, ', 'θ2', 'τ1 [N·m]', 'τ2 [N·m]']) assert.ok(plots.includes(`>${title}</text>`), title);
   for (const bad of [['--svg-panel', 'robot'], ['--svg', join(dir, 'x.svg'), '--svg-theme', 'pink'], ['--svg-panel', 'joint']]) {
     assert.throws(() => execFileSync(bin, ['render', ...bad], { stdio: 'pipe' }),
                   (e) => e.status === 2 && /--svg/.test(String(e.stderr)), bad.join(' '));
