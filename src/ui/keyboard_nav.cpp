@@ -15,7 +15,9 @@ bool focusRingShown() {
 void tabAndEnter(const char* homeWindowName) {
   ImGuiContext& g = *GImGui;
   ImGuiIO& io = g.IO;
-  io.ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;
+  // ImGui asserts at the next NewFrame that a navigating context maps Space: a backend
+  // without keys (the headless renders, the UI tests' contexts) does not navigate.
+  if (io.KeyMap[ImGuiKey_Space] >= 0) io.ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;
   const bool tab = ImGui::IsKeyPressed(io.KeyMap[ImGuiKey_Tab], true) && !io.KeyCtrl && !io.KeyAlt;
   ImGuiWindow* home = ImGui::FindWindowByName(homeWindowName);
   if (tab && home && home->WasActive && (!g.NavWindow || g.NavWindow->RootWindowForNav != home)) {
