@@ -184,7 +184,7 @@ void App::drawFileSection() {
     ImGui::SameLine(0.0f, gap);
   ImGui::TextDisabled("%s", tr("file.export"));
   sameLineIfFits(smallButtonWidth("CSV"));
-  if (ImGui::SmallButton("CSV")) {
+  if (ImGui::SmallButton("CSV") && services_) {  // disabled without one; a nav press too
     const std::string where = services_->saveText(withExtension(filePath_, ".csv"), "text/csv", csvText());
     lab_.post(where.empty() ? "could not export the CSV" : "time series exported: " + where,
               where.empty() ? Severity::Error : Severity::Info);
@@ -192,7 +192,7 @@ void App::drawFileSection() {
   mark("file.csv");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("file.csv_tip"));
   sameLineIfFits(smallButtonWidth("PNG"));
-  if (ImGui::SmallButton("PNG")) services_->requestPng(withExtension(filePath_, ".png"));
+  if (ImGui::SmallButton("PNG") && services_) services_->requestPng(withExtension(filePath_, ".png"));
   mark("file.png");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("file.png_tip"));
   sameLineIfFits(smallButtonWidth("SVG"));
@@ -208,7 +208,7 @@ void App::drawFileSection() {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("file.path_tip"));
   ImGui::BeginDisabled(services_ == nullptr);
   ImGui::SameLine();
-  if (ImGui::SmallButton(trLabel("file.save", "save").c_str())) {
+  if (ImGui::SmallButton(trLabel("file.save", "save").c_str()) && services_) {
     const std::string where = services_->saveText(withExtension(filePath_, ".json"), "application/json", currentScenarioJson());
     lab_.post(where.empty() ? "could not save the scenario" : "scenario saved: " + where,
               where.empty() ? Severity::Error : Severity::Info);
@@ -216,10 +216,10 @@ void App::drawFileSection() {
   mark("file.save");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("file.save_tip"));
   sameLineIfFits(smallButtonWidth(tr("file.load")));
-  if (ImGui::SmallButton(trLabel("file.load", "load").c_str())) services_->requestOpenFile(filePath_);
+  if (ImGui::SmallButton(trLabel("file.load", "load").c_str()) && services_) services_->requestOpenFile(filePath_);
   mark("file.load");
   sameLineIfFits(smallButtonWidth(tr("file.link")));
-  if (ImGui::SmallButton(trLabel("file.link", "link").c_str())) {
+  if (ImGui::SmallButton(trLabel("file.link", "link").c_str()) && services_) {
     const Scenario s = currentScenario();
     const std::string fragment = encodePermalink(s);
     if (!permalinkFits(fragment)) {
