@@ -109,9 +109,10 @@ Session::Session() {
 void Session::post(const std::string& text, Severity s) {
   if (!messages_.empty() && messages_.back().text == text) {
     messages_.back().wallTime = wall_;  // the same message again: refresh, don't repeat
+    messages_.back().commitsBefore = commits_;
     return;
   }
-  messages_.push_back({text, s, wall_});
+  messages_.push_back({text, s, wall_, commits_});
   if (messages_.size() > 64) messages_.erase(messages_.begin(), messages_.begin() + 32);
 }
 
@@ -149,6 +150,7 @@ void Session::detachLesson(Document& d) { d.lessonAttached = false; }
 
 void Session::commit(Document doc, ScenarioRun run, EditKind kind) {
   const bool lessonChanged = doc.lesson != doc_.lesson;
+  ++commits_;
   doc_ = std::move(doc);
   run_ = std::move(run);
   if (kind == EditKind::Restart) {

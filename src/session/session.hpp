@@ -60,6 +60,7 @@ struct Message {
   std::string text;
   Severity severity = Severity::Info;
   double wallTime = 0.0;  // s, Session::wallClock() when posted
+  long commitsBefore = 0;  // Session::commits() when posted: a later accepted edit supersedes it
 };
 
 constexpr int kMaxStepsPerFrame = 20000;   // catch-up cap: a stalled tab never freezes
@@ -212,6 +213,10 @@ class Session {
   const Message* lastMessage() const { return messages_.empty() ? nullptr : &messages_.back(); }
   void post(const std::string& text, Severity s = Severity::Info);
   double wallClock() const { return wall_; }
+  // Accepted edits so far. A refusal shown beside its fields stays until the next accepted edit
+  // (or another message), never on a timer: a layout that moves by itself moves a finger's target.
+  long commits() const { return commits_; }
+  bool unsuperseded(const Message& m) const { return m.commitsBefore == commits_; }
   long stepsTaken() const { return stepsTaken_; }
 
  private:
@@ -294,6 +299,7 @@ class Session {
 
   std::vector<Message> messages_;
   double wall_ = 0.0;
+  long commits_ = 0;
   long stepsTaken_ = 0;
 };
 

@@ -166,6 +166,9 @@ class App {
   void drawFileSection();
   void drawPlotsWindow();
   void drawStatusLine();
+  // The last message when it is an error starting with `prefix` that no accepted edit has
+  // superseded (shown under the fields it refuses), else nullptr.
+  const Message* refusalShown(const char* prefix) const;
   void drawLegend(bool mechanism, const Rect& r, const std::vector<Vec2>& markers,
                   const std::vector<Rect>& avoid = {});
   void drawLegendButton(bool mechanism);

@@ -268,9 +268,7 @@ void App::drawDesignTab() {
   if (ImGui::Button(trLabel("design.reset", "design_reset").c_str())) lab_.resetDesign();
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("design.reset_tip"));
   mark("design.reset");
-  const Message* m = lab_.lastMessage();
-  if (m && m->severity == Severity::Error && m->text.rfind("design not applied", 0) == 0 &&
-      lab_.wallClock() - m->wallTime < 6.0)
+  if (const Message* m = refusalShown("design not applied"))
     textWrappedColoredF(palette(opt_.theme).error, "%s", trText(m->text).c_str());
   ImGui::Separator();
   const LociSet& L = lab_.loci();

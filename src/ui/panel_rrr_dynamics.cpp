@@ -30,7 +30,6 @@ namespace fivebar::ui {
 
 namespace {
 
-constexpr double kRefusalShownSeconds = 6.0;  // a refusal stays under its fields this long
 
 std::array<double, 3> arr(const rrr::Vec3& v) { return {{v(0), v(1), v(2)}}; }
 rrr::Vec3 vec(const std::array<double, 3>& a) { return rrr::Vec3(a[0], a[1], a[2]); }
@@ -81,9 +80,7 @@ void App::drawRrrDynamicsTab() {
   if (ImGui::Button(trLabel("rrrdyn.defaults", "rrr_dyn_defaults").c_str())) lab_.setRrrDynamics(rrr::DynamicsParams{});
   mark("rrr.dynamics_defaults");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("rrrdyn.defaults_tip"));
-  const Message* m = lab_.lastMessage();
-  if (m && m->severity == Severity::Error && m->text.rfind("dynamics not applied", 0) == 0 &&
-      lab_.wallClock() - m->wallTime < kRefusalShownSeconds)
+  if (const Message* m = refusalShown("dynamics not applied"))
     textWrappedColoredF(pal.error, "%s", trText(m->text).c_str());
   ImGui::Separator();
   const RrrScenario& sc = lab_.rrrSetup();
@@ -140,9 +137,7 @@ void App::drawRrrControlTab() {
   ce |= numberFields3(tr("rrrdyn.gain_d"), "rrr_d", c.D, kJ, "%.4g", 5.0f, marker("field.rrr_d"));
   ce |= numberFields3(tr("rrrdyn.limits"), "rrr_lim", c.torqueLimit, kJ, "%.4g", 5.0f, marker("field.rrr_limit"));
   if (ce) lab_.setRrrControl(c);
-  const Message* m = lab_.lastMessage();
-  if (m && m->severity == Severity::Error && m->text.rfind("control not applied", 0) == 0 &&
-      lab_.wallClock() - m->wallTime < kRefusalShownSeconds)
+  if (const Message* m = refusalShown("control not applied"))
     textWrappedColoredF(pal.error, "%s", trText(m->text).c_str());
 }
 
@@ -159,9 +154,7 @@ void App::drawRrrSetpointEntry() {
   ImGui::Checkbox(trLabel("sp.snap", "rrr_snap").c_str(), &opt_.snapSetpoint);
   mark("rrr.snap");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("rrrdyn.snap_tip"));
-  const Message* m = lab_.lastMessage();
-  if (m && m->severity == Severity::Error && m->text.rfind("setpoint not applied", 0) == 0 &&
-      lab_.wallClock() - m->wallTime < kRefusalShownSeconds)
+  if (const Message* m = refusalShown("setpoint not applied"))
     textWrappedColoredF(palette(opt_.theme).error, "%s", trText(m->text).c_str());
   // where θd lies: det A and det B of its assembly nearest the robot (the ghost in the mechanism)
   const rrr::ForwardSolutions fk = rrr::solveForward(lab_.rrrDesign(), sp);

@@ -1,6 +1,6 @@
 // Status line: the one classification (fivebar/classification.hpp) with its proximity meter,
 // det A and det B, where the setpoint lies (free, on the serial or the parallel locus, with its
-// residual det), simulated time, frame rate and the last message.
+// residual det), simulated time, frame rate and the last message (dimmed once old).
 #include "fivebar/locus_point.hpp"
 #include "ui/app.hpp"
 #include "ui/strings.hpp"
@@ -15,6 +15,15 @@
 namespace fivebar::ui {
 
 namespace {
+constexpr double kMessageFreshSeconds = 8.0;  // then the message dims; it stays until the next one
+
+// The last message stays on the status line (dimmed once old) rather than vanishing: a line
+// that goes away by itself reflows the panel under a finger about to tap.
+ImU32 messageColour(const Message& m, double now, const Palette& pal) {
+  if (now - m.wallTime >= kMessageFreshSeconds) return pal.textDim;
+  return m.severity == Severity::Error ? pal.error : m.severity == Severity::Warning ? pal.warning : pal.text;
+}
+
 // A proximity with enough digits to tell it from 0 (the meter of issue 13: "0.000" hid 3e-6).
 void formatProximity(double p, char* buf, std::size_t n) {
   if (p <= 0.0) std::snprintf(buf, n, "%s", tr("status.on_it"));
@@ -22,6 +31,11 @@ void formatProximity(double p, char* buf, std::size_t n) {
   else std::snprintf(buf, n, "%.3f", p);
 }
 }  // namespace
+
+const Message* App::refusalShown(const char* prefix) const {
+  const Message* m = lab_.lastMessage();
+  return m && m->severity == Severity::Error && m->text.rfind(prefix, 0) == 0 && lab_.unsuperseded(*m) ? m : nullptr;
+}
 
 void App::updateClassification() { status_ = classify(lab_.kinetostatics(), classifier_); }
 
@@ -45,12 +59,10 @@ void App::drawStatusLine() {
     std::snprintf(line, sizeof line, tr("status.rrr_cost"), lab_.rrrSliceMs(), stats_.fps, stats_.lastFrameCpuMs);
     fitsR(line);
     ImGui::TextDisabled("%s", line);
-    const Message* rm = lab_.lastMessage();
-    if (rm && lab_.wallClock() - rm->wallTime < 8.0) {
+    if (const Message* rm = lab_.lastMessage()) {
       const std::string shown = trText(rm->text);
       fitsR(shown.c_str());
-      const ImU32 mc = rm->severity == Severity::Error ? pal.error : rm->severity == Severity::Warning ? pal.warning : pal.text;
-      ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(mc));
+      ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(messageColour(*rm, lab_.wallClock(), pal)));
       ImGui::TextWrapped("%s", shown.c_str());  // a long message wraps on its own lines
       ImGui::PopStyleColor();
     }
@@ -112,12 +124,10 @@ void App::drawStatusLine() {
     fits(law);  // where the law is not delivered exactly (the CSV's control_limited column)
     ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(pal.warning), "%s", law);
   }
-  const Message* m = lab_.lastMessage();
-  if (m && lab_.wallClock() - m->wallTime < 8.0) {
+  if (const Message* m = lab_.lastMessage()) {
     const std::string shown = trText(m->text);
     fits(shown.c_str());
-    const ImU32 col = m->severity == Severity::Error ? pal.error : m->severity == Severity::Warning ? pal.warning : pal.text;
-    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(col));
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(messageColour(*m, lab_.wallClock(), pal)));
     ImGui::TextWrapped("%s", shown.c_str());  // a long message wraps on its own lines
     ImGui::PopStyleColor();
   }

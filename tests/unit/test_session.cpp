@@ -156,6 +156,27 @@ TEST_CASE("session: undo and redo of a mode change leave the run going; of a for
   CHECK(s.lastMessage()->text.find("paused at t =") != std::string::npos);
 }
 
+TEST_CASE("session: a refusal stays current, whatever the wall time, until the next accepted edit") {
+  Session s;
+  DynamicsParams bad = s.model().dynamics;
+  bad.mass[1] = -1.0;
+  REQUIRE_FALSE(s.setDynamics(bad));
+  const Message* m = s.lastMessage();
+  REQUIRE(m != nullptr);
+  CHECK(m->severity == Severity::Error);
+  CHECK(s.unsuperseded(*m));
+  s.advance(60.0);  // a minute later (paused): still the news under the fields
+  CHECK(s.unsuperseded(*s.lastMessage()));
+  const long before = s.commits();
+  DynamicsParams good = s.model().dynamics;
+  good.mass[1] = 0.75;
+  REQUIRE(s.setDynamics(good));
+  CHECK(s.commits() == before + 1);
+  REQUIRE(s.lastMessage() != nullptr);
+  CHECK_FALSE(s.unsuperseded(*s.lastMessage()));  // the accepted edit superseded the refusal
+  CHECK(s.model().dynamics.mass[1] == 0.75);
+}
+
 TEST_CASE("session: one drag gesture is one undo step") {
   Session s;
   const Document first = s.document();
