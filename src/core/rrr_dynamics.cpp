@@ -92,24 +92,33 @@ namespace {
 
 int angleIndex(int j) { return j < 6 ? j : kPhi; }  // trig slot j → q9 index
 
-void factorS(Terms& t) {
+// S = L D Lᵀ of the lower triangle `S` (row-major), into t.l, t.dd, t.dinv, t.regular. On
+// locals: stores to t would otherwise be reloaded (the compiler cannot tell they do not
+// alias S), and the factorisation is a serial chain a stage waits on.
+void factorS(const double (&S)[6][6], Terms& t) {
+  double l[6][6], dd[6], dinv[6];
   double smax = 0.0;
-  for (int i = 0; i < 6; ++i) smax = t.S(i, i) > smax ? t.S(i, i) : smax;  // fmax, inlined (NaN ignored)
+  for (int i = 0; i < 6; ++i) smax = S[i][i] > smax ? S[i][i] : smax;  // fmax, inlined (NaN ignored)
   t.regular = smax > 0.0;
   for (int j = 0; j < 6; ++j) {
-    double dj = t.S(j, j);
-    for (int k = 0; k < j; ++k) dj -= t.l[j][k] * t.l[j][k] * t.dd[k];
+    double dj = S[j][j];
+    for (int k = 0; k < j; ++k) dj -= l[j][k] * l[j][k] * dd[k];
     if (!(dj > kRankTol * smax)) {
       t.regular = false;
       return;
     }
-    t.dd[j] = dj;
-    t.dinv[j] = 1.0 / dj;
+    dd[j] = dj;
+    dinv[j] = 1.0 / dj;
     for (int i = j + 1; i < 6; ++i) {
-      double v = t.S(i, j);
-      for (int k = 0; k < j; ++k) v -= t.l[i][k] * t.l[j][k] * t.dd[k];
-      t.l[i][j] = v * t.dinv[j];
+      double v = S[i][j];
+      for (int k = 0; k < j; ++k) v -= l[i][k] * l[j][k] * dd[k];
+      l[i][j] = v * dinv[j];
     }
+  }
+  for (int i = 0; i < 6; ++i) {
+    t.dd[i] = dd[i];
+    t.dinv[i] = dinv[i];
+    for (int k = 0; k < i; ++k) t.l[i][k] = l[i][k];
   }
 }
 
@@ -135,24 +144,34 @@ void finishTerms(const Design& d, const Constants& k, Terms& t) {
   t.invInertia = k.invIg;
   t.u = Vec2(-t.rg.y(), t.rg.x());
   for (int i = 0; i < 3; ++i) t.v[i] = Vec2(-(t.rg.y() - t.rc[i].y()), t.rg.x() - t.rc[i].x());
+  // The lower triangle of S (all factorS reads; S is symmetric).
+  double S[6][6];
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j <= i; ++j) {
       Mat2 b = (t.invInertia * t.v[i]) * t.v[j].transpose();
       b(0, 0) += t.invMass;
       b(1, 1) += t.invMass;
       if (i == j) b += t.L[i] * t.W[i];
-      t.S.block<2, 2>(2 * i, 2 * j) = b;
-      if (i != j) t.S.block<2, 2>(2 * j, 2 * i) = b.transpose();
+      S[2 * i][2 * j] = b(0, 0);
+      S[2 * i + 1][2 * j] = b(1, 0);
+      S[2 * i + 1][2 * j + 1] = b(1, 1);
+      if (i != j) S[2 * i][2 * j + 1] = b(0, 1);
     }
-  factorS(t);
+  factorS(S, t);
 }
 
 }  // namespace
 
 void evalTerms(const Design& d, const Constants& k, const Vec9& q, Terms& t) {
   for (int j = 0; j < kAngles; ++j) {
+#if defined(__GLIBC__)
+    // one call for both (g++ did not merge these two): glibc's sincos shares sin's and
+    // cos's argument reduction and kernels, so the values are the same bits
+    ::sincos(q[angleIndex(j)], &t.s[j], &t.c[j]);
+#else
     t.s[j] = std::sin(q[angleIndex(j)]);
     t.c[j] = std::cos(q[angleIndex(j)]);
+#endif
   }
   finishTerms(d, k, t);
 }
@@ -247,26 +266,6 @@ Vec9 minvGt(const Terms& t, const Vec6& mu) {
   r[kPhi] = sigma;
   return r;
 }
-
-}  // namespace detail
-
-Vec6 detail::Terms::solveS(const Vec6& b) const {
-  double y[6];
-  for (int i = 0; i < 6; ++i) {
-    double acc = b[i];
-    for (int k = 0; k < i; ++k) acc -= l[i][k] * y[k];
-    y[i] = acc;
-  }
-  Vec6 x;
-  for (int i = 5; i >= 0; --i) {
-    double acc = y[i] * dinv[i];
-    for (int k = i + 1; k < 6; ++k) acc -= l[k][i] * x[k];
-    x[i] = acc;
-  }
-  return x;
-}
-
-namespace detail {
 
 bool solveAccelerations(const Terms& t, const Vec9& rhs, const Vec6& gdotqd, Vec9& qdd) {
   if (!t.regular) return false;

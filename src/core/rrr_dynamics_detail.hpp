@@ -11,8 +11,6 @@
 
 namespace fivebar::rrr::detail {
 
-using Mat6 = Eigen::Matrix<double, 6, 6>;
-
 // sin/cos of the seven angles θ1..3, β1..3, φ (indices 0..6; φ at 6).
 constexpr int kAngles = 7;
 
@@ -32,7 +30,6 @@ struct Terms {
   Vec2 u;
   Vec2 v[3];
   double invMass = 0.0, invInertia = 0.0;
-  Mat6 S;
   // S = L D Lᵀ (unit lower L, no pivoting: S is symmetric positive definite while G has
   // full rank); hand-written because Eigen's pivoting LDLT took a third of a step.
   double l[6][6] = {};
@@ -41,6 +38,23 @@ struct Terms {
   bool regular = false;  // every pivot of D > kRankTol · max diag S
   Vec6 solveS(const Vec6& b) const;
 };
+
+// Inline: the projection (rrr_simulation.cpp) calls it too, and it is a short serial chain.
+inline Vec6 Terms::solveS(const Vec6& b) const {
+  double y[6];
+  for (int i = 0; i < 6; ++i) {
+    double acc = b[i];
+    for (int k = 0; k < i; ++k) acc -= l[i][k] * y[k];
+    y[i] = acc;
+  }
+  Vec6 x;
+  for (int i = 5; i >= 0; --i) {
+    double acc = y[i] * dinv[i];
+    for (int k = i + 1; k < 6; ++k) acc -= l[k][i] * x[k];
+    x[i] = acc;
+  }
+  return x;
+}
 
 // Precomputed per design and parameters (constant over a run).
 struct Constants {

@@ -52,21 +52,27 @@ class System {
   int project(X& x) {
     const double tol = kProjectionUlps * std::numeric_limits<double>::epsilon() * size_;
     Vec9 q = x.head<9>();
-    detail::Terms t;
     Vec9 qt = x0_.head<9>();
+    // Each evaluation offsets from the previous one: two buffers in turn, so the one being
+    // written is never the one it offsets from (and no Terms is copied).
+    detail::Terms buf[2];
+    int next = 0;
     const detail::Terms* from = &base_;
-    detail::Terms prev;
+    const detail::Terms* t = nullptr;
     bool stepped = false;
     for (int it = 0;; ++it) {
       // The last stage of a DOPRI5 substep is evaluated at x₁ itself: its terms are the
       // ones this evaluation would compute (same base, same offset), so they are reused.
-      if (it == 0 && lastQ_ == q)
-        t = last_;
-      else
-        detail::evalTermsOffset(m_.design, k_, *from, q, q - qt, t);
+      if (it == 0 && lastQ_ == q) {
+        t = &last_;
+      } else {
+        detail::evalTermsOffset(m_.design, k_, *from, q, q - qt, buf[next]);
+        t = &buf[next];
+        next ^= 1;
+      }
       qt = q;
-      if (!t.regular) return 2;
-      const Vec6 g = detail::closureFromTerms(m_.design, k_, t, q);
+      if (!t->regular) return 2;
+      const Vec6 g = detail::closureFromTerms(m_.design, k_, *t, q);
       const double gmax = g.cwiseAbs().maxCoeff();
       if (gmax <= tol) {
         stepped = false;
@@ -77,18 +83,18 @@ class System {
         stepped = false;
         break;
       }
-      q -= detail::minvGt(t, t.solveS(g));
+      q -= detail::minvGt(*t, t->solveS(g));
       stepped = true;
-      prev = t;
-      from = &prev;
+      from = t;
       if (gmax <= kOneNewtonResidual * size_) break;
     }
     if (stepped) {  // the velocity projection needs G at the final q
-      detail::evalTermsOffset(m_.design, k_, *from, q, q - qt, t);
-      if (!t.regular) return 2;
+      detail::evalTermsOffset(m_.design, k_, *from, q, q - qt, buf[next]);
+      t = &buf[next];
+      if (!t->regular) return 2;
     }
     Vec9 qd = x.segment<9>(9);
-    qd -= detail::minvGt(t, t.solveS(detail::applyG(t, qd)));
+    qd -= detail::minvGt(*t, t->solveS(detail::applyG(*t, qd)));
     x.head<9>() = q;
     x.segment<9>(9) = qd;
     return x.allFinite() ? 0 : 2;
