@@ -23,7 +23,8 @@ rss_mb=2048
 timeout_s=60
 
 if [ ! -f "$bdir/build.ninja" ]; then
-  cmake -S . -B "$bdir" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS=-O1 \
+  cmake -S . -B "$bdir" -G Ninja -DCMAKE_BUILD_TYPE=Fuzz "-DCMAKE_CXX_FLAGS_FUZZ=-O1 -gline-tables-only" \
+    "-DCMAKE_C_FLAGS_FUZZ=-O1 -gline-tables-only" \
     -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
     -DFIVEBAR_FUZZ=ON -DFIVEBAR_APPS=OFF -DFIVEBAR_TESTS=OFF -DFIVEBAR_BENCH=OFF \
     -DFIVEBAR_WERROR=ON -DFIVEBAR_SANITIZE=address,undefined >"$bdir.configure.log" 2>&1 ||

@@ -112,6 +112,24 @@ export async function waitFrames(page, n = 2, timeout = 30000) {
   }), [n, timeout]);
 }
 
+// waitFrames(page, n) then state(page), in one round trip (the state of the n-th frame on).
+export async function stateAfterFrames(page, n = 2, timeout = 30000) {
+  const text = await page.evaluate(([n, timeout]) => new Promise((resolve, reject) => {
+    const t0 = performance.now();
+    let target = -1;
+    const tick = () => {
+      const text = Module.ccall('fivebar_state_json', 'string', [], []);
+      const frames = JSON.parse(text).frames;
+      if (target < 0) target = frames + n;
+      if (frames >= target) return resolve(text);
+      if (performance.now() - t0 > timeout) return reject(new Error(`stateAfterFrames(${n}): no frame for ${timeout} ms`));
+      requestAnimationFrame(tick);
+    };
+    tick();
+  }), [n, timeout]);
+  return JSON.parse(text);
+}
+
 export function offOrigin(requests) {
   return requests.filter((u) => {
     const url = new URL(u);

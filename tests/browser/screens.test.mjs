@@ -5,7 +5,7 @@
 // navigator.language, and from a link's lab setting. Screenshots land in artifacts/.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { serveSite, launchBrowser, openApp, state, waitFrames, saveArtifact, clickWidget } from './harness.mjs';
+import { serveSite, launchBrowser, openApp, state, stateAfterFrames, waitFrames, saveArtifact, clickWidget } from './harness.mjs';
 
 const kViewports = [
   { name: 'phone', width: 390, height: 844, dpr: 3, touch: true },
@@ -30,8 +30,7 @@ for (const v of kViewports)
       const counts = [];
       for (const tab of kTabs) {
         await clickWidget(page, `tab.${tab}`);
-        await waitFrames(page, 3);
-        s = await state(page);
+        s = await stateAfterFrames(page, 3);
         assert.equal(s.tab, tab, `the click on tab.${tab} switched the tab`);
         counts.push(`${tab}: ${s.ui.clipped_texts}/${s.ui.covered_markers}`);
         assert.equal(s.ui.clipped_texts, 0, `${tab}: texts cut off in ${JSON.stringify(s.ui.clipped_in)}`);
@@ -39,17 +38,16 @@ for (const v of kViewports)
         if ((v.name === 'phone' || v.name === 'laptop') && (tab === 'Kinematics' || tab === 'Lessons'))
           await saveArtifact(`screens-${v.name}-${lang}-${tab}.png`, await page.locator('#canvas').screenshot());
       }
-      // The 3-RRR's tabs and planes too (its own legends, numbers on the planes, 6 and 8 solutions),
-      // in both kinematics modes; its record / export row is the same as the five-bar's.
+      // The 3-RRR's tabs and planes too (its own legends, numbers on the planes, 6 and 8 solutions);
+      // its record / export row is the same as the five-bar's. The kinematics mode changes the
+      // Kinematics tab and the planes only: the other tabs are visited once (in forward mode).
       await clickWidget(page, 'robot.rrr');
-      await waitFrames(page, 3);
-      assert.equal((await state(page)).robot, '3-RRR');
+      assert.equal((await stateAfterFrames(page, 3)).robot, '3-RRR');
       for (const mode of ['forward', 'inverse'])
-        for (const tab of kTabs) {
+        for (const tab of mode === 'forward' ? kTabs : ['Kinematics']) {
           await clickWidget(page, `tab.${tab}`);
           if (tab === 'Kinematics') await clickWidget(page, `mode.${mode}`);
-          await waitFrames(page, 3);
-          s = await state(page);
+          s = await stateAfterFrames(page, 3);
           assert.equal(s.tab, tab, `3-RRR: the click on tab.${tab} switched the tab`);
           counts.push(`3-RRR ${mode} ${tab}: ${s.ui.clipped_texts}/${s.ui.covered_markers}`);
           assert.equal(s.ui.clipped_texts, 0, `3-RRR ${mode} ${tab}: texts cut off in ${JSON.stringify(s.ui.clipped_in)}`);
