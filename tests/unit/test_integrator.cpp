@@ -3,6 +3,7 @@
 // trajectory against the same run at a 1000× tighter tolerance, the loop residual at every
 // step, the grid contract (one step() = one dt, events on the grid), determinism and
 // independence of output_dt, and what the fixed step teaches.
+#include "test_budget.hpp"
 #include "fivebar/loci.hpp"
 #include "fivebar/simulation.hpp"
 #include "io/scenario.hpp"
@@ -244,7 +245,10 @@ TEST_CASE("computed torque to exact singular setpoints: every step succeeds, mot
   for (const char* name : {"paper_a_serial.json", "paper_b_parallel.json", "paper_c_parallel_unbalanced.json"}) {
     Scenario s = loadScenario(name);  // exact serial / parallel singular setpoints, then forces
     s.model.control.type = ControlType::ComputedTorque;
-    for (const auto& gains : {std::array<double, 3>{10, 1, 2}, std::array<double, 3>{100, 50, 20}}) {
+    // Both gain sets take the same code paths: the sanitizer build runs the stiff one only.
+    const std::array<std::array<double, 3>, 2> gainSets{{{10, 1, 2}, {100, 50, 20}}};
+    for (std::size_t g = test::kBudgetShare > 1 ? 1 : 0; g < gainSets.size(); ++g) {
+      const std::array<double, 3>& gains = gainSets[g];
       s.model.control.P = {gains[0], gains[0]};
       s.model.control.I = {gains[1], gains[1]};
       s.model.control.D = {gains[2], gains[2]};

@@ -3,6 +3,7 @@
 // file or link saved mid-run continues exactly as the uninterrupted run; undo of a live edit
 // while running restores the run as it was before, bit for bit; the run snapshot of a 3-RRR
 // file is validated like the five-bar's. Plus a seeded property walk over 3-RRR actions.
+#include "test_budget.hpp"
 #include "io/permalink.hpp"
 #include "io/scenario.hpp"
 #include "io/timeline.hpp"
@@ -305,7 +306,8 @@ TEST_CASE("session 3-RRR property: random actions — save/load, continuation an
   auto pick = [&](int n) { return static_cast<int>(u(rng) * n) % n; };
   Session s = loaded(pidWrench());
   int refused = 0, continued = 0;
-  for (int k = 0; k < kPropertyActions; ++k) {
+  const int actions = test::budget(kPropertyActions);  // a quarter under the sanitizers
+  for (int k = 0; k < actions; ++k) {
     bool ok = true;
     switch (pick(12)) {
       case 0: s.start(); s.advance(0.02 + 0.05 * u(rng)); break;
@@ -348,7 +350,7 @@ TEST_CASE("session 3-RRR property: random actions — save/load, continuation an
     REQUIRE(s.undo());
     if (s.robot() == Robot::Rrr) REQUIRE(rrr::checkState(rrrModel(s.rrrSetup()), s.rrrSimState()).ok);
   }
-  WARN("session 3-RRR property: " << kPropertyActions << " actions, " << refused << " refused, " << continued
+  WARN("session 3-RRR property: " << actions << " actions, " << refused << " refused, " << continued
        << " continuations of " << kPropertyContinueSteps << " steps");
   CHECK(refused > 0);
   CHECK(continued > 10);
