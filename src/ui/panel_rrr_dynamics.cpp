@@ -30,7 +30,6 @@ namespace fivebar::ui {
 
 namespace {
 
-
 std::array<double, 3> arr(const rrr::Vec3& v) { return {{v(0), v(1), v(2)}}; }
 rrr::Vec3 vec(const std::array<double, 3>& a) { return rrr::Vec3(a[0], a[1], a[2]); }
 

@@ -91,43 +91,36 @@ export async function state(page) {
   return JSON.parse(text);
 }
 
-// Waits until the app has drawn at least `n` more frames than now (or n in total at start).
+// Waits until the app has drawn at least `n` more frames than now (or n in total at start),
+// inside the page; resolves with the state JSON text of that frame when `withState`.
 // One round trip: the page counts the frames itself, from its own animation frames. Under
 // SwiftShader a page.evaluate waits for the frame in progress (0.2–0.8 s at DPR 3), so the
 // harness spends round trips, not frames: three per wait made the browser suite twice as long.
-export async function waitFrames(page, n = 2, timeout = 30000) {
-  await page.evaluate(([n, timeout]) => new Promise((resolve, reject) => {
+function framesThen(page, n, timeout, withState) {
+  return page.evaluate(([n, timeout, withState]) => new Promise((resolve, reject) => {
     const t0 = performance.now();
     let target = -1;
     const tick = () => {
       if (typeof Module !== 'undefined' && Module.calledRun === true && typeof Module.ccall === 'function') {
-        const frames = JSON.parse(Module.ccall('fivebar_state_json', 'string', [], [])).frames;
+        const text = Module.ccall('fivebar_state_json', 'string', [], []);
+        const frames = JSON.parse(text).frames;
         if (target < 0) target = frames < n ? n : frames + n;
-        if (frames >= target) return resolve();
+        if (frames >= target) return resolve(withState ? text : null);
       }
       if (performance.now() - t0 > timeout) return reject(new Error(`waitFrames(${n}): no frame for ${timeout} ms`));
       requestAnimationFrame(tick);
     };
     tick();
-  }), [n, timeout]);
+  }), [n, timeout, withState]);
+}
+
+export async function waitFrames(page, n = 2, timeout = 30000) {
+  await framesThen(page, n, timeout, false);
 }
 
 // waitFrames(page, n) then state(page), in one round trip (the state of the n-th frame on).
 export async function stateAfterFrames(page, n = 2, timeout = 30000) {
-  const text = await page.evaluate(([n, timeout]) => new Promise((resolve, reject) => {
-    const t0 = performance.now();
-    let target = -1;
-    const tick = () => {
-      const text = Module.ccall('fivebar_state_json', 'string', [], []);
-      const frames = JSON.parse(text).frames;
-      if (target < 0) target = frames + n;
-      if (frames >= target) return resolve(text);
-      if (performance.now() - t0 > timeout) return reject(new Error(`stateAfterFrames(${n}): no frame for ${timeout} ms`));
-      requestAnimationFrame(tick);
-    };
-    tick();
-  }), [n, timeout]);
-  return JSON.parse(text);
+  return JSON.parse(await framesThen(page, n, timeout, true));
 }
 
 export function offOrigin(requests) {
