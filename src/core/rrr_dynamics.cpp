@@ -100,8 +100,12 @@ void factorS(const double (&S)[6][6], Terms& t) {
   double smax = 0.0;
   for (int i = 0; i < 6; ++i) smax = S[i][i] > smax ? S[i][i] : smax;  // fmax, inlined (NaN ignored)
   t.regular = smax > 0.0;
+  // Fully unrolled (GCC kept the triangular loops, with l in memory): the same operations in
+  // the same order, so the same bits.
+#pragma GCC unroll 6
   for (int j = 0; j < 6; ++j) {
     double dj = S[j][j];
+#pragma GCC unroll 6
     for (int k = 0; k < j; ++k) dj -= l[j][k] * l[j][k] * dd[k];
     if (!(dj > kRankTol * smax)) {
       t.regular = false;
@@ -109,8 +113,10 @@ void factorS(const double (&S)[6][6], Terms& t) {
     }
     dd[j] = dj;
     dinv[j] = 1.0 / dj;
+#pragma GCC unroll 6
     for (int i = j + 1; i < 6; ++i) {
       double v = S[i][j];
+#pragma GCC unroll 6
       for (int k = 0; k < j; ++k) v -= l[i][k] * l[j][k] * dd[k];
       l[i][j] = v * dinv[j];
     }
@@ -137,16 +143,15 @@ void finishTerms(const Design& d, const Constants& k, Terms& t) {
   R << cp, -sp, sp, cp;
   for (int i = 0; i < 3; ++i) t.rc[i] = R * d.platform[static_cast<size_t>(i)];
   t.rg = R * k.g;
-  const double mp = k.mp;
-  t.Mp << mp, 0.0, -mp * t.rg.y(), 0.0, mp, mp * t.rg.x(), -mp * t.rg.y(), mp * t.rg.x(),
-      k.ig + mp * t.rg.squaredNorm();
   t.invMass = k.invMp;
   t.invInertia = k.invIg;
   t.u = Vec2(-t.rg.y(), t.rg.x());
   for (int i = 0; i < 3; ++i) t.v[i] = Vec2(-(t.rg.y() - t.rc[i].y()), t.rg.x() - t.rc[i].x());
   // The lower triangle of S (all factorS reads; S is symmetric).
   double S[6][6];
+#pragma GCC unroll 3
   for (int i = 0; i < 3; ++i)
+#pragma GCC unroll 3
     for (int j = 0; j <= i; ++j) {
       Mat2 b = (t.invInertia * t.v[i]) * t.v[j].transpose();
       b(0, 0) += t.invMass;
@@ -158,6 +163,16 @@ void finishTerms(const Design& d, const Constants& k, Terms& t) {
       if (i != j) S[2 * i][2 * j + 1] = b(0, 1);
     }
   factorS(S, t);
+}
+
+// The platform's 3×3 mass block about the frame origin (M_p; the dynamics use its closed-form
+// inverse instead, see Terms).
+Mat3 platformMassBlock(const Constants& k, const Terms& t) {
+  const double mp = k.mp;
+  Mat3 Mp;
+  Mp << mp, 0.0, -mp * t.rg.y(), 0.0, mp, mp * t.rg.x(), -mp * t.rg.y(), mp * t.rg.x(),
+      k.ig + mp * t.rg.squaredNorm();
+  return Mp;
 }
 
 }  // namespace
@@ -332,7 +347,7 @@ Mat9 massMatrix(const Design& d, const DynamicsParams& p, const Vec9& q9) {
     M(kTheta0 + i, kBeta0 + i) = M(kBeta0 + i, kTheta0 + i) = t.M[i](0, 1);
     M(kBeta0 + i, kBeta0 + i) = t.M[i](1, 1);
   }
-  M.bottomRightCorner<3, 3>() = t.Mp;
+  M.bottomRightCorner<3, 3>() = detail::platformMassBlock(k, t);
   return M;
 }
 
@@ -346,7 +361,7 @@ double kineticEnergy(const Design& d, const DynamicsParams& p, const Vec9& q9, c
     e += v.dot(t.M[i] * v);
   }
   const Vec3 vp = qd9.tail<3>();
-  return 0.5 * (e + vp.dot(t.Mp * vp));
+  return 0.5 * (e + vp.dot(detail::platformMassBlock(k, t) * vp));
 }
 
 Check jointRatesOf(const Design& d, const Vec9& q9, const Vec3& omega, Vec9& qd9) {

@@ -20,7 +20,6 @@ struct Terms {
   Mat2 M[3], Minv[3];  // leg blocks
   Mat2 L[3];           // leg constraint columns (θ_i, β_i) of rows 2i, 2i+1
   Mat2 W[3];           // M_i⁻¹ L_iᵀ
-  Mat3 Mp;             // platform block
   Vec2 rc[3];          // R(φ) c_i, m
   Vec2 rg;             // R(φ) g, m
   // The platform in closed form: with u = J r_g (J = rotation by +90°), the Schur complement
@@ -41,15 +40,20 @@ struct Terms {
 
 // Inline: the projection (rrr_simulation.cpp) calls it too, and it is a short serial chain.
 inline Vec6 Terms::solveS(const Vec6& b) const {
+  // fully unrolled, as factorS: the same operations in the same order
   double y[6];
+#pragma GCC unroll 6
   for (int i = 0; i < 6; ++i) {
     double acc = b[i];
+#pragma GCC unroll 6
     for (int k = 0; k < i; ++k) acc -= l[i][k] * y[k];
     y[i] = acc;
   }
   Vec6 x;
+#pragma GCC unroll 6
   for (int i = 5; i >= 0; --i) {
     double acc = y[i] * dinv[i];
+#pragma GCC unroll 6
     for (int k = i + 1; k < 6; ++k) acc -= l[k][i] * x[k];
     x[i] = acc;
   }
