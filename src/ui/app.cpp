@@ -650,7 +650,9 @@ std::string App::stateJson() const {
   if (const Lesson* l = lab_.lesson())
     j["lesson"] = {{"id", l->id}, {"attached", lab_.lessonAttached()},
                    {"holds", lab_.lessonAttached() && lab_.lessonCheck().holds},
-                   {"check", lab_.lessonAttached() ? lab_.lessonCheck().text : std::string(kLessonDetachedNote)}};
+                   {"check", lab_.lessonAttached() ? lab_.lessonCheck().text : std::string(kLessonDetachedNote)},
+                   // as the panel shows it and the live region says it, in the lab's language
+                   {"check_shown", trText(lab_.lessonAttached() ? lab_.lessonCheck().text : std::string(kLessonDetachedNote))}};
   else
     j["lesson"] = nullptr;
   j["undo"] = {{"undo", lab_.undoCount()}, {"redo", lab_.redoCount()}};

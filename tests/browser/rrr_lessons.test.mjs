@@ -5,11 +5,12 @@
 // the 3-RRR's three joints and its wrench (2 × 4 boxes, the newest θ of the plots is the pose's),
 // with no clipped text and no covered marker. Then in Spanish on a phone (390×844, DPR 3,
 // touch): the Lessons tab and the plots of a 3-RRR lesson have no clipped text, and its check
-// is announced in Spanish. Screenshots go to artifacts/.
+// is announced in Spanish: on the phone the lesson list is a short scrolled box, so the student
+// swipes it up until the 3-RRR lessons show, then taps one. Screenshots go to artifacts/.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { serveSite, launchBrowser, openApp, state, waitFrames, saveArtifact, clickWidget, centreOf, allFinite }
-  from './harness.mjs';
+import { serveSite, launchBrowser, openApp, state, waitFrames, saveArtifact, clickWidget, centreOf, allFinite,
+         touchSession } from './harness.mjs';
 
 const kLessons = ['rrr-a-serial-force', 'rrr-b-parallel-held', 'rrr-c-parallel-unbalanced', 'rrr-d-units'];
 const kSpeed20 = 6;            // index of 20× in the lesson speed list (panel_record.cpp)
@@ -50,11 +51,36 @@ async function scrollControlTop(page) {
   for (let i = 0; i < 4; i++) { await page.mouse.wheel(0, -2000); await waitFrames(page, 2); }
 }
 
+// One-finger swipes up on the lesson list (just above the status line, where the list is)
+// until the entry is inside the list's visible box, between the tab bar and the status line.
+const kSwipeDevicePx = 250;     // device px the finger travels per swipe
+const kListMarginPx = 60;       // the entry must clear the box's edges by this much
+const kMaxSwipes = 12;
+async function swipeListTo(page, name) {
+  const cdp = await touchSession(page);
+  const dpr = await page.evaluate(() => window.devicePixelRatio);
+  for (let k = 0; ; k++) {
+    const s = await state(page);
+    const r = s.widgets[name], top = s.widgets['tab.Lessons'][3], bottom = s.widgets['status.classification'][1];
+    if (r[1] > top + kListMarginPx && r[3] < bottom - kListMarginPx) return k;
+    assert.ok(k < kMaxSwipes, `${name} at ${r} still outside the list (${top}..${bottom}) after ${k} swipes`);
+    const x = 0.5 * s.display[0] / dpr, y0 = (bottom - kListMarginPx) / dpr;
+    const dy = (r[1] > top ? -kSwipeDevicePx : kSwipeDevicePx) / dpr;
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y: y0 }] });
+    for (let i = 1; i <= 5; i++)
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x, y: y0 + dy * i / 5 }] });
+    await waitFrames(page, 4);
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    await waitFrames(page, 3);
+  }
+}
+
 // Picks the lesson, 20×, Play to the end; waits for the end of the playback.
 async function playLesson(page, id, touch = false) {
   await scrollControlTop(page);
   await tap(page, 'tab.Lessons', touch);  // a control lesson's file opens the Control tab
   await scrollControlTop(page);
+  if (touch) await swipeListTo(page, `lesson.${id}`);
   await tap(page, `lesson.${id}`, touch);
   await waitFrames(page, 3);  // the list scrolls the chosen lesson's buttons into view
   const s0 = await state(page);
@@ -112,6 +138,33 @@ test('3-RRR lessons at 1280x800: each played at 20× turns its check true, said 
     assert.deepEqual(allFinite(s), [], `${id}: every number finite`);
   }
   console.log('3-RRR lessons, live checks at the end of each:', JSON.stringify(measured, null, 1));
+  assert.deepEqual(log.errors, []);
+  await context.close();
+});
+
+test('3-RRR lesson on a phone in Spanish: swiped to in the list, tapped, played at 20×, its check said in Spanish', async () => {
+  const { context, page, log } = await openApp(browser, server.url,
+                                               { width: 390, height: 844, dpr: 3, touch: true, query: '?lang=es' });
+  await recordAnnouncements(page);
+  const id = 'rrr-b-parallel-held';
+  const s = await playLesson(page, id, true);
+  assert.equal(s.lang, 'es');
+  assert.equal(s.lesson.id, id);
+  assert.equal(s.lesson.holds, true, s.lesson.check);
+  assert.ok(s.lesson.check.endsWith(' ✓'), s.lesson.check);
+  // shown and said in Spanish: the JSON's "check" is the English original, "check_shown" the
+  // panel's text; the live region said the check when it turned true (earlier, other numbers)
+  assert.notEqual(s.lesson.check_shown, s.lesson.check, 'the check is translated');
+  const head = (x) => x.slice(0, x.indexOf(':'));
+  const said = await page.evaluate(() => window.__said.slice());
+  assert.ok(said.some((x) => x.endsWith(' ✓') && head(x) === head(s.lesson.check_shown)),
+            `announced ${JSON.stringify(said)}, shown ${s.lesson.check_shown}`);
+  assert.equal(s.plots.robot, '3-RRR');
+  assert.equal(s.ui.clipped_texts, 0, `clipped in ${JSON.stringify(s.ui.clipped_in)}`);
+  assert.equal(s.ui.covered_markers, 0);
+  assert.deepEqual(allFinite(s), []);
+  console.log(`phone es: ${id} check "${s.lesson.check_shown}", said ${JSON.stringify(said)}`);
+  await saveArtifact(`rrr-lesson-${id}-phone-es.png`, await page.locator('#canvas').screenshot());
   assert.deepEqual(log.errors, []);
   await context.close();
 });
