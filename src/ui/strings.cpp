@@ -20,6 +20,11 @@ struct Table {
   std::map<std::string, std::string> text;
   // The "msg.*" entries as (English phrase, this language's phrase), longest English first.
   std::vector<std::pair<std::string, std::string>> phrases;
+  // The "editname.*" entries (the session's one-word edit names: "design", "L", "load "), the
+  // same way; replaced only right after "undone: " or "redone: ", where the session puts an
+  // edit's name (as phrases anywhere, "L" or "mode" would hit inside other messages). Names of
+  // several words ("drag θ", "assembly mode") are "msg.*" phrases.
+  std::vector<std::pair<std::string, std::string>> editNames;
 };
 
 struct Tables {
@@ -27,7 +32,19 @@ struct Tables {
   const Table* en = nullptr;
   const Table* current = nullptr;
   std::string currentCode = "en";
+  std::vector<std::string> editNamePrefixes;  // English "undone: ", "redone: "
 };
+
+using PhraseList = std::vector<std::pair<std::string, std::string>>;
+
+void addPhrases(const Table& en, Table& tab, const char* prefix, PhraseList& out) {
+  for (const auto& [key, english] : en.text) {
+    if (key.rfind(prefix, 0) != 0 || english.empty()) continue;
+    const auto it = tab.text.find(key);
+    out.emplace_back(english, it != tab.text.end() ? it->second : english);
+  }
+  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.first.size() > b.first.size(); });
+}
 
 Tables build() {
   Tables t;
@@ -44,16 +61,15 @@ Tables build() {
   std::stable_sort(t.all.begin(), t.all.end(), [](const Table& a, const Table& b) {
     return (a.code == "en") > (b.code == "en");
   });
-  if (t.all.empty() || t.all.front().code != "en") t.all.insert(t.all.begin(), Table{"en", "English", {}, {}});
+  if (t.all.empty() || t.all.front().code != "en") t.all.insert(t.all.begin(), Table{"en", "English", {}, {}, {}});
   t.en = &t.all.front();
   for (Table& tab : t.all) {
-    for (const auto& [key, english] : t.en->text) {
-      if (key.rfind("msg.", 0) != 0 || english.empty()) continue;
-      const auto it = tab.text.find(key);
-      tab.phrases.emplace_back(english, it != tab.text.end() ? it->second : english);
-    }
-    std::stable_sort(tab.phrases.begin(), tab.phrases.end(),
-                     [](const auto& a, const auto& b) { return a.first.size() > b.first.size(); });
+    addPhrases(*t.en, tab, "msg.", tab.phrases);
+    addPhrases(*t.en, tab, "editname.", tab.editNames);
+  }
+  for (const char* key : {"msg.undone", "msg.redone"}) {
+    const auto it = t.en->text.find(key);
+    if (it != t.en->text.end() && !it->second.empty()) t.editNamePrefixes.push_back(it->second);
   }
   t.current = t.en;
   return t;
@@ -94,8 +110,26 @@ const char* tr(const char* key) {
 
 std::string trLabel(const char* key, const char* id) { return std::string(tr(key)) + "###" + id; }
 
+namespace {
+
+// The longest edit name at english[i] that ends there as a word (at the end, before a space,
+// or itself ending in one): appended translated; i moves past it.
+void translateEditName(const Table& cur, const std::string& english, std::size_t& i, std::string& out) {
+  for (const auto& [from, to] : cur.editNames) {
+    if (english.compare(i, from.size(), from) != 0) continue;
+    const std::size_t end = i + from.size();
+    if (end < english.size() && english[end] != ' ' && from.back() != ' ') continue;
+    out += to;
+    i = end;
+    return;
+  }
+}
+
+}  // namespace
+
 std::string trText(const std::string& english) {
-  const Table& cur = *tables().current;
+  const Tables& t = tables();
+  const Table& cur = *t.current;
   if (cur.code == "en" || english.empty()) return english;
   std::string out;
   out.reserve(english.size() + english.size() / 4);
@@ -107,6 +141,8 @@ std::string trText(const std::string& english) {
         out += to;
         i += from.size();
         hit = true;
+        if (std::find(t.editNamePrefixes.begin(), t.editNamePrefixes.end(), from) != t.editNamePrefixes.end())
+          translateEditName(cur, english, i, out);
         break;
       }
     }

@@ -157,6 +157,29 @@ TEST_CASE("strings: every English message phrase still occurs in the sources") {
   CHECK(phrases > 100);
 }
 
+TEST_CASE("strings: every edit name the session and the UI give undo is translated") {
+  // The names given to Session::edit and its 3-RRR and load variants, as string literals
+  static const std::regex named(
+      "(\\bedit|rrrLiveEdit|rrrSetStart|rrrApplyDrag\\(r, (true|false),|\\bload\\([a-z.]+,|loadScenarioText\\(text,)\\s*\\(?\"([^\"]+)\"");
+  std::set<std::string> translated;
+  for (const char* prefix : {"msg.", "editname."})
+    for (const std::string& k : languageKeys("en"))
+      if (k.rfind(prefix, 0) == 0) translated.insert(lookup("en", k.c_str()));
+  int names = 0;
+  for (const char* dir : {"/src/session", "/src/ui"})
+    for (const auto& e : std::filesystem::directory_iterator(kSource + dir)) {
+      if (e.path().extension() != ".cpp") continue;  // the calls, not the headers' comments
+      const std::string text = readAll(e.path());
+      for (auto it = std::sregex_iterator(text.begin(), text.end(), named); it != std::sregex_iterator(); ++it) {
+        const std::string name = (*it)[3];
+        ++names;
+        INFO(e.path().filename().string() << " names an edit '" << name << "'");
+        CHECK(translated.count(name) == 1);
+      }
+    }
+  CHECK(names >= 20);
+}
+
 TEST_CASE("strings: Spanish messages and checks are translated — numbers keep the decimal point") {
   LanguageGuard guard;
   REQUIRE(setLanguage("es-ES"));
@@ -176,6 +199,13 @@ TEST_CASE("strings: Spanish messages and checks are translated — numbers keep 
   CHECK(trText("cannot record: this browser cannot record video (no MediaRecorder)") ==
         "no se puede grabar: este navegador no puede grabar vídeo (no tiene MediaRecorder)");
   CHECK(trText("undone: rotate platform") == "deshecho: girar la plataforma");
+  // one-word edit names, only where the session names an edit
+  CHECK(trText("undone: design — paused at t = 1.250 s") == "deshecho: diseño — en pausa en t = 1.250 s");
+  CHECK(trText("redone: L") == "rehecho: L");
+  CHECK(trText("redone: setpoint — paused at t = 0.000 s") == "rehecho: consigna — en pausa en t = 0.000 s");
+  CHECK(trText("undone: load fig3.json") == "deshecho: cargar fig3.json");
+  CHECK(trText("undone: load scenario") == "deshecho: cargar escenario");
+  CHECK(trText("undone: designs") == "deshecho: designs");  // a whole name only
   REQUIRE(setLanguage("EN"));
   CHECK(trText("nothing to undo") == "nothing to undo");
   CHECK_FALSE(setLanguage("xx"));
