@@ -19,6 +19,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 
 namespace fivebar::ui {
 
@@ -183,10 +184,12 @@ void App::frame(double elapsedSeconds) {
   widgetIds_.clear();
   clippedTexts_ = coveredMarkers_ = 0;
   clippedWhere_.clear();
+  coveredWhere_.clear();
   figure_.beginFrame(opt_.theme, SvgFont{ImGui::GetFontSize(), ImGui::GetFont()->Ascent *
                                          (ImGui::GetFontSize() / ImGui::GetFont()->FontSize)});
   layoutAndDraw();
   shownClippedWhere_ = clippedWhere_;
+  shownCoveredWhere_ = coveredWhere_;
   shownClippedTexts_ = clippedTexts_;
   shownCoveredMarkers_ = coveredMarkers_;
   if (std::string svg = figure_.endFrame("Five-Bar Lab"); !svg.empty()) {
@@ -323,6 +326,38 @@ void App::countOverflow() {
   }
 }
 
+// A window's title as its title bar can show it: the whole title when it fits the bar, else
+// its name alone (the text before the title's first double space: "Espacio articular" of
+// "Espacio articular  (θ1, θ2) [rad]"), the whole title then a tooltip of the bar (titleTooltip).
+// A name that does not fit either is a clipped text. ImGui 1.86 clips a title at the bar's
+// frame padding (RenderWindowTitleBarContents; the windows have no collapse or close button).
+std::string App::fittedTitle(const char* key, const char* id, float windowWidth) {
+  const std::string full = tr(key);
+  const float room = windowWidth - 2.0f * ImGui::GetStyle().FramePadding.x;
+  std::string shown = full;
+  const std::size_t cut = full.find("  ");
+  if (ImGui::CalcTextSize(full.c_str()).x > room && cut != std::string::npos) shown = full.substr(0, cut);
+  titleFull_[id] = shown == full ? std::string() : full;
+  if (ImGui::CalcTextSize(shown.c_str()).x > room) {
+    ++clippedTexts_;
+    clippedWhere_.push_back(std::string(id) + " title");
+  }
+  return shown + "###" + id;
+}
+
+// Inside a window begun with fittedTitle: its whole title while the pointer is on its
+// shortened title bar (or a finger holds it).
+void App::titleTooltip() {
+  const ImGuiWindow* w = ImGui::GetCurrentWindowRead();
+  const char* id = std::strstr(w->Name, "###");
+  if (!id) return;
+  const auto it = titleFull_.find(id + 3);
+  if (it == titleFull_.end() || it->second.empty()) return;
+  if (ImGui::IsMouseHoveringRect(w->TitleBarRect().Min, w->TitleBarRect().Max, false) &&
+      ImGui::IsWindowHovered(ImGuiHoveredFlags_AllowWhenBlockedByActiveItem))
+    ImGui::SetTooltip("%s", it->second.c_str());
+}
+
 // Every edit made while the pointer is held (a drag, a slider) or a field is active joins
 // the undo step of the first one.
 void App::trackGesture() {
@@ -391,17 +426,19 @@ void App::layoutAndDraw() {
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(2 * s, 2 * s));
   const bool rrrRobot = lab_.robot() == Robot::Rrr;
   place(0, 0, mechW, panelH);
-  const std::string mechTitle = trLabel(rrrRobot ? "panel.mechanism_rrr" : "panel.mechanism", "mechanism");
+  const std::string mechTitle = fittedTitle(rrrRobot ? "panel.mechanism_rrr" : "panel.mechanism", "mechanism", mechW);
   if (ImGui::Begin(mechTitle.c_str(), nullptr, fixed | ImGuiWindowFlags_NoScrollbar)) {
+    titleTooltip();
     rrrRobot ? drawRrrMechanismPanel() : drawMechanismPanel();
     countOverflow();
   }
   ImGui::End();
   place(mechW, 0, areaW - mechW, panelH);
   const std::string jointTitle =
-      trLabel(rrrRobot ? (opt_.degrees ? "panel.joint_rrr_deg" : "panel.joint_rrr_rad")
-                       : (opt_.degrees ? "panel.joint_deg" : "panel.joint_rad"), "joint");
+      fittedTitle(rrrRobot ? (opt_.degrees ? "panel.joint_rrr_deg" : "panel.joint_rrr_rad")
+                           : (opt_.degrees ? "panel.joint_deg" : "panel.joint_rad"), "joint", areaW - mechW);
   if (ImGui::Begin(jointTitle.c_str(), nullptr, fixed | ImGuiWindowFlags_NoScrollbar)) {
+    titleTooltip();
     rrrRobot ? drawRrrJointPanel() : drawJointPanel();
     countOverflow();
   }
@@ -409,7 +446,9 @@ void App::layoutAndDraw() {
   ImGui::PopStyleVar();
   if (plots) {
     place(0, panelH, areaW, plotsH);
-    if (ImGui::Begin(trLabel("panel.plots", "plots").c_str(), nullptr, fixed | ImGuiWindowFlags_NoScrollbar)) {
+    const std::string plotsTitle = fittedTitle("panel.plots", "plots", areaW);
+    if (ImGui::Begin(plotsTitle.c_str(), nullptr, fixed | ImGuiWindowFlags_NoScrollbar)) {
+      titleTooltip();
       drawPlotsWindow();
       countOverflow();
     }
@@ -417,7 +456,12 @@ void App::layoutAndDraw() {
   }
   if (portrait) place(0, areaH, ds.x, h - areaH);
   else place(areaW, 0, ctrlW, h);
-  if (ImGui::Begin(trLabel("panel.control", "control").c_str(), nullptr, fixed)) { drawControlPanel(); countOverflow(); }
+  const std::string controlTitle = fittedTitle("panel.control", "control", portrait ? ds.x : ctrlW);
+  if (ImGui::Begin(controlTitle.c_str(), nullptr, fixed)) {
+    titleTooltip();
+    drawControlPanel();
+    countOverflow();
+  }
   ImGui::End();
   place(0, h, ds.x, statusH);
   if (ImGui::Begin("##status", nullptr, fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar)) {
@@ -694,8 +738,12 @@ std::string App::stateJson() const {
         focus = it != widgetIds_.end() ? it->second : std::string(hex);
       }
     }
+    json shortTitles = json::array();  // windows whose title bar shows only the name
+    for (const auto& [id, full] : titleFull_)
+      if (!full.empty()) shortTitles.push_back(id);
     j["ui"] = {{"clipped_texts", shownClippedTexts_}, {"covered_markers", shownCoveredMarkers_},
-               {"nav_focus", focus}, {"clipped_in", shownClippedWhere_}, {"announced", lastAnnouncement_},
+               {"short_titles", shortTitles},
+               {"nav_focus", focus}, {"clipped_in", shownClippedWhere_}, {"covered_in", shownCoveredWhere_}, {"announced", lastAnnouncement_},
                {"text_input", GImGui ? ImGui::GetIO().WantTextInput : false}, {"keys_help", keysHelpOpen_},
                {"touch", touch_}, {"tooltip", tooltipShown()},
                {"touch_gesture", !touchPress_.tracking ? "none" : touchPress_.swiping ? "swipe"

@@ -173,6 +173,8 @@ class App {
                   const std::vector<Rect>& avoid = {});
   void drawLegendButton(bool mechanism);
   void countOverflow();
+  std::string fittedTitle(const char* key, const char* id, float windowWidth);
+  void titleTooltip();
   void applyActiveText(const std::string& utf8);
   void speakChanges();  // screen readers: announcements and the state description  // the current window's items wider than its box → clippedTexts_
   // issue 13: classification, proximity map, force draft, welcome card
@@ -288,7 +290,9 @@ class App {
   int clippedTexts_ = 0, coveredMarkers_ = 0;        // counted while drawing the frame
   float statusContentH_ = 0.0f;  // px the status line took in the last frame (it wraps on a phone)
   int shownClippedTexts_ = 0, shownCoveredMarkers_ = 0;  // of the last complete frame
-  std::vector<std::string> clippedWhere_, shownClippedWhere_;  // the windows (or "tabs", "legend.…")
+  std::map<std::string, std::string> titleFull_;  // window id → its whole title when shortened, else ""
+  std::vector<std::string> clippedWhere_, shownClippedWhere_;
+  std::vector<std::string> coveredWhere_, shownCoveredWhere_;  // the legends over a marker  // the windows (or "tabs", "legend.…")
   std::map<unsigned, std::string> widgetIds_;        // ImGui id → widget name (nav focus)
   std::optional<std::string> pendingText_;           // the text proxy's value for the active field
   // screen readers: what was last announced, and when the description was last written

@@ -165,9 +165,11 @@ void App::drawKinematicsTab() {
   const char* u = opt_.degrees ? "°" : "rad";
   double t1 = s.q.x() * k, t2 = s.q.y() * k, x = s.p.x(), y = s.p.y();
   ImGui::BeginDisabled(lab_.mode() != KinematicsMode::Forward || running);
+  // each field with its unit; the second one wraps on a narrow panel (360 CSS px phones)
   const bool e1 = numberField("θ1##k", t1, "%.6f");
   mark("field.theta1");
-  ImGui::SameLine(); ImGui::Text("%s", u); ImGui::SameLine();
+  ImGui::SameLine(); ImGui::Text("%s", u);
+  sameLineIfFits(numberFieldWidth("θ2##k") + sameLineTextWidth(u));
   const bool e2 = numberField("θ2##k", t2, "%.6f");
   mark("field.theta2");
   ImGui::SameLine(); ImGui::Text("%s", u);
@@ -176,7 +178,8 @@ void App::drawKinematicsTab() {
   ImGui::BeginDisabled(lab_.mode() != KinematicsMode::Inverse || running);
   const bool ex = numberField("x##k", x, "%.6f");
   mark("field.x");
-  ImGui::SameLine(); ImGui::TextUnformatted("m"); ImGui::SameLine();
+  ImGui::SameLine(); ImGui::TextUnformatted("m");
+  sameLineIfFits(numberFieldWidth("y##k") + sameLineTextWidth("m"));
   const bool ey = numberField("y##k", y, "%.6f");
   mark("field.y");
   ImGui::SameLine(); ImGui::TextUnformatted("m");
@@ -257,9 +260,9 @@ void App::drawDesignTab() {
     }
     mark("design.l" + std::to_string(i + 1));
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("design.drag_tip"));
-    ImGui::SameLine();
     double t = *len[i];
     const std::string label = i == 4 ? trLabel(names[i], "l5") : std::string(names[i]);
+    sameLineIfFits(numberFieldWidth(label.c_str()));
     if (numberField(label.c_str(), t, "%.6g")) { *len[i] = t; changed = true; }
     mark("field.l" + std::to_string(i + 1));
     ImGui::PopID();
@@ -339,11 +342,11 @@ void App::drawControlTab() {
   for (int i = 0; i < 2; ++i) {
     ImGui::PushID(i);
     ImGui::Text(tr("ctrl.joint"), i + 1);
-    ImGui::SameLine();
+    sameLineIfFits(numberFieldWidth("P", 3.6f));
     ce |= numberField("P", c.P[static_cast<size_t>(i)], "%.4g", 3.6f);
-    ImGui::SameLine();
+    sameLineIfFits(numberFieldWidth("I", 3.6f));
     ce |= numberField("I", c.I[static_cast<size_t>(i)], "%.4g", 3.6f);
-    ImGui::SameLine();
+    sameLineIfFits(numberFieldWidth("D", 3.6f));
     ce |= numberField("D", c.D[static_cast<size_t>(i)], "%.4g", 3.6f);
     ImGui::PopID();
   }

@@ -24,6 +24,7 @@ constexpr double kFToMetres = 0.006;    // m per (N per N·m)
 constexpr double kForceArrowMetresPerNewton = 0.012;
 constexpr double kMaxArrowMetres = 0.25;
 constexpr double kLegendMarkerRadiusPx = 8.0;  // a marker's drawn radius plus a margin (× UI scale)
+constexpr int kLegendSlideSteps = 8;              // places tried along a row for the folded legend
 constexpr double kLegendMaxShare = 0.3;        // an unfolded legend takes at most this part of a panel
 
 void drawRobot(const Canvas& c, const Design& d, const Pose& s, ImU32 link, ImU32 joint, ImU32 outline,
@@ -299,12 +300,28 @@ void App::drawLegend(bool mechanism, const Rect& r, const std::vector<Vec2>& mar
     placed = false;
     for (const Rect& c : corners(headerW, headerH))
       if (inside(c) && covers(c) == 0) { box = c; placed = true; break; }
+    // a small panel full of markers (a 360 px phone): the button slides along the bottom row,
+    // then along the top one under the Fit button, to the first place that covers none and
+    // meets no text of the panel
+    for (int row = 0; row < 2 && !placed; ++row)
+      for (int k = 1; k < kLegendSlideSteps && !placed; ++k) {
+        const double x = r.min.x() + margin + (r.size().x() - 2.0 * margin - headerW) * k / kLegendSlideSteps;
+        const double y = row == 0 ? r.max.y() - ticks - headerH : r.min.y() + fitH;
+        const Rect c{Vec2(x, y), Vec2(x + headerW, y + headerH)};
+        bool meets = false;
+        for (const Rect& a : avoid)
+          meets = meets || (c.min.x() < a.max.x() && a.min.x() < c.max.x() && c.min.y() < a.max.y() && a.min.y() < c.max.y());
+        if (!meets && inside(c) && covers(c) == 0) { box = c; placed = true; }
+      }
     if (!placed) box = corners(headerW, headerH).front();
   }
   legendOpen_[which] = open;
   legendHeader_[which] = Rect{box.min, Vec2(box.min.x() + headerW, box.min.y() + headerH)};
   widgets_[mechanism ? "legend.mechanism" : "legend.joint"] = box;
-  coveredMarkers_ += covers(box);
+  if (const int k = covers(box)) {
+    coveredMarkers_ += k;
+    coveredWhere_.push_back(mechanism ? "legend.mechanism" : "legend.joint");
+  }
   if (!inside(box)) {
     ++clippedTexts_;
     clippedWhere_.push_back(mechanism ? "legend.mechanism" : "legend.joint");

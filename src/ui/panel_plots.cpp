@@ -185,23 +185,26 @@ std::string hoverText(const PlotData& d, double t, bool degrees) {
 void App::drawPlotsWindow() {
   const Palette& pal = palette(opt_.theme);
   const bool rrrRobot = lab_.robot() == Robot::Rrr;
+  // The row wraps where the window is narrow (360 CSS px phones); a radio button is as wide as
+  // a checkbox with the same label.
   ImGui::Checkbox(trLabel("plots.pause", "pause").c_str(), &opt_.plotsPaused);
   mark("plots.pause");
-  ImGui::SameLine();
   int mode = plotWindow_.mode == PlotMode::Whole ? 0 : 1;
-  if (ImGui::RadioButton(trLabel("plots.whole", "whole").c_str(), &mode, 0)) {
+  const std::string wholeLabel = trLabel("plots.whole", "whole"), lastLabel = trLabel("plots.last", "last");
+  sameLineIfFits(checkboxWidth(wholeLabel.c_str()));
+  if (ImGui::RadioButton(wholeLabel.c_str(), &mode, 0)) {
     plotWindow_.mode = PlotMode::Whole;
     plotWindow_.resetZoom();
   }
   mark("plots.whole");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("plots.whole_tip"));
-  ImGui::SameLine();
-  if (ImGui::RadioButton(trLabel("plots.last", "last").c_str(), &mode, 1)) {
+  sameLineIfFits(checkboxWidth(lastLabel.c_str()));
+  if (ImGui::RadioButton(lastLabel.c_str(), &mode, 1)) {
     plotWindow_.mode = PlotMode::Fixed;
     plotWindow_.resetZoom();
   }
   mark("plots.fixed");
-  ImGui::SameLine();
+  sameLineIfFits(ImGui::GetFontSize() * 6);
   float w = static_cast<float>(plotWindow_.fixedWallSeconds);
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
   if (ImGui::SliderFloat("##window", &w, 1.0f, 60.0f, tr("plots.window_fmt"), ImGuiSliderFlags_Logarithmic)) {
@@ -212,8 +215,9 @@ void App::drawPlotsWindow() {
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(tr("plots.window_tip"), w, lab_.speed(), w * lab_.speed());
   if (plotWindow_.zoomed()) {
-    ImGui::SameLine();
-    if (ImGui::SmallButton(trLabel("plots.unzoom", "unzoom").c_str())) plotWindow_.resetZoom();
+    const std::string unzoom = trLabel("plots.unzoom", "unzoom");
+    sameLineIfFits(smallButtonWidth(unzoom.c_str()));
+    if (ImGui::SmallButton(unzoom.c_str())) plotWindow_.resetZoom();
     mark("plots.unzoom");
   }
   sameLineIfFits(ImGui::CalcTextSize(tr("plots.hint")).x);

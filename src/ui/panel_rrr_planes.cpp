@@ -30,6 +30,9 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace fivebar::ui {
 
@@ -43,12 +46,13 @@ constexpr double kRrrTauToRad = 4.0;       // rad per (N·m per N)
 constexpr double kRrrWrenchMetresPerNewton = 0.01;
 constexpr double kRrrMaxArrowMetres = 0.15;
 constexpr double kRrrSetpointShownRad = 1e-6;  // the setpoint ghost shows once θd differs from θ by this
+constexpr float kRrrInfoMaxShare = 0.25f;      // of the panel's height: a taller info block folds
 
 ImU32 faint(ImU32 c, unsigned alpha) { return (c & 0x00FFFFFFu) | (alpha << 24); }
 
 // `text` drawn from `at` in lines no wider than `maxW` px (broken between words); returns the
-// height it took. A word longer than a line stays whole.
-float drawWrappedLabel(const Canvas& c, Vec2 at, ImU32 col, const std::string& text, float maxW) {
+// height it took (with `c` null: only measured). A word longer than a line stays whole.
+float drawWrappedLabel(const Canvas* c, Vec2 at, ImU32 col, const std::string& text, float maxW) {
   const float lineH = ImGui::GetTextLineHeight();
   float y = 0.0f;
   std::string line;
@@ -59,7 +63,7 @@ float drawWrappedLabel(const Canvas& c, Vec2 at, ImU32 col, const std::string& t
     const std::string word = text.substr(i, j - i);  // with its leading space, but the first
     const std::string next = line + (line.empty() && word[0] == ' ' ? word.substr(1) : word);
     if (!line.empty() && ImGui::CalcTextSize(next.c_str()).x > maxW) {
-      drawLabel(c, at + Vec2(0, y), col, line.c_str());
+      if (c) drawLabel(*c, at + Vec2(0, y), col, line.c_str());
       y += lineH;
       line = word[0] == ' ' ? word.substr(1) : word;
     } else {
@@ -68,7 +72,7 @@ float drawWrappedLabel(const Canvas& c, Vec2 at, ImU32 col, const std::string& t
     i = j;
   }
   if (!line.empty()) {
-    drawLabel(c, at + Vec2(0, y), col, line.c_str());
+    if (c) drawLabel(*c, at + Vec2(0, y), col, line.c_str());
     y += lineH;
   }
   return y;
@@ -268,21 +272,42 @@ void App::drawRrrMechanismPanel() {
     const double k = opt_.degrees ? 180.0 / kPi : 1.0;
     const float maxW = std::max(40.0f * scale_, static_cast<float>(r.size().x()) - fitW - 16.0f * scale_);
     const Vec2 at(r.min.x() + 6 * scale_, r.min.y() + 4 * scale_);
-    float y = 0.0f;
+    std::vector<std::pair<std::string, ImU32>> lines;
     std::snprintf(buf, sizeof buf, tr("rrr.slice_phi"), s.x.z() * k, opt_.degrees ? "°" : "rad", lab_.rrrL());
-    y += drawWrappedLabel(c, at, pal.text, buf, maxW);
+    lines.emplace_back(buf, pal.text);
     if (opt_.showEllipses && E.defined) {
       const rrr::PlaneView vx = rrr::viewInPlane(E.xdot, 0, 1), vf = rrr::viewInPlane(E.f, 0, 1);
       if (vx.normalUnbounded) std::snprintf(buf, sizeof buf, "%s", tr("rrr.third_xdot_inf"));
       else std::snprintf(buf, sizeof buf, tr("rrr.third_xdot"), vx.normalHalfExtent, vx.normalHalfExtent / lab_.rrrL());
-      y += drawWrappedLabel(c, at + Vec2(0, y), pal.velocity, buf, maxW);
+      lines.emplace_back(buf, pal.velocity);
       if (vf.normalUnbounded) std::snprintf(buf, sizeof buf, "%s", tr("rrr.third_f_inf"));
       else std::snprintf(buf, sizeof buf, tr("rrr.third_f"), vf.normalHalfExtent, vf.normalHalfExtent * lab_.rrrL());
-      y += drawWrappedLabel(c, at + Vec2(0, y), pal.forceEll, buf, maxW);
+      lines.emplace_back(buf, pal.forceEll);
     } else if (opt_.showEllipses) {
-      y += drawWrappedLabel(c, at + Vec2(0, y), pal.warning, tr("rrr.ellipsoids_undefined"), maxW);
+      lines.emplace_back(tr("rrr.ellipsoids_undefined"), pal.warning);
     }
+    // On a small panel (a phone) the whole block would lie over the robot: the first line
+    // alone, marked "…", and the rest as its tooltip (hover, or a finger held on it).
+    float whole = 0.0f;
+    for (const auto& [text, col] : lines) whole += drawWrappedLabel(nullptr, at, col, text, maxW);
+    const bool folded = lines.size() > 1 && whole > kRrrInfoMaxShare * static_cast<float>(r.size().y());
+    if (folded) lines[0].first += "  …";
+    float y = 0.0f;
+    for (std::size_t i = 0; i < (folded ? 1 : lines.size()); ++i)
+      y += drawWrappedLabel(&c, at + Vec2(0, y), lines[i].second, lines[i].first, maxW);
     info = Rect{at, at + Vec2(maxW, y)};
+    const Vec2 pointer(ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y);
+    if (folded && info.contains(pointer) && ImGui::IsWindowHovered()) {
+      ImGui::BeginTooltip();
+      ImGui::PushTextWrapPos(ImGui::GetFontSize() * 24.0f);
+      for (std::size_t i = 1; i < lines.size(); ++i) {
+        ImGui::PushStyleColor(ImGuiCol_Text, lines[i].second);
+        ImGui::TextUnformatted(lines[i].first.c_str());
+        ImGui::PopStyleColor();
+      }
+      ImGui::PopTextWrapPos();
+      ImGui::EndTooltip();
+    }
   }
   if (opt_.showLegend) {
     std::vector<Vec2> markers;
@@ -380,7 +405,7 @@ void App::drawRrrJointPanel() {
                 lab_.rrrJointSlice().curves.size());
   const float maxW = std::max(40.0f * scale_, static_cast<float>(r.size().x()) - fitW - 16.0f * scale_);
   const Vec2 at(r.min.x() + 6 * scale_, r.min.y() + 4 * scale_);
-  const float infoH = drawWrappedLabel(c, at, pal.text, buf, maxW);
+  const float infoH = drawWrappedLabel(&c, at, pal.text, buf, maxW);
   if (opt_.showLegend) drawLegend(false, r, {Vec2(rp.x, rp.y), spS}, {Rect{at, at + Vec2(maxW, infoH)}});
   c.dl->PopClipRect();
   ImGui::SetCursorScreenPos(ImVec2(static_cast<float>(r.max.x()) - fitW - 4.0f * scale_, static_cast<float>(r.min.y() + 4 * scale_)));

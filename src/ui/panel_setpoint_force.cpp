@@ -38,7 +38,7 @@ void App::drawSetpointEntry() {
   double t1 = sp.x() * k, t2 = sp.y() * k;
   const bool e1 = numberField("θ1d##c", t1, "%.6f");
   mark("setpoint.theta1");
-  ImGui::SameLine();
+  sameLineIfFits(numberFieldWidth("θ2d##c"));
   const bool e2 = numberField("θ2d##c", t2, "%.6f");
   mark("setpoint.theta2");
   if (e1 || e2) {

@@ -1,10 +1,13 @@
 #include "ui/widgets.hpp"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // FindRenderedTextEnd: the shown part of a label
 
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
+#include <cstring>
+#include <string>
 #include <unordered_map>
 
 namespace fivebar::ui {
@@ -63,12 +66,24 @@ void helpMarker(const char* text) {
 }
 
 bool numberField(const char* label, double& v, const char* fmt, float widthEm) {
+  // A label too long for the line ("límite de par 1 [N·m] (0 = sin límite)" on a phone) goes
+  // wrapped above its field instead of being cut off at the panel's edge.
+  const char* shownEnd = ImGui::FindRenderedTextEnd(label);
+  std::string above;
+  if (shownEnd != label && numberFieldWidth(label, widthEm) > ImGui::GetContentRegionAvail().x) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextUnformatted(label, shownEnd);
+    ImGui::PopTextWrapPos();
+    const char* idPart = std::strstr(label, "###");
+    above = idPart ? std::string(idPart) : "##" + std::string(label);  // the field alone
+  }
+  const char* fieldLabel = above.empty() ? label : above.c_str();
   auto& pending = pendingEdits();
-  const ImGuiID id = ImGui::GetID(label);
+  const ImGuiID id = ImGui::GetID(fieldLabel);
   const auto it = pending.find(id);
   double tmp = it != pending.end() ? it->second : (std::isfinite(v) ? v : 0.0);
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * widthEm);
-  ImGui::InputDouble(label, &tmp, 0.0, 0.0, fmt);
+  ImGui::InputDouble(fieldLabel, &tmp, 0.0, 0.0, fmt);
   if (ImGui::IsItemActive()) {
     pending[id] = tmp;
     return false;
@@ -89,9 +104,7 @@ bool numberFields3(const char* title, const char* id, std::array<double, 3>& v, 
   bool changed = false;
   ImGui::PushID(id);
   for (int i = 0; i < 3; ++i) {
-    const float w = ImGui::GetFontSize() * widthEm + ImGui::GetStyle().ItemInnerSpacing.x +
-                    ImGui::CalcTextSize(labels[i], nullptr, true).x;
-    if (i > 0) sameLineIfFits(w);
+    if (i > 0) sameLineIfFits(numberFieldWidth(labels[i], widthEm));
     ImGui::PushID(i);
     changed |= numberField(labels[i], v[static_cast<std::size_t>(i)], fmt, widthEm);
     ImGui::PopID();
@@ -108,11 +121,20 @@ void sameLineIfFits(float width) {
 }
 
 float checkboxWidth(const char* label) {
-  return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(label).x;
+  return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(label, nullptr, true).x;
 }
 
 float smallButtonWidth(const char* label) {
-  return ImGui::CalcTextSize(label).x + 2.0f * ImGui::GetStyle().FramePadding.x;
+  return ImGui::CalcTextSize(label, nullptr, true).x + 2.0f * ImGui::GetStyle().FramePadding.x;
+}
+
+float numberFieldWidth(const char* label, float widthEm) {
+  const float text = ImGui::CalcTextSize(label, nullptr, true).x;
+  return ImGui::GetFontSize() * widthEm + (text > 0.0f ? ImGui::GetStyle().ItemInnerSpacing.x + text : 0.0f);
+}
+
+float sameLineTextWidth(const char* text) {
+  return ImGui::GetStyle().ItemSpacing.x + ImGui::CalcTextSize(text, nullptr, true).x;
 }
 
 bool enterPressed() {

@@ -31,9 +31,13 @@ bool numberFields3(const char* title, const char* id, std::array<double, 3>& v, 
 // SameLine() when an item `width` px wide still fits on the current line, else a new line:
 // rows of toggles that wrap on a narrow control panel instead of being cut off.
 void sameLineIfFits(float width);
-// The width of a checkbox / a small button with this label.
+// The width of a checkbox / a small button with this label (its visible part: "##id" is not shown).
 float checkboxWidth(const char* label);
 float smallButtonWidth(const char* label);
+// The width of numberField(label, …, widthEm) with its label.
+float numberFieldWidth(const char* label, float widthEm = 7.5f);
+// The width of an item's text (a unit after a field) and the spacing before it.
+float sameLineTextWidth(const char* text);
 
 // Enter (or keypad Enter) was pressed this frame: an edit that ended now ended with Enter.
 bool enterPressed();

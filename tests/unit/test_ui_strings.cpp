@@ -131,7 +131,7 @@ TEST_CASE("strings: every key the UI sources name is in the English table") {
       "jac|lesson|lessons|edit|file|plots|map|status|msg|rec|rrr|a11y)\\.[A-Za-z0-9_]+)\"");
   // Widget names of the state JSON (mark("tab.Design"), widgets_["legend.joint"], the names in
   // clippedWhere_) are not keys.
-  static const std::regex widgetNames("(mark|clippedWhere_\\.push_back)\\([^;]*\\);|widgets_\\[[^\\]]*\\]");
+  static const std::regex widgetNames("(mark|clippedWhere_\\.push_back|coveredWhere_\\.push_back)\\([^;]*\\);|widgets_\\[[^\\]]*\\]");
   int named = 0;
   for (const auto& e : std::filesystem::directory_iterator(kSource + "/src/ui")) {
     const std::string text = std::regex_replace(readAll(e.path()), widgetNames, "");
