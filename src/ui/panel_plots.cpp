@@ -105,11 +105,13 @@ void drawPlotBox(DrawSink* dl, const Palette& pal, const PlotData& d, const Plot
     if (y < yLabelsTop || y + th > yLabelsBottom) continue;
     dl->AddText(ImVec2(static_cast<float>(r.min.x() + 2 * scale), static_cast<float>(y)), pal.textDim, tk.label.c_str());
   }
-  // t ticks along the bottom edge (labels only on the lower row of plots)
+  // t ticks along the bottom edge (labels only on the lower row of plots, and only in a box
+  // with room for them under the title line: a phone's boxes can be two lines high)
+  const bool roomForTimeLabels = r.size().y() >= 2.0 * th + 4.0 * scale;
   for (const Tick& tk : layoutTicks(t0, t1, r.size().x(), textWidth, 8.0 * scale, 10)) {
     const Vec2 p = a.toScreen(tk.value, lo);
     dl->AddLine(toIm(Vec2(p.x(), r.min.y())), toIm(Vec2(p.x(), r.max.y())), pal.grid);
-    if (!timeLabels) continue;
+    if (!timeLabels || !roomForTimeLabels) continue;
     const double x = std::min(p.x() - 0.5 * tk.extent, r.max.x() - tk.extent);
     if (x < r.min.x() + 2.0 * scale) continue;
     dl->AddText(ImVec2(static_cast<float>(x), static_cast<float>(r.max.y()) - th - 1.0f), pal.textDim, tk.label.c_str());
@@ -127,6 +129,7 @@ void drawPlotBox(DrawSink* dl, const Palette& pal, const PlotData& d, const Plot
     const Vec2 top = a.toScreen(e.t, hi), bottom = a.toScreen(e.t, lo);
     strokeScreenSegment(dl, toIm(top), toIm(bottom), col, 1.2f * scale, LineStyle::Dotted, scale);
     const char* label = e.kind == PlotEventKind::Setpoint ? "θd" : "f";
+    if (r.size().y() < 3.0 * th + 4.0 * scale) continue;  // its label would meet the title or the t labels
     dl->AddText(ImVec2(static_cast<float>(top.x() + 3 * scale), static_cast<float>(r.min.y() + th + 3 * scale)), col,
                 label);
   }
@@ -220,8 +223,14 @@ void App::drawPlotsWindow() {
     if (ImGui::SmallButton(unzoom.c_str())) plotWindow_.resetZoom();
     mark("plots.unzoom");
   }
-  sameLineIfFits(ImGui::CalcTextSize(tr("plots.hint")).x);
-  ImGui::TextDisabled("%s", tr("plots.hint"));
+  // The hint on the controls' line where it fits; on a narrow window (a phone) it would take
+  // a line from the plots: the slider's tooltip says it instead.
+  if (fitsOnLine(ImGui::CalcTextSize(tr("plots.hint")).x)) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("%s", tr("plots.hint"));
+  } else if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("%s", tr("plots.hint"));
+  }
 
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
   ImVec2 sz = ImGui::GetContentRegionAvail();

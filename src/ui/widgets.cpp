@@ -114,10 +114,13 @@ bool numberFields3(const char* title, const char* id, std::array<double, 3>& v, 
   return changed;
 }
 
-void sameLineIfFits(float width) {
-  const ImGuiStyle& st = ImGui::GetStyle();
+bool fitsOnLine(float width) {
   const float lastRight = ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x;
-  if (lastRight + st.ItemSpacing.x + width <= ImGui::GetWindowContentRegionMax().x) ImGui::SameLine();
+  return lastRight + ImGui::GetStyle().ItemSpacing.x + width <= ImGui::GetWindowContentRegionMax().x;
+}
+
+void sameLineIfFits(float width) {
+  if (fitsOnLine(width)) ImGui::SameLine();
 }
 
 float checkboxWidth(const char* label) {

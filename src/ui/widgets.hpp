@@ -31,6 +31,8 @@ bool numberFields3(const char* title, const char* id, std::array<double, 3>& v, 
 // SameLine() when an item `width` px wide still fits on the current line, else a new line:
 // rows of toggles that wrap on a narrow control panel instead of being cut off.
 void sameLineIfFits(float width);
+// The same test alone: an item `width` px wide still fits on the current line.
+bool fitsOnLine(float width);
 // The width of a checkbox / a small button with this label (its visible part: "##id" is not shown).
 float checkboxWidth(const char* label);
 float smallButtonWidth(const char* label);
