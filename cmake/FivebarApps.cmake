@@ -46,7 +46,7 @@ if(EMSCRIPTEN)
   foreach(_t fivebar_io fivebar_session)
     target_compile_options(${_t} PRIVATE -Os)
   endforeach()
-  add_executable(fivebar_web src/platform/glfw_main.cpp src/platform/web_canvas.cpp)
+  add_executable(fivebar_web src/platform/glfw_main.cpp src/platform/glfw_input.cpp src/platform/web_canvas.cpp)
   target_link_libraries(fivebar_web PRIVATE fivebar_ui imgui_backend_web fivebar_flags)
   target_link_options(fivebar_web PRIVATE
     -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sALLOW_MEMORY_GROWTH=1
@@ -75,7 +75,8 @@ else()
   add_library(imgui_backend_desktop STATIC ${_im}/backends/imgui_impl_glfw.cpp
               ${_im}/backends/imgui_impl_opengl3.cpp)
   target_link_libraries(imgui_backend_desktop PUBLIC imgui_core glfw OpenGL::GL ${CMAKE_DL_LIBS})
-  add_executable(fivebar src/platform/glfw_main.cpp src/platform/desktop_services.cpp src/platform/headless_png.cpp)
+  add_executable(fivebar src/platform/glfw_main.cpp src/platform/glfw_input.cpp src/platform/desktop_services.cpp
+               src/platform/headless_png.cpp)
   target_link_libraries(fivebar PRIVATE fivebar_ui imgui_backend_desktop fivebar_flags)
 
   # ---- headless: OSMesa offscreen render to PNG, and the simulate command ----

@@ -3,6 +3,7 @@
 // canvas sizing, behind __EMSCRIPTEN__.
 //   fivebar [--frames N]     N > 0: quit after N frames (used by the Xvfb smoke test)
 #include "platform/app_host.hpp"
+#include "platform/glfw_input.hpp"
 #include "ui/app.hpp"
 #include "ui/ui_fuzzer.hpp"
 
@@ -71,7 +72,9 @@ void frameOnce() {
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(static_cast<float>(fbw), static_cast<float>(fbh));
   io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
+#endif
   fivebar::platform::applyInputQueue();  // mouse, touch, keys: one frame's transitions (issue 12)
+#ifdef __EMSCRIPTEN__
   fivebar::platform::applyTextProxy();  // the on-screen keyboard's text and keys (issue 12)
 #endif
   if (h.fuzzer) h.fuzzer->inject(ImGui::GetIO(), h.app);
@@ -169,6 +172,9 @@ int main(int argc, char** argv) {
 #endif
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init(glsl);
+#ifndef __EMSCRIPTEN__
+  fivebar::platform::installQueuedInput(window);  // the web's waits for the page (installWebHandlers)
+#endif
 #ifdef __EMSCRIPTEN__
   if (const unsigned seed = fivebar::platform::fuzzSeedFromUrl()) {
     host.fuzzer = std::make_unique<fivebar::ui::UiFuzzer>(seed);

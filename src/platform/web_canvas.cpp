@@ -2,7 +2,7 @@
 
 #include "platform/app_host.hpp"
 #include "ui/app.hpp"
-#include "ui/input_queue.hpp"
+#include "platform/glfw_input.hpp"
 
 #include <emscripten.h>
 #include <emscripten/html5.h>
@@ -59,14 +59,6 @@ EM_JS(void, detachGlfwTouchListeners, (), {
 
 namespace {
 
-// Every pointer, button and key transition goes through one queue (ui/input_queue.hpp):
-// ImGui 1.86 reads the input state once per frame, so a press and a release between two frames
-// (a quick tap, a click at ~15 fps) would be one frame down at best, and a tap on a tab right
-// after another tab is lost (the pointer moved and pressed in the same frame).
-ui::InputQueue g_input;
-ui::InputQueue::State g_inputState;
-bool g_pointerSeen = false;  // no position before the first move: keep the backend's
-
 struct TouchState {
   std::map<long, fivebar::Vec2> active;  // identifier → canvas px
   bool down = false;                     // one finger on the canvas, as the left button
@@ -76,21 +68,13 @@ struct TouchState {
 };
 TouchState g_touch;
 
-void queueMove(const fivebar::Vec2& p) {
-  g_input.move(static_cast<float>(p.x()), static_cast<float>(p.y()));
-  g_pointerSeen = true;
-}
+// The fingers go to the same input queue as the mouse (glfw_input.hpp).
+void queueMove(const fivebar::Vec2& p) { queuePointer(p.x(), p.y()); }
 
 void fingerUp(bool hidePointer) {
-  if (g_touch.down) g_input.button(0, false);
+  if (g_touch.down) queueButton(0, false);
   g_touch.down = false;
-  if (hidePointer) g_input.move(-FLT_MAX, -FLT_MAX);  // the finger left: nothing stays hovered
-}
-
-void onGlfwCursor(GLFWwindow*, double x, double y) { queueMove(fivebar::Vec2(x, y)); }
-void onGlfwButton(GLFWwindow*, int button, int action, int) { g_input.button(button, action == GLFW_PRESS); }
-void onGlfwKey(GLFWwindow*, int key, int, int action, int) {
-  if (action != GLFW_REPEAT) g_input.key(key, action == GLFW_PRESS);  // ImGui repeats held keys itself
+  if (hidePointer) queuePointer(-FLT_MAX, -FLT_MAX);  // the finger left: nothing stays hovered
 }
 
 // A touch screen (a phone, a tablet): taller hit targets, swipe to scroll (issue 12).
@@ -118,7 +102,7 @@ EM_BOOL onTouch(int type, const EmscriptenTouchEvent* e, void*) {
     const fivebar::Vec2 p = s.active.begin()->second;
     queueMove(p);
     if (!s.down && type == EMSCRIPTEN_EVENT_TOUCHSTART) {
-      g_input.button(0, true);
+      queueButton(0, true);
       s.down = true;
     }
     s.pointer = p;
@@ -199,18 +183,6 @@ void syncTextProxy() {
   g_proxyField = f.id;
 }
 
-void applyInputQueue() {
-  ImGuiIO& io = ImGui::GetIO();
-  g_input.releaseFrame(g_inputState);
-  if (g_pointerSeen) io.MousePos = ImVec2(g_inputState.x, g_inputState.y);
-  for (int i = 0; i < ui::InputQueue::kButtons; ++i) io.MouseDown[i] = g_inputState.buttons[static_cast<std::size_t>(i)];
-  const auto down = [](int k) { return g_inputState.keys[static_cast<std::size_t>(k)]; };
-  for (int k = 0; k < ui::InputQueue::kKeys; ++k) io.KeysDown[k] = down(k);
-  io.KeyCtrl = down(GLFW_KEY_LEFT_CONTROL) || down(GLFW_KEY_RIGHT_CONTROL);
-  io.KeyShift = down(GLFW_KEY_LEFT_SHIFT) || down(GLFW_KEY_RIGHT_SHIFT);
-  io.KeyAlt = down(GLFW_KEY_LEFT_ALT) || down(GLFW_KEY_RIGHT_ALT);
-  io.KeySuper = down(GLFW_KEY_LEFT_SUPER) || down(GLFW_KEY_RIGHT_SUPER);
-}
 
 EM_JS(unsigned, readFuzzSeed, (), {
   try {
@@ -370,11 +342,7 @@ void installWebHandlers() {
   // The pointer, its buttons and the keys go to the queue instead of straight into ImGui
   // (these replace the backend's callbacks; applyInputQueue() feeds ImGui once per frame).
   if (ui::App* app = currentApp()) app->setTouchScreen(jsTouchScreen() != 0);
-  if (GLFWwindow* w = glfwGetCurrentContext()) {
-    glfwSetCursorPosCallback(w, onGlfwCursor);
-    glfwSetMouseButtonCallback(w, onGlfwButton);
-    glfwSetKeyCallback(w, onGlfwKey);
-  }
+  if (GLFWwindow* w = glfwGetCurrentContext()) installQueuedInput(w);
   emscripten_set_touchstart_callback("#canvas", nullptr, EM_TRUE, onTouch);
   emscripten_set_touchmove_callback("#canvas", nullptr, EM_TRUE, onTouch);
   emscripten_set_touchend_callback("#canvas", nullptr, EM_TRUE, onTouch);

@@ -13,10 +13,8 @@ void syncCanvasSize(int& width, int& height);
 void installWebHandlers();
 // Touch: one finger acts as the left mouse button, two fingers pan and pinch-zoom the
 // panel under them. Emscripten 3.1.6's GLFW mishandles touch (no position), so we
-// detach its touch listeners and feed ImGui ourselves. The pointer, the buttons, the fingers
-// and the keys go through one input queue (ui/input_queue.hpp): after the GLFW backend's
-// NewFrame, applyInputQueue() gives ImGui one frame's share of the transitions (issue 12).
-void applyInputQueue();
+// detach its touch listeners and feed ImGui ourselves. The fingers go through the same input
+// queue as the mouse and the keys (glfw_input.hpp).
 // The on-screen keyboard (web/textproxy.js): before ImGui::NewFrame, the DOM text proxy's
 // keys and text go to ImGui (the canvas' own key events are dropped while it has the focus, so
 // nothing is typed twice); after App::frame, the proxy opens for a field that became active and
