@@ -286,6 +286,7 @@ class App {
   // issue 12: legends [mechanism, joint]: -1 automatic, 0 folded, 1 unfolded by the student
   int legendChoice_[2] = {-1, -1};
   bool legendOpen_[2] = {false, false};
+  bool legendCompact_[2] = {false, false};  // the folded button shrunk to "▸" (no room for its name)
   Rect legendHeader_[2];
   int clippedTexts_ = 0, coveredMarkers_ = 0;        // counted while drawing the frame
   float statusContentH_ = 0.0f;  // px the status line took in the last frame (it wraps on a phone)

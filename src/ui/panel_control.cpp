@@ -156,7 +156,7 @@ void App::drawKinematicsTab() {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("kin.inverse_tip"));
   if (running) {
     ImGui::PushStyleColor(ImGuiCol_Text, col4(palette(opt_.theme).warning));
-    ImGui::TextWrapped("%s", tr("kin.running"));
+    textWrappedF("%s", tr("kin.running"));
     ImGui::PopStyleColor();
   }
   ImGui::Separator();
@@ -237,12 +237,12 @@ void App::drawKinematicsTab() {
   if (ImGui::SliderFloat(trLabel("kin.size_q", "size_q").c_str(), &sq, 0.1f, 10.0f, "%.2f×", ImGuiSliderFlags_Logarithmic))
     opt_.ellipseScaleQ = sq;
   ImGui::Separator();
-  ImGui::TextWrapped("%s", tr("kin.ellipses_note"));
+  textWrappedF("%s", tr("kin.ellipses_note"));
 }
 
 void App::drawDesignTab() {
   Design d = lab_.design();
-  ImGui::TextWrapped("%s", tr("design.intro"));
+  textWrappedF("%s", tr("design.intro"));
   double* len[5] = {&d.l1, &d.l2, &d.l3, &d.l4, &d.l5};
   const char* names[5] = {"l1 (A1B1)", "l2 (B1P)", "l3 (B2P)", "l4 (A2B2)", "design.l5"};
   bool changed = false;
@@ -280,7 +280,7 @@ void App::drawDesignTab() {
 
 void App::drawDynamicsTab() {
   DynamicsParams p = lab_.model().dynamics;
-  ImGui::TextWrapped("%s", tr("dyn.intro"));
+  textWrappedF("%s", tr("dyn.intro"));
   bool changed = false;
   for (int i = 0; i < 4; ++i) {
     char label[96];
@@ -375,7 +375,7 @@ void App::drawJacobianTab() {
              tr("jac.missing"));
   auto wrapped = [](ImU32 c, const char* text) {
     ImGui::PushStyleColor(ImGuiCol_Text, col4(c));
-    ImGui::TextWrapped("%s", text);
+    textWrappedF("%s", text);
     ImGui::PopStyleColor();
   };
   if (!k.J) wrapped(pal.parallel, tr("jac.no_j"));
@@ -392,7 +392,7 @@ void App::drawJacobianTab() {
   textWrappedF(tr("jac.statics"), f.x(), f.y());
   if (f.norm() == 0.0) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
-    ImGui::TextWrapped("%s", tr("jac.no_force"));
+    textWrappedF("%s", tr("jac.no_force"));
     ImGui::PopStyleColor();
   } else if (st.result == StaticsCase::Unique) {
     textWrappedF("τ = −Jᵀf = (%+.6f, %+.6f) N·m   (eq. 4)", st.tau.x(), st.tau.y());
@@ -407,7 +407,7 @@ void App::drawJacobianTab() {
   }
   drawSetpointStatics();
   ImGui::Separator();
-  ImGui::TextWrapped("%s", tr("jac.properties"));
+  textWrappedF("%s", tr("jac.properties"));
   const bool serial = status_.kind == SingularityKind::Serial || status_.kind == SingularityKind::Both;
   const bool parallel = status_.kind == SingularityKind::Parallel || status_.kind == SingularityKind::Both;
   for (int i = 0; i < 8; ++i) {

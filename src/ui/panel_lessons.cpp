@@ -95,16 +95,16 @@ void App::drawLessonBanner() {
                      ImGui::CalcTextSize(checkLine.c_str(), nullptr, false, wrapW).y + ImGui::GetFrameHeight() +
                      2.0f * style.ItemSpacing.y + 2.0f * style.WindowPadding.y + 2.0f;
   ImGui::BeginChild("##lesson", ImVec2(0, boxH), true, ImGuiWindowFlags_NoScrollbar);
-  ImGui::TextWrapped("%s", title.c_str());
+  textWrappedF("%s", title.c_str());
   if (attached) {
     const ImU32 col = check.holds ? pal.ok : pal.warning;
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(col));
-    ImGui::TextWrapped("%s", checkLine.c_str());
+    textWrappedF("%s", checkLine.c_str());
     ImGui::PopStyleColor();
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("lesson.live_tip"));
   } else {
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(pal.warning));
-    ImGui::TextWrapped("%s", checkLine.c_str());
+    textWrappedF("%s", checkLine.c_str());
     ImGui::PopStyleColor();
   }
   mark("lesson.check");
@@ -123,7 +123,7 @@ void App::drawLessonBanner() {
 // its robot's name; a lesson of the other robot switches the robot when it starts (its file
 // holds the robot, as a loaded scenario does).
 void App::drawLessonsTab() {
-  ImGui::TextWrapped("%s", tr("lessons.intro"));
+  textWrappedF("%s", tr("lessons.intro"));
   const Robot shown = lab_.robot();
   bool picked = false;  // a lesson chosen this frame: its text and buttons are scrolled into view
   for (const Robot group : {shown, shown == Robot::Rrr ? Robot::FiveBar : Robot::Rrr}) {
@@ -153,8 +153,8 @@ void App::drawLessonsTab() {
   const Lesson* sel = findAnyLesson(selectedLesson_);
   if (!sel) return;
   ImGui::Separator();
-  ImGui::TextWrapped("%s", lessonText(*sel, "text").c_str());
-  ImGui::TextWrapped(tr("lessons.watch"), lessonText(*sel, "watch").c_str());
+  textWrappedF("%s", lessonText(*sel, "text").c_str());
+  textWrappedF(tr("lessons.watch"), lessonText(*sel, "watch").c_str());
   if (sel->scenario.robot != shown)
     textWrappedDisabledF("%s", tr(sel->scenario.robot == Robot::Rrr ? "lessons.robot_switch_rrr" : "lessons.robot_switch_fivebar"));
   if (ImGui::Button(trLabel("lessons.start", "lesson_start").c_str())) loadLesson(sel->id);

@@ -25,6 +25,7 @@ constexpr double kForceArrowMetresPerNewton = 0.012;
 constexpr double kMaxArrowMetres = 0.25;
 constexpr double kLegendMarkerRadiusPx = 8.0;  // a marker's drawn radius plus a margin (× UI scale)
 constexpr int kLegendSlideSteps = 8;              // places tried along a row for the folded legend
+constexpr const char* kLegendCompactLabel = "▸";  // the folded legend's button where its name has no room
 constexpr double kLegendMaxShare = 0.3;        // an unfolded legend takes at most this part of a panel
 
 void drawRobot(const Canvas& c, const Design& d, const Pose& s, ImU32 link, ImU32 joint, ImU32 outline,
@@ -252,7 +253,8 @@ void App::drawLegend(bool mechanism, const Rect& r, const std::vector<Vec2>& mar
   float w = 0;
   for (int i = 0; i < n; ++i) w = std::max(w, ImGui::CalcTextSize(tr(items[i].name)).x);
   const std::string header = std::string(tr("opt.legend")) + "  ▾";
-  const float headerW = smallButtonWidth(header.c_str()), headerH = ImGui::GetFrameHeight();
+  float headerW = smallButtonWidth(header.c_str());
+  const float headerH = ImGui::GetFrameHeight();
   const float boxW = std::max(w + 44.0f * s, headerW), boxH = headerH + n * lh + 8.0f * s;
   const float margin = 6.0f * s, ticks = 24.0f * s;  // the bottom row holds the axis tick labels
   const float fitH = ImGui::GetFrameHeight() + 8.0f * s;
@@ -296,24 +298,29 @@ void App::drawLegend(bool mechanism, const Rect& r, const std::vector<Vec2>& mar
     if (legendChoice_[which] == -1) open = placed && share <= kLegendMaxShare;
     if (open && !placed) box = corners(boxW, boxH).front();  // unfolded by the student
   }
-  if (!open) {
-    placed = false;
-    for (const Rect& c : corners(headerW, headerH))
-      if (inside(c) && covers(c) == 0) { box = c; placed = true; break; }
-    // a small panel full of markers (a 360 px phone): the button slides along the bottom row,
-    // then along the top one under the Fit button, to the first place that covers none and
-    // meets no text of the panel
-    for (int row = 0; row < 2 && !placed; ++row)
-      for (int k = 1; k < kLegendSlideSteps && !placed; ++k) {
-        const double x = r.min.x() + margin + (r.size().x() - 2.0 * margin - headerW) * k / kLegendSlideSteps;
+  // The folded legend: its header button at a corner; on a small panel full of markers (a
+  // 360 px phone) it slides along the bottom row, then the top one under Fit, to the first
+  // place that covers none and meets no text; where none is free, the button shrinks to "▸".
+  auto placeHeader = [&](float bw) {
+    for (const Rect& c : corners(bw, headerH))
+      if (inside(c) && covers(c) == 0) { box = c; return true; }
+    for (int row = 0; row < 2; ++row)
+      for (int k = 1; k < kLegendSlideSteps; ++k) {
+        const double x = r.min.x() + margin + (r.size().x() - 2.0 * margin - bw) * k / kLegendSlideSteps;
         const double y = row == 0 ? r.max.y() - ticks - headerH : r.min.y() + fitH;
-        const Rect c{Vec2(x, y), Vec2(x + headerW, y + headerH)};
+        const Rect c{Vec2(x, y), Vec2(x + bw, y + headerH)};
         bool meets = false;
         for (const Rect& a : avoid)
           meets = meets || (c.min.x() < a.max.x() && a.min.x() < c.max.x() && c.min.y() < a.max.y() && a.min.y() < c.max.y());
-        if (!meets && inside(c) && covers(c) == 0) { box = c; placed = true; }
+        if (!meets && inside(c) && covers(c) == 0) { box = c; return true; }
       }
-    if (!placed) box = corners(headerW, headerH).front();
+    return false;
+  };
+  legendCompact_[which] = false;
+  if (!open && !placeHeader(headerW)) {
+    legendCompact_[which] = true;
+    headerW = smallButtonWidth(kLegendCompactLabel);
+    if (!placeHeader(headerW)) box = corners(headerW, headerH).front();
   }
   legendOpen_[which] = open;
   legendHeader_[which] = Rect{box.min, Vec2(box.min.x() + headerW, box.min.y() + headerH)};
@@ -353,10 +360,12 @@ void App::drawLegend(bool mechanism, const Rect& r, const std::vector<Vec2>& mar
 // The legend's fold / unfold button (after the canvas, like Fit, so that it takes the click).
 void App::drawLegendButton(bool mechanism) {
   const int which = mechanism ? 0 : 1;
-  const std::string label = std::string(tr("opt.legend")) + (legendOpen_[which] ? "  ▾" : "  ▸") +
-                            (mechanism ? "###legend_mech" : "###legend_joint");
+  const std::string shown = legendCompact_[which] ? std::string(kLegendCompactLabel)
+                                                  : std::string(tr("opt.legend")) + (legendOpen_[which] ? "  ▾" : "  ▸");
+  const std::string label = shown + (mechanism ? "###legend_mech" : "###legend_joint");
   ImGui::SetCursorScreenPos(toIm(legendHeader_[which].min));
   if (ImGui::SmallButton(label.c_str())) legendChoice_[which] = legendOpen_[which] ? 0 : 1;
+  if (legendCompact_[which] && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("opt.legend"));
   mark(mechanism ? "legend.mechanism.button" : "legend.joint.button");
 }
 

@@ -38,7 +38,7 @@ rrr::Vec3 vec(const std::array<double, 3>& a) { return rrr::Vec3(a[0], a[1], a[2
 void App::drawRrrDynamicsTab() {
   const Palette& pal = palette(opt_.theme);
   rrr::DynamicsParams p = lab_.rrrSetup().dynamics;
-  ImGui::TextWrapped("%s", tr("rrrdyn.intro"));
+  textWrappedF("%s", tr("rrrdyn.intro"));
   bool changed = false;
   auto marker = [&](const char* prefix) { return [this, prefix](int i) { mark(prefix + std::to_string(i + 1)); }; };
   static const char* const kL1[3] = {"A1B1", "A2B2", "A3B3"};
@@ -143,7 +143,7 @@ void App::drawRrrControlTab() {
 void App::drawRrrSetpointEntry() {
   const double k = opt_.degrees ? 180.0 / kPi : 1.0;
   const rrr::Vec3 sp = lab_.rrrSimState().setpoint;  // the run's (the document's at t = 0)
-  ImGui::TextWrapped("%s", tr(opt_.degrees ? "rrrdyn.setpoint_deg" : "rrrdyn.setpoint_rad"));
+  textWrappedF("%s", tr(opt_.degrees ? "rrrdyn.setpoint_deg" : "rrrdyn.setpoint_rad"));
   std::array<double, 3> t = arr(sp * k);
   static const char* const kNames[3] = {"θ1d", "θ2d", "θ3d"};
   const bool e = numberFields3(nullptr, "rrr_sp", t, kNames, "%.6g", 6.0f,
@@ -169,7 +169,7 @@ void App::drawRrrSetpointEntry() {
 
 void App::drawRrrWrenchEntry() {
   const Palette& pal = palette(opt_.theme);
-  ImGui::TextWrapped("%s", tr("rrrdyn.wrench_title"));
+  textWrappedF("%s", tr("rrrdyn.wrench_title"));
   const rrr::Vec3 applied = lab_.rrrSimState().wrench;  // the run's, as the statics use
   if (!rrrWrenchDraftEdited_) rrrWrenchDraft_ = applied;
   std::array<double, 3> w = arr(rrrWrenchDraft_);

@@ -31,7 +31,7 @@ constexpr float kLSliderMax = 1.0f;    // m
 
 // A 3×3 matrix with a title, "—" when undefined.
 void matrix3(const char* id, const char* title, const rrr::Mat3* m, const char* missing) {
-  ImGui::TextWrapped("%s", title);
+  textWrappedF("%s", title);
   if (!m) {
     textWrappedDisabledF("%s", missing);
     return;
@@ -181,7 +181,7 @@ void App::drawRrrKinematicsTab() {
 void App::drawRrrDesignTab() {
   rrr::Design d = lab_.rrrDesign();
   bool changed = false;
-  ImGui::TextWrapped("%s", tr("rrr.design_intro"));
+  textWrappedF("%s", tr("rrr.design_intro"));
   for (std::size_t i = 0; i < 3; ++i) {
     ImGui::PushID(static_cast<int>(i));
     ImGui::Text(tr("rrr.leg"), i + 1);
@@ -222,7 +222,7 @@ void App::drawRrrDesignTab() {
   const Message* m = lab_.lastMessage();
   if (m && m->severity == Severity::Error && m->text.rfind("design not applied", 0) == 0) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(palette(opt_.theme).error));
-    ImGui::TextWrapped("%s", trText(m->text).c_str());
+    textWrappedF("%s", trText(m->text).c_str());
     ImGui::PopStyleColor();
   }
 }
@@ -251,7 +251,7 @@ void App::drawRrrJacobianTab() {
   mark("rrr.L.reset");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("rrr.L_reset_tip"));
   ImGui::Text("det A_h = det A / L = %+.4e m³", K.detAh);
-  ImGui::TextWrapped("%s", tr("rrr.sigma_title"));
+  textWrappedF("%s", tr("rrr.sigma_title"));
   sigmaText(K.sigma, K.sigmaUnbounded);
   mark("rrr.sigma");
   if (K.sigmaUnbounded == 0 && K.sigma(2) > 0.0) ImGui::Text(tr("rrr.condition"), K.sigma(0) / K.sigma(2));
@@ -286,7 +286,7 @@ void App::drawRrrJacobianTab() {
   // L-free answer
   ImGui::Separator();
   const rrr::TranslationalEllipses& T = lab_.rrrTranslational();
-  ImGui::TextWrapped("%s", tr("rrr.without_L"));
+  textWrappedF("%s", tr("rrr.without_L"));
   if (T.velocityDefined)
     textWrappedF(tr("rrr.ev_axes"), T.velocity.major.length, T.velocity.minor.length);
   else

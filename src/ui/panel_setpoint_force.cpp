@@ -24,7 +24,7 @@ ImVec4 col4(ImU32 c) { return ImGui::ColorConvertU32ToFloat4(c); }
 const char* kindText(SetpointSource s) { return tr(s == SetpointSource::Serial ? "word.serial" : "word.parallel"); }
 void wrappedColored(ImU32 c, const char* text) {
   ImGui::PushStyleColor(ImGuiCol_Text, col4(c));
-  ImGui::TextWrapped("%s", text);
+  textWrappedF("%s", text);
   ImGui::PopStyleColor();
 }
 }  // namespace
@@ -34,7 +34,7 @@ void App::drawSetpointEntry() {
   const double k = opt_.degrees ? 180.0 / kPi : 1.0;
   const Vec2 sp = lab_.setpoint();
   const SetpointPlace place = locateSetpoint(lab_.design(), sp, lab_.branch().assembly);
-  ImGui::TextWrapped("%s", tr("sp.title"));
+  textWrappedF("%s", tr("sp.title"));
   double t1 = sp.x() * k, t2 = sp.y() * k;
   const bool e1 = numberField("θ1d##c", t1, "%.6f");
   mark("setpoint.theta1");

@@ -63,7 +63,7 @@ void App::drawStatusLine() {
       const std::string shown = trText(rm->text);
       fitsR(shown.c_str());
       ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(messageColour(*rm, lab_.wallClock(), pal)));
-      ImGui::TextWrapped("%s", shown.c_str());  // a long message wraps on its own lines
+      textWrappedF("%s", shown.c_str());  // a long message wraps on its own lines
       ImGui::PopStyleColor();
     }
     statusContentH_ = ImGui::GetCursorPosY() - ImGui::GetStyle().ItemSpacing.y;
@@ -128,7 +128,7 @@ void App::drawStatusLine() {
     const std::string shown = trText(m->text);
     fits(shown.c_str());
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(messageColour(*m, lab_.wallClock(), pal)));
-    ImGui::TextWrapped("%s", shown.c_str());  // a long message wraps on its own lines
+    textWrappedF("%s", shown.c_str());  // a long message wraps on its own lines
     ImGui::PopStyleColor();
   }
   // The height the line took, for the next frame's layout (1 line on a wide screen).

@@ -3,6 +3,7 @@
 #include <imgui.h>
 #include <imgui_internal.h>  // FindRenderedTextEnd: the shown part of a label
 
+#include <algorithm>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -21,13 +22,50 @@ std::unordered_map<ImGuiID, double>& pendingEdits() {
 }  // namespace
 
 namespace {
-void wrappedV(ImU32 col, bool colored, const char* fmt, va_list args) {
-  char buf[1024];
-  std::vsnprintf(buf, sizeof buf, fmt, args);
-  if (colored) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(col));
+// Lines broken at spaces only: ImGui 1.86 also breaks after '.' and ',', which cut numbers in
+// two ("0.\n812"). One text item with the breaks as newlines (the lines keep ImGui's line
+// height); a word longer than the line is left to ImGui's own wrap.
+void textAtSpaces(const std::string& text) {
+  const float width = ImGui::GetContentRegionAvail().x;
+  std::string out, line;
+  out.reserve(text.size() + 8);
+  const auto endLine = [&] {
+    out += line;
+    line.clear();
+  };
+  std::size_t i = 0;
+  while (i <= text.size()) {
+    const std::size_t j = std::min(text.find_first_of(" \n", i), text.size());
+    const std::string word = text.substr(i, j - i);
+    const std::string next = line.empty() ? word : line + " " + word;
+    if (!line.empty() && ImGui::CalcTextSize(next.c_str()).x > width) {
+      endLine();
+      out += '\n';
+      line = word;
+    } else {
+      line = next;
+    }
+    if (j < text.size() && text[j] == '\n') {
+      endLine();
+      out += '\n';
+    }
+    i = j + 1;
+  }
+  endLine();
   ImGui::PushTextWrapPos(0.0f);
-  ImGui::TextUnformatted(buf);
+  ImGui::TextUnformatted(out.c_str(), out.c_str() + out.size());
   ImGui::PopTextWrapPos();
+}
+
+void wrappedV(ImU32 col, bool colored, const char* fmt, va_list args) {
+  va_list again;
+  va_copy(again, args);
+  const int n = std::vsnprintf(nullptr, 0, fmt, args);
+  std::string buf(n > 0 ? static_cast<std::size_t>(n) : 0, '\0');
+  if (n > 0) std::vsnprintf(&buf[0], buf.size() + 1, fmt, again);
+  va_end(again);
+  if (colored) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(col));
+  textAtSpaces(buf);
   if (colored) ImGui::PopStyleColor();
 }
 }  // namespace

@@ -25,7 +25,6 @@ struct Viewport {
 // extremes: 360×640 at DPR 3, 2560×1440, and a laptop at DPR 2.
 constexpr Viewport kViewports[] = {{1170, 2532, 3.0f}, {1640, 2360, 2.0f}, {1280, 800, 1.0f}, {1920, 1080, 1.0f},
                                    {1080, 1920, 3.0f}, {2560, 1440, 1.0f}, {2560, 1600, 2.0f}};
-constexpr Viewport kPhone360 = kViewports[4];
 
 struct ImGuiFixture {
   ImGuiContext* ctx = nullptr;
@@ -141,9 +140,7 @@ TEST_CASE("layout: no text cut off and no legend over a marker — every tab —
         INFO(v.width << "×" << v.height << " DPR " << v.scale << ", " << lang << ", lesson " << l.id << ", cut in " << s["ui"]["clipped_in"]
                      << ", covered in " << s["ui"]["covered_in"]);
         CHECK(s["ui"]["clipped_texts"] == 0);
-        // Open (issue 12): at 360×640 the 3-RRR's mechanism plane of a control lesson is about
-        // 190 CSS px wide and full of markers; its folded legend button finds no free place.
-        if (!(v.width == kPhone360.width && l.id.rfind("rrr-", 0) == 0)) CHECK(s["ui"]["covered_markers"] == 0);
+        CHECK(s["ui"]["covered_markers"] == 0);
       }
       // The 3-RRR's tabs and planes, in both kinematics modes (the inverse one lists 8 solutions).
       REQUIRE(app.lab().setRobot(Robot::Rrr));
