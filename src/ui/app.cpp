@@ -19,7 +19,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
-#include <cstring>
 
 namespace fivebar::ui {
 
@@ -345,13 +344,11 @@ std::string App::fittedTitle(const char* key, const char* id, float windowWidth)
   return shown + "###" + id;
 }
 
-// Inside a window begun with fittedTitle: its whole title while the pointer is on its
-// shortened title bar (or a finger holds it).
-void App::titleTooltip() {
+// Inside the window begun with fittedTitle(…, id, …): its whole title while the pointer is on
+// its shortened title bar (or a finger holds it).
+void App::titleTooltip(const char* id) {
   const ImGuiWindow* w = ImGui::GetCurrentWindowRead();
-  const char* id = std::strstr(w->Name, "###");
-  if (!id) return;
-  const auto it = titleFull_.find(id + 3);
+  const auto it = titleFull_.find(id);
   if (it == titleFull_.end() || it->second.empty()) return;
   if (ImGui::IsMouseHoveringRect(w->TitleBarRect().Min, w->TitleBarRect().Max, false) &&
       ImGui::IsWindowHovered(ImGuiHoveredFlags_AllowWhenBlockedByActiveItem))
@@ -428,7 +425,7 @@ void App::layoutAndDraw() {
   place(0, 0, mechW, panelH);
   const std::string mechTitle = fittedTitle(rrrRobot ? "panel.mechanism_rrr" : "panel.mechanism", "mechanism", mechW);
   if (ImGui::Begin(mechTitle.c_str(), nullptr, fixed | ImGuiWindowFlags_NoScrollbar)) {
-    titleTooltip();
+    titleTooltip("mechanism");
     rrrRobot ? drawRrrMechanismPanel() : drawMechanismPanel();
     countOverflow();
   }
@@ -438,7 +435,7 @@ void App::layoutAndDraw() {
       fittedTitle(rrrRobot ? (opt_.degrees ? "panel.joint_rrr_deg" : "panel.joint_rrr_rad")
                            : (opt_.degrees ? "panel.joint_deg" : "panel.joint_rad"), "joint", areaW - mechW);
   if (ImGui::Begin(jointTitle.c_str(), nullptr, fixed | ImGuiWindowFlags_NoScrollbar)) {
-    titleTooltip();
+    titleTooltip("joint");
     rrrRobot ? drawRrrJointPanel() : drawJointPanel();
     countOverflow();
   }
@@ -448,7 +445,7 @@ void App::layoutAndDraw() {
     place(0, panelH, areaW, plotsH);
     const std::string plotsTitle = fittedTitle("panel.plots", "plots", areaW);
     if (ImGui::Begin(plotsTitle.c_str(), nullptr, fixed | ImGuiWindowFlags_NoScrollbar)) {
-      titleTooltip();
+      titleTooltip("plots");
       drawPlotsWindow();
       countOverflow();
     }
@@ -458,7 +455,7 @@ void App::layoutAndDraw() {
   else place(areaW, 0, ctrlW, h);
   const std::string controlTitle = fittedTitle("panel.control", "control", portrait ? ds.x : ctrlW);
   if (ImGui::Begin(controlTitle.c_str(), nullptr, fixed)) {
-    titleTooltip();
+    titleTooltip("control");
     drawControlPanel();
     countOverflow();
   }
@@ -691,14 +688,15 @@ std::string App::stateJson() const {
     auto rgb = [](ImU32 c) { return json{c & 0xFF, (c >> 8) & 0xFF, (c >> 16) & 0xFF}; };
     j["colors"] = {{"serial", rgb(pal.serial)}, {"parallel", rgb(pal.parallel)}, {"canvas", rgb(pal.canvas)}};
   }
-  if (const Lesson* l = lab_.lesson())
+  if (const Lesson* l = lab_.lesson()) {
+    const std::string check = lab_.lessonAttached() ? lab_.lessonCheck().text : std::string(kLessonDetachedNote);
     j["lesson"] = {{"id", l->id}, {"attached", lab_.lessonAttached()},
                    {"holds", lab_.lessonAttached() && lab_.lessonCheck().holds},
-                   {"check", lab_.lessonAttached() ? lab_.lessonCheck().text : std::string(kLessonDetachedNote)},
-                   // as the panel shows it and the live region says it, in the lab's language
-                   {"check_shown", trText(lab_.lessonAttached() ? lab_.lessonCheck().text : std::string(kLessonDetachedNote))}};
-  else
+                   {"check", check},
+                   {"check_shown", trText(check)}};  // as the panel shows it and the live region says it
+  } else {
     j["lesson"] = nullptr;
+  }
   j["undo"] = {{"undo", lab_.undoCount()}, {"redo", lab_.redoCount()}};
   j["robot"] = robotName(lab_.robot());
   j["rrr"] = rrrStateJson(lab_);

@@ -174,7 +174,7 @@ class App {
   void drawLegendButton(bool mechanism);
   void countOverflow();
   std::string fittedTitle(const char* key, const char* id, float windowWidth);
-  void titleTooltip();
+  void titleTooltip(const char* id);
   void applyActiveText(const std::string& utf8);
   void speakChanges();  // screen readers: announcements and the state description  // the current window's items wider than its box → clippedTexts_
   // issue 13: classification, proximity map, force draft, welcome card

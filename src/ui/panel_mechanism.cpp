@@ -258,6 +258,10 @@ void App::drawLegend(bool mechanism, const Rect& r, const std::vector<Vec2>& mar
   const float boxW = std::max(w + 44.0f * s, headerW), boxH = headerH + n * lh + 8.0f * s;
   const float margin = 6.0f * s, ticks = 24.0f * s;  // the bottom row holds the axis tick labels
   const float fitH = ImGui::GetFrameHeight() + 8.0f * s;
+  // a place that meets a text drawn on the panel is not free
+  auto meetsText = [&](const Rect& b) {
+    return std::any_of(avoid.begin(), avoid.end(), [&](const Rect& a) { return b.overlaps(a); });
+  };
   auto corners = [&](float bw, float bh) {
     std::vector<Rect> c;
     const double x0 = r.min.x() + margin, x1 = r.max.x() - margin - bw;
@@ -266,13 +270,9 @@ void App::drawLegend(bool mechanism, const Rect& r, const std::vector<Vec2>& mar
     c.push_back(Rect{Vec2(x0, yt), Vec2(x0 + bw, yt + bh)});
     c.push_back(Rect{Vec2(x1, yb), Vec2(x1 + bw, yb + bh)});
     if (!opt_.showMap) c.push_back(Rect{Vec2(x1, r.min.y() + fitH), Vec2(x1 + bw, r.min.y() + fitH + bh)});
-    std::vector<Rect> free;  // a corner that meets a text drawn on the panel is not free
-    for (const Rect& b : c) {
-      bool meets = false;
-      for (const Rect& a : avoid)
-        meets = meets || (b.min.x() < a.max.x() && a.min.x() < b.max.x() && b.min.y() < a.max.y() && a.min.y() < b.max.y());
-      if (!meets) free.push_back(b);
-    }
+    std::vector<Rect> free;
+    for (const Rect& b : c)
+      if (!meetsText(b)) free.push_back(b);
     if (free.empty()) free.push_back(c.front());
     return free;
   };
@@ -309,10 +309,7 @@ void App::drawLegend(bool mechanism, const Rect& r, const std::vector<Vec2>& mar
         const double x = r.min.x() + margin + (r.size().x() - 2.0 * margin - bw) * k / kLegendSlideSteps;
         const double y = row == 0 ? r.max.y() - ticks - headerH : r.min.y() + fitH;
         const Rect c{Vec2(x, y), Vec2(x + bw, y + headerH)};
-        bool meets = false;
-        for (const Rect& a : avoid)
-          meets = meets || (c.min.x() < a.max.x() && a.min.x() < c.max.x() && c.min.y() < a.max.y() && a.min.y() < c.max.y());
-        if (!meets && inside(c) && covers(c) == 0) { box = c; return true; }
+        if (!meetsText(c) && inside(c) && covers(c) == 0) { box = c; return true; }
       }
     return false;
   };

@@ -15,16 +15,18 @@ extern const int kLanguageSourceCount;
 
 namespace {
 
+using PhraseList = std::vector<std::pair<std::string, std::string>>;
+
 struct Table {
   std::string code, name;
   std::map<std::string, std::string> text;
   // The "msg.*" entries as (English phrase, this language's phrase), longest English first.
-  std::vector<std::pair<std::string, std::string>> phrases;
+  PhraseList phrases;
   // The "editname.*" entries (the session's one-word edit names: "design", "L", "load "), the
   // same way; replaced only right after "undone: " or "redone: ", where the session puts an
   // edit's name (as phrases anywhere, "L" or "mode" would hit inside other messages). Names of
   // several words ("drag θ", "assembly mode") are "msg.*" phrases.
-  std::vector<std::pair<std::string, std::string>> editNames;
+  PhraseList editNames;
 };
 
 struct Tables {
@@ -34,8 +36,6 @@ struct Tables {
   std::string currentCode = "en";
   std::vector<std::string> editNamePrefixes;  // English "undone: ", "redone: "
 };
-
-using PhraseList = std::vector<std::pair<std::string, std::string>>;
 
 void addPhrases(const Table& en, Table& tab, const char* prefix, PhraseList& out) {
   for (const auto& [key, english] : en.text) {

@@ -15,6 +15,9 @@ struct Rect {
   bool contains(const Vec2& p) const {
     return p.x() >= min.x() && p.y() >= min.y() && p.x() < max.x() && p.y() < max.y();
   }
+  bool overlaps(const Rect& o) const {
+    return min.x() < o.max.x() && o.min.x() < max.x() && min.y() < o.max.y() && o.min.y() < max.y();
+  }
 };
 
 struct Box {

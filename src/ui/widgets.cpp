@@ -109,9 +109,7 @@ bool numberField(const char* label, double& v, const char* fmt, float widthEm) {
   const char* shownEnd = ImGui::FindRenderedTextEnd(label);
   std::string above;
   if (shownEnd != label && numberFieldWidth(label, widthEm) > ImGui::GetContentRegionAvail().x) {
-    ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextUnformatted(label, shownEnd);
-    ImGui::PopTextWrapPos();
+    textAtSpaces(std::string(label, shownEnd));
     const char* idPart = std::strstr(label, "###");
     above = idPart ? std::string(idPart) : "##" + std::string(label);  // the field alone
   }

@@ -93,7 +93,6 @@ TEST_CASE("layout: a window title too long for its bar shows its name and the wh
   runFrames(desk, 3, kViewports[3].scale);
   s = state(desk);
   CHECK(s["ui"]["short_titles"].empty());
-  setLanguage("en");
 }
 
 TEST_CASE("layout: lab.lang es in a file shows Spanish — a saved file keeps it — xx is refused") {
