@@ -40,11 +40,25 @@ if(EMSCRIPTEN)
               ${_im}/backends/imgui_impl_opengl3.cpp)
   target_compile_definitions(imgui_backend_web PUBLIC IMGUI_IMPL_OPENGL_ES3)
   target_link_libraries(imgui_backend_web PUBLIC imgui_core)
-  # Size (issue 12: wasm + js within 450 KB gzip): the file formats and the session, off the
-  # frame's hot path, are built for size. The UI and ImGui at -Os too saved 40 KB more but
-  # doubled the frame time at 20x speed (4.2 -> 8.6 ms): they and the core keep -O3.
-  foreach(_t fivebar_io fivebar_session)
+  # Size (issue 12: wasm + js within 450 KB gzip): what runs off the frame's hot path is built
+  # for size: the file formats, the session, the GL backend, ImGui's widgets and windows, and
+  # the UI's panels. What the frame spends its time in keeps -O3: the core (its steps), ImGui's
+  # draw lists (polylines, text) and the UI files that draw loci, planes and plots point by point.
+  # Measured (scripts/bench.sh's browser part): 628 -> 584 KB gzip; frame CPU at 20x 2.7 -> 2.8 ms.
+  # Tried and dropped: the core's cold files at -Os (the wasm grew 34 KB: Eigen out of line),
+  # binaryen at -Os (-10 KB, 20x frame 2.8 -> 3.5 ms), emmalloc (-3 KB, first frame +350 ms).
+  foreach(_t fivebar_io fivebar_session imgui_backend_web)
     target_compile_options(${_t} PRIVATE -Os)
+  endforeach()
+  set_source_files_properties(${_im}/imgui.cpp ${_im}/imgui_widgets.cpp ${_im}/imgui_tables.cpp
+                              TARGET_DIRECTORY imgui_core PROPERTIES COMPILE_OPTIONS -Os)
+  set(_ui_hot draw2d draw_sink panel_plots plot_series plot_decimate plot_window workspace_fill
+              proximity_shading ticks view panel_mechanism panel_joint panel_rrr_planes)
+  foreach(_src ${FIVEBAR_UI_SOURCES})
+    get_filename_component(_name "${_src}" NAME_WE)
+    if(NOT _name IN_LIST _ui_hot)
+      set_source_files_properties("${_src}" PROPERTIES COMPILE_OPTIONS -Os)
+    endif()
   endforeach()
   add_executable(fivebar_web src/platform/glfw_main.cpp src/platform/glfw_input.cpp src/platform/web_canvas.cpp)
   target_link_libraries(fivebar_web PRIVATE fivebar_ui imgui_backend_web fivebar_flags)

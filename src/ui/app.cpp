@@ -28,17 +28,20 @@ const char* kTabNames[kTabCount] = {"Kinematics", "Design", "Dynamics", "Control
 
 std::string signText(Sign g) { return std::string(1, signChar(g)); }
 
-nlohmann::json vec(const Vec2& v) { return {v.x(), v.y()}; }
+// The state JSON is built in insertion order, with the JSON type the file formats use: one
+// nlohmann type in the web app, not two (issue 12: size).
+using json = nlohmann::ordered_json;
 
-nlohmann::json viewJson(const View2D& v) { return {{"center", vec(v.center)}, {"ppu", v.pixelsPerUnit}}; }
+json vec(const Vec2& v) { return {v.x(), v.y()}; }
 
-nlohmann::json vec3(const rrr::Vec3& v) { return {v(0), v(1), v(2)}; }
+json viewJson(const View2D& v) { return {{"center", vec(v.center)}, {"ppu", v.pixelsPerUnit}}; }
+
+json vec3(const rrr::Vec3& v) { return {v(0), v(1), v(2)}; }
 
 // The 3-RRR's part of the state (issue 15): its setup, pose, labels, solutions, Jacobians
 // at L, the slices and the statics. Computed for the five-bar too (the default 3-RRR is kept
 // in the document), so the keys are always there.
-nlohmann::json rrrStateJson(const Session& lab) {
-  using nlohmann::json;
+json rrrStateJson(const Session& lab) {
   const RrrScenario& sc = lab.rrrSetup();
   const rrr::Design& d = sc.design;
   const rrr::Pose& p = lab.rrrPose();
@@ -585,7 +588,6 @@ void App::applyDisplay(const LabSettings& l, bool viewsOnly) {
 }
 
 std::string App::stateJson() const {
-  using nlohmann::json;
   const Design& d = lab_.design();
   const Pose& s = lab_.pose();
   const Kinetostatics& k = lab_.kinetostatics();

@@ -51,7 +51,7 @@ Tables build() {
   for (int i = 0; i < kLanguageSourceCount; ++i) {
     Table tab;
     tab.code = kLanguageSources[i].code;
-    const nlohmann::json j = nlohmann::json::parse(kLanguageSources[i].json, nullptr, false);
+    const nlohmann::ordered_json j = nlohmann::ordered_json::parse(kLanguageSources[i].json, nullptr, false);
     if (!j.is_object()) continue;  // a broken file: the test of the tables names it
     for (auto it = j.begin(); it != j.end(); ++it)
       if (it.value().is_string()) tab.text[it.key()] = it.value().get<std::string>();
