@@ -187,6 +187,7 @@ void App::frame(double elapsedSeconds) {
   clippedTexts_ = coveredMarkers_ = 0;
   clippedWhere_.clear();
   coveredWhere_.clear();
+  for (LabelLayout& l : planeLabels_) l.clear();
   figure_.beginFrame(opt_.theme, SvgFont{ImGui::GetFontSize(), ImGui::GetFont()->Ascent *
                                          (ImGui::GetFontSize() / ImGui::GetFont()->FontSize)});
   layoutAndDraw();
@@ -194,6 +195,10 @@ void App::frame(double elapsedSeconds) {
   shownCoveredWhere_ = coveredWhere_;
   shownClippedTexts_ = clippedTexts_;
   shownCoveredMarkers_ = coveredMarkers_;
+  shownOverlappingLabels_ = planeLabels_[0].overlaps + planeLabels_[1].overlaps;
+  shownOverlappingIn_.clear();
+  if (planeLabels_[0].overlaps) shownOverlappingIn_.push_back("mechanism");
+  if (planeLabels_[1].overlaps) shownOverlappingIn_.push_back("joint");
   if (std::string svg = figure_.endFrame("Five-Bar Lab"); !svg.empty()) {
     lastSvg_ = std::move(svg);
     if (!figure_.fileName().empty() && services_) {
@@ -742,6 +747,7 @@ std::string App::stateJson() const {
     for (const auto& [id, full] : titleFull_)
       if (!full.empty()) shortTitles.push_back(id);
     j["ui"] = {{"clipped_texts", shownClippedTexts_}, {"covered_markers", shownCoveredMarkers_},
+               {"overlapping_labels", shownOverlappingLabels_}, {"overlapping_in", shownOverlappingIn_},
                {"short_titles", shortTitles},
                {"nav_focus", focus}, {"clipped_in", shownClippedWhere_}, {"covered_in", shownCoveredWhere_}, {"announced", lastAnnouncement_},
                {"text_input", GImGui ? ImGui::GetIO().WantTextInput : false}, {"keys_help", keysHelpOpen_},

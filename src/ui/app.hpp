@@ -10,6 +10,7 @@
 #include "io/lab_settings.hpp"
 #include "io/lessons.hpp"
 #include "session/session.hpp"
+#include "ui/draw2d.hpp"
 #include "ui/figure_export.hpp"
 #include "ui/history.hpp"
 #include "ui/plot_window.hpp"
@@ -289,6 +290,9 @@ class App {
   bool legendCompact_[2] = {false, false};  // the folded button shrunk to "▸" (no room for its name)
   Rect legendHeader_[2];
   int clippedTexts_ = 0, coveredMarkers_ = 0;        // counted while drawing the frame
+  LabelLayout planeLabels_[2];   // the labels of the [mechanism, joint] plane this frame
+  int shownOverlappingLabels_ = 0;  // labels over another label, in the last complete frame
+  std::vector<std::string> shownOverlappingIn_;  // its planes ("mechanism", "joint")
   float statusContentH_ = 0.0f;  // px the status line took in the last frame (it wraps on a phone)
   int shownClippedTexts_ = 0, shownCoveredMarkers_ = 0;  // of the last complete frame
   std::map<std::string, std::string> titleFull_;  // window id → its whole title when shortened, else ""

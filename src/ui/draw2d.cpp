@@ -71,7 +71,7 @@ void drawEllipse(const Canvas& c, const Vec2& center, const Ellipse& e, double k
       }
       if (tMax > 0 && tMax < 1e8) {
         s += tMax * sd;
-        drawLabel(c, s + Vec2(-5 * c.scale, -8 * c.scale), col, "∞");
+        drawLabel(c, s + Vec2(-5 * c.scale, -8 * c.scale), col, "∞", LabelPlace::Optional);
       }
     }
     if (label) drawLabel(c, c.toScreen(center) + Vec2(6 * c.scale, 6 * c.scale), col, label);
@@ -137,12 +137,63 @@ void drawGrid(const Canvas& c, const Palette& pal, double valueScale, const char
   }
 }
 
-void drawLabel(const Canvas& c, const Vec2& s, ImU32 col, const char* text) {
+namespace {
+
+bool meetsPlaced(const LabelLayout& l, const Rect& box) {
+  for (const Rect& o : l.placed)
+    if (box.overlaps(o)) return true;
+  return false;
+}
+
+// Where a free label goes: the asked place if it meets no placed label, else the nearest free
+// one of: k lines below or above it, or mirrored to the left of its point (labels are asked up
+// and right of their point, about 7 px off) or half its width further right, and k - 1 lines
+// below or above, k = 1 … 4.
+Vec2 freePlace(const Canvas& c, const Vec2& asked, const Vec2& size) {
+  const Rect box{asked, asked + size};
+  if (!c.labels || !meetsPlaced(*c.labels, box)) return asked;
+  const double line = size.y() + 2.0 * c.scale, left = -size.x() - 14.0 * c.scale, right = 0.5 * size.x() + 4.0 * c.scale;
+  const bool inside = c.rect.contains(box.min) && c.rect.contains(box.max);
+  // nearest first: the point's own side, then the mirrored side, one line further each round
+  for (int k = 1; k <= 4; ++k)
+    for (const Vec2& d : {Vec2(0, k * line), Vec2(0, -k * line), Vec2(left, (k - 1) * line), Vec2(left, -(k - 1) * line),
+                          Vec2(right, (k - 1) * line), Vec2(right, -(k - 1) * line)}) {
+      const Rect moved{asked + d, asked + d + size};
+      if (inside && !(c.rect.contains(moved.min) && c.rect.contains(moved.max))) continue;
+      if (!meetsPlaced(*c.labels, moved)) return moved.min;
+    }
+  return asked;
+}
+
+void drawPlacedLabel(const Canvas& c, const Vec2& asked, ImU32 col, const char* text, LabelPlace place) {
   const ImVec2 size = ImGui::CalcTextSize(text);
+  const Vec2 sz(size.x, size.y);
+  const Vec2 s = place == LabelPlace::Fixed ? asked : freePlace(c, asked, sz);
+  if (place == LabelPlace::Optional && c.labels && meetsPlaced(*c.labels, Rect{s, s + sz})) return;
+  if (c.labels) {
+    if (meetsPlaced(*c.labels, Rect{s, s + sz})) ++c.labels->overlaps;
+    c.labels->placed.push_back(Rect{s, s + sz});
+  }
   const ImVec2 p = toIm(s);
   c.dl->AddRectFilled(ImVec2(p.x - 2, p.y - 1), ImVec2(p.x + size.x + 2, p.y + size.y + 1),
                       c.plate, 3.0f);
   c.dl->AddText(p, col, text);
+}
+
+}  // namespace
+
+void drawLabel(const Canvas& c, const Vec2& asked, ImU32 col, const char* text, LabelPlace place) {
+  if (c.labels && !c.labels->done) c.labels->queued.push_back({asked, col, text, place});
+  else drawPlacedLabel(c, asked, col, text, place);
+}
+
+void placeLabels(const Canvas& c) {
+  if (!c.labels || c.labels->done) return;
+  c.labels->done = true;
+  for (const LabelPlace pass : {LabelPlace::Fixed, LabelPlace::Free, LabelPlace::Optional})
+    for (const LabelLayout::Queued& q : c.labels->queued)
+      if (q.place == pass) drawPlacedLabel(c, q.at, q.col, q.text.c_str(), q.place);
+  c.labels->queued.clear();
 }
 
 Rect reserveCanvas(const char* id) {

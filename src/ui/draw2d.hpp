@@ -11,11 +11,33 @@
 #include <imgui.h>
 
 #include <string>
+#include <vector>
 
 namespace fivebar::ui {
 
 inline ImVec2 toIm(const Vec2& v) { return ImVec2(static_cast<float>(v.x()), static_cast<float>(v.y())); }
 inline Vec2 fromIm(const ImVec2& v) { return Vec2(v.x, v.y); }
+
+// The labels of a plane panel this frame (issue 12: no two texts overlap). They are queued
+// while the panel draws and placed together by placeLabels: the fixed ones (text blocks at
+// the panel's edge) where they are asked, then each free one at the asked place or, if that
+// meets a placed label, at the nearest free place around its point. One that finds none
+// stays, and counts; an Optional one (a hint the picture can do without: "turn", "∞") is left
+// out instead. A label drawn after placeLabels is placed at once.
+enum class LabelPlace { Free, Fixed, Optional };
+struct LabelLayout {
+  struct Queued {
+    Vec2 at;
+    ImU32 col;
+    std::string text;
+    LabelPlace place;
+  };
+  std::vector<Queued> queued;
+  std::vector<Rect> placed;  // screen px, the text's box
+  int overlaps = 0;          // labels drawn over another one
+  bool done = false;         // placeLabels has run: draw at once
+  void clear() { queued.clear(); placed.clear(); overlaps = 0; done = false; }
+};
 
 struct Canvas {
   DrawSink* dl = nullptr;  // where it draws (the name of the ImDrawList it replaced)
@@ -23,6 +45,7 @@ struct Canvas {
   const View2D* view = nullptr;
   float scale = 1.0f; // UI scale (HiDPI)
   ImU32 plate = IM_COL32(0, 0, 0, 110);  // behind labels (theme's canvas colour, translucent)
+  LabelLayout* labels = nullptr;  // where its labels are placed (null: each where it is asked)
   Vec2 toScreen(const Vec2& w) const { return view->toScreen(w, rect); }
 };
 
@@ -42,8 +65,13 @@ void drawEllipse(const Canvas& c, const Vec2& center, const Ellipse& e, double u
 void drawArrow(const Canvas& c, const Vec2& from, const Vec2& to, ImU32 col, float width);
 // A grid with labelled lines at "nice" spacing; `unit` is appended to labels (e.g. "m").
 void drawGrid(const Canvas& c, const Palette& pal, double valueScale, const char* unit);
-// Text with a translucent plate behind it for legibility over lines.
-void drawLabel(const Canvas& c, const Vec2& screen, ImU32 col, const char* text);
+// Text with a translucent plate behind it for legibility over lines, at `screen` (its top-left)
+// or, on a canvas with a LabelLayout, where that places it.
+void drawLabel(const Canvas& c, const Vec2& screen, ImU32 col, const char* text,
+               LabelPlace place = LabelPlace::Free);
+// Places and draws the labels queued on `c` (see LabelLayout); before the legend, which lies
+// over them.
+void placeLabels(const Canvas& c);
 
 // Reserves the rest of the window as an invisible button (left, right and middle clicks) and
 // returns its screen rectangle: the canvas of a plane panel.

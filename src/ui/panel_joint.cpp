@@ -92,6 +92,7 @@ void App::drawJointPanel() {
 
   // ---- drawing
   Canvas c{panelSink(FigurePanel::Joint, r), r, &jointView_, scale_, (pal.canvas & 0x00FFFFFFu) | 0xB4000000u};
+  c.labels = &planeLabels_[1];
   planeSink_ = c.dl;
   c.dl->PushClipRect(toIm(r.min), toIm(r.max), true);
   c.dl->AddRectFilled(toIm(r.min), toIm(r.max), pal.canvas);
@@ -160,6 +161,7 @@ void App::drawJointPanel() {
   c.dl->AddCircleFilled(rp, 6.0f * scale_, pal.robot);
   c.dl->AddCircle(rp, 6.0f * scale_, pal.jointOutline, 0, 1.5f * scale_);
   drawLabel(c, Vec2(rp.x + 9 * scale_, rp.y - 20 * scale_), pal.text, tr("joint.robot"));
+  placeLabels(c);
   if (opt_.showLegend) drawLegend(false, r, {Vec2(rp.x, rp.y), sp});
   if (opt_.showMap) drawProximityScale(r);
   if (hovered) {
@@ -171,7 +173,7 @@ void App::drawJointPanel() {
     const bool legendLeft = !opt_.showLegend || legendHeader_[1].min.x() < r.center().x();
     const float bw = ImGui::CalcTextSize(buf).x;
     const double x = legendLeft && opt_.showLegend ? r.max.x() - bw - 8 * scale_ : r.min.x() + 6 * scale_;
-    drawLabel(c, Vec2(x, r.max.y() - 40 * scale_), pal.textDim, buf);
+    drawLabel(c, Vec2(x, r.max.y() - 40 * scale_), pal.textDim, buf, LabelPlace::Fixed);
   }
   c.dl->PopClipRect();
   // Top right corner, as wide as its label in the current language.

@@ -101,6 +101,7 @@ void App::drawMechanismPanel() {
 
   // ---- drawing
   Canvas c{panelSink(FigurePanel::Mechanism, r), r, &mechView_, scale_, (pal.canvas & 0x00FFFFFFu) | 0xB4000000u};
+  c.labels = &planeLabels_[0];
   planeSink_ = c.dl;
   c.dl->PushClipRect(toIm(r.min), toIm(r.max), true);
   c.dl->AddRectFilled(toIm(r.min), toIm(r.max), pal.canvas);
@@ -182,6 +183,7 @@ void App::drawMechanismPanel() {
     drawSegment(c, s.p, tip, col, 2.0f * scale_, LineStyle::Dashed);
     drawLabel(c, c.toScreen(tip) + Vec2(6 * scale_, 0), col, tr("mech.f_draft"));
   }
+  placeLabels(c);
   if (opt_.showLegend) {
     std::vector<Vec2> markers;
     for (const Vec2& m : {Vec2(0, 0), Vec2(d.l5, 0), s.b1, s.b2, s.p}) markers.push_back(c.toScreen(m));

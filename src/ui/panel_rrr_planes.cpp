@@ -63,7 +63,7 @@ float drawWrappedLabel(const Canvas* c, Vec2 at, ImU32 col, const std::string& t
     const std::string word = text.substr(i, j - i);  // with its leading space, but the first
     const std::string next = line + (line.empty() && word[0] == ' ' ? word.substr(1) : word);
     if (!line.empty() && ImGui::CalcTextSize(next.c_str()).x > maxW) {
-      if (c) drawLabel(*c, at + Vec2(0, y), col, line.c_str());
+      if (c) drawLabel(*c, at + Vec2(0, y), col, line.c_str(), LabelPlace::Fixed);
       y += lineH;
       line = word[0] == ' ' ? word.substr(1) : word;
     } else {
@@ -72,7 +72,7 @@ float drawWrappedLabel(const Canvas* c, Vec2 at, ImU32 col, const std::string& t
     i = j;
   }
   if (!line.empty()) {
-    if (c) drawLabel(*c, at + Vec2(0, y), col, line.c_str());
+    if (c) drawLabel(*c, at + Vec2(0, y), col, line.c_str(), LabelPlace::Fixed);
     y += lineH;
   }
   return y;
@@ -182,6 +182,7 @@ void App::drawRrrMechanismPanel() {
 
   // ---- drawing
   Canvas c{panelSink(FigurePanel::Mechanism, r), r, &rrrMechView_, scale_, (pal.canvas & 0x00FFFFFFu) | 0xB4000000u};
+  c.labels = &planeLabels_[0];
   planeSink_ = c.dl;
   c.dl->PushClipRect(toIm(r.min), toIm(r.max), true);
   c.dl->AddRectFilled(toIm(r.min), toIm(r.max), pal.canvas);
@@ -243,7 +244,7 @@ void App::drawRrrMechanismPanel() {
   c.dl->AddCircleFilled(toIm(c.toScreen(p)), 4.0f * scale_, pal.robot);
   c.dl->AddCircle(toIm(c.toScreen(h)), 6.5f * scale_, pal.robot, 0, 2.0f * scale_);
   drawLabel(c, c.toScreen(p) + Vec2(6 * scale_, 4 * scale_), pal.text, "p");
-  drawLabel(c, c.toScreen(h) + Vec2(8 * scale_, -8 * scale_), pal.text, tr("rrr.turn"));
+  drawLabel(c, c.toScreen(h) + Vec2(8 * scale_, -8 * scale_), pal.text, tr("rrr.turn"), LabelPlace::Optional);
   // the wrench's force at p, and at a parallel singularity where the resisted forces pass
   const rrr::Vec3& wr = lab_.rrrSimState().wrench;  // the run's, as the statics use
   const Vec2 f = wr.head<2>();
@@ -309,6 +310,7 @@ void App::drawRrrMechanismPanel() {
       ImGui::EndTooltip();
     }
   }
+  placeLabels(c);
   if (opt_.showLegend) {
     std::vector<Vec2> markers;
     for (std::size_t i = 0; i < 3; ++i)
@@ -374,6 +376,7 @@ void App::drawRrrJointPanel() {
     ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
 
   Canvas c{panelSink(FigurePanel::Joint, r), r, &rrrJointView_, scale_, (pal.canvas & 0x00FFFFFFu) | 0xB4000000u};
+  c.labels = &planeLabels_[1];
   planeSink_ = c.dl;
   c.dl->PushClipRect(toIm(r.min), toIm(r.max), true);
   c.dl->AddRectFilled(toIm(r.min), toIm(r.max), pal.canvas);
@@ -406,6 +409,7 @@ void App::drawRrrJointPanel() {
   const float maxW = std::max(40.0f * scale_, static_cast<float>(r.size().x()) - fitW - 16.0f * scale_);
   const Vec2 at(r.min.x() + 6 * scale_, r.min.y() + 4 * scale_);
   const float infoH = drawWrappedLabel(&c, at, pal.text, buf, maxW);
+  placeLabels(c);
   if (opt_.showLegend) drawLegend(false, r, {Vec2(rp.x, rp.y), spS}, {Rect{at, at + Vec2(maxW, infoH)}});
   c.dl->PopClipRect();
   ImGui::SetCursorScreenPos(ImVec2(static_cast<float>(r.max.x()) - fitW - 4.0f * scale_, static_cast<float>(r.min.y() + 4 * scale_)));

@@ -1,7 +1,7 @@
 // Issue 12: every screen a class has, in both languages. At the phone (390×844, touch, DPR 3),
 // the tablet (820×1180, touch, DPR 2), 1280×800 and 1920×1080, in English and Spanish, every
 // tab of both robots is visited by a click on it: the app's own counts of texts cut off by their box and of
-// legends over a marker are 0 (state JSON "ui"). The language comes from ?lang=, from
+// legends over a marker and of labels over a label are 0 (state JSON "ui"). The language comes from ?lang=, from
 // navigator.language, and from a link's lab setting. Screenshots land in artifacts/.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -32,9 +32,10 @@ for (const v of kViewports)
         await clickWidget(page, `tab.${tab}`);
         s = await stateAfterFrames(page, 3);
         assert.equal(s.tab, tab, `the click on tab.${tab} switched the tab`);
-        counts.push(`${tab}: ${s.ui.clipped_texts}/${s.ui.covered_markers}`);
+        counts.push(`${tab}: ${s.ui.clipped_texts}/${s.ui.covered_markers}/${s.ui.overlapping_labels}`);
         assert.equal(s.ui.clipped_texts, 0, `${tab}: texts cut off in ${JSON.stringify(s.ui.clipped_in)}`);
         assert.equal(s.ui.covered_markers, 0, `${tab}: legend over a marker`);
+        assert.equal(s.ui.overlapping_labels, 0, `${tab}: a label over a label in ${s.ui.overlapping_in}`);
         if ((v.name === 'phone' || v.name === 'laptop') && (tab === 'Kinematics' || tab === 'Lessons'))
           await saveArtifact(`screens-${v.name}-${lang}-${tab}.png`, await page.locator('#canvas').screenshot());
       }
@@ -49,13 +50,14 @@ for (const v of kViewports)
           if (tab === 'Kinematics') await clickWidget(page, `mode.${mode}`);
           s = await stateAfterFrames(page, 3);
           assert.equal(s.tab, tab, `3-RRR: the click on tab.${tab} switched the tab`);
-          counts.push(`3-RRR ${mode} ${tab}: ${s.ui.clipped_texts}/${s.ui.covered_markers}`);
+          counts.push(`3-RRR ${mode} ${tab}: ${s.ui.clipped_texts}/${s.ui.covered_markers}/${s.ui.overlapping_labels}`);
           assert.equal(s.ui.clipped_texts, 0, `3-RRR ${mode} ${tab}: texts cut off in ${JSON.stringify(s.ui.clipped_in)}`);
           assert.equal(s.ui.covered_markers, 0, `3-RRR ${mode} ${tab}: legend over a marker`);
+          assert.equal(s.ui.overlapping_labels, 0, `3-RRR ${mode} ${tab}: a label over a label in ${s.ui.overlapping_in}`);
           if ((v.name === 'phone' || v.name === 'laptop') && mode === 'forward' && (tab === 'Kinematics' || tab === 'Jacobian'))
             await saveArtifact(`screens-${v.name}-${lang}-rrr-${tab}.png`, await page.locator('#canvas').screenshot());
         }
-      console.log(`${v.name} ${lang} clipped/covered: ${counts.join(', ')}`);
+      console.log(`${v.name} ${lang} clipped/covered/overlapping labels: ${counts.join(', ')}`);
       assert.deepEqual(log.errors, []);
       await context.close();
     });

@@ -114,7 +114,7 @@ TEST_CASE("layout: lab.lang es in a file shows Spanish — a saved file keeps it
   CHECK(app.lab().lastMessage()->text == "scenario: lab.lang ignored (no language 'xx')");
 }
 
-TEST_CASE("layout: no text cut off and no legend over a marker — every tab — every viewport — both languages") {
+TEST_CASE("layout: no text cut off, no legend over a marker, no label over a label — every tab — every viewport — both languages") {
   for (const Viewport& v : kViewports)
     for (const char* lang : {"en", "es"}) {
       ImGuiFixture imgui(v);
@@ -125,9 +125,10 @@ TEST_CASE("layout: no text cut off and no legend over a marker — every tab —
         app.selectTab(static_cast<Tab>(t));
         runFrames(app, 3, v.scale);
         const nlohmann::json s = state(app);
-        INFO(v.width << "×" << v.height << " DPR " << v.scale << ", " << lang << ", tab " << s["tab"] << ", cut in " << s["ui"]["clipped_in"]);
+        INFO(v.width << "×" << v.height << " DPR " << v.scale << ", " << lang << ", tab " << s["tab"] << ", cut in " << s["ui"]["clipped_in"] << ", labels over labels in " << s["ui"]["overlapping_in"]);
         CHECK(s["ui"]["clipped_texts"] == 0);
         CHECK(s["ui"]["covered_markers"] == 0);
+        CHECK(s["ui"]["overlapping_labels"] == 0);
       }
       // The paper's figures as lessons (their tabs and poses), too; then the 3-RRR's (issue 16:
       // each switches the robot; its plots show, 2 × 4 boxes).
@@ -137,9 +138,10 @@ TEST_CASE("layout: no text cut off and no legend over a marker — every tab —
         runFrames(app, 3, v.scale);
         const nlohmann::json s = state(app);
         INFO(v.width << "×" << v.height << " DPR " << v.scale << ", " << lang << ", lesson " << l.id << ", cut in " << s["ui"]["clipped_in"]
-                     << ", covered in " << s["ui"]["covered_in"]);
+                     << ", covered in " << s["ui"]["covered_in"] << ", labels over labels in " << s["ui"]["overlapping_in"]);
         CHECK(s["ui"]["clipped_texts"] == 0);
         CHECK(s["ui"]["covered_markers"] == 0);
+        CHECK(s["ui"]["overlapping_labels"] == 0);
       }
       // The 3-RRR's tabs and planes, in both kinematics modes (the inverse one lists 8 solutions).
       REQUIRE(app.lab().setRobot(Robot::Rrr));
@@ -151,10 +153,12 @@ TEST_CASE("layout: no text cut off and no legend over a marker — every tab —
           const nlohmann::json s = state(app);
           INFO(v.width << "×" << v.height << " DPR " << v.scale << ", " << lang << ", 3-RRR, "
                        << (m == KinematicsMode::Forward ? "forward" : "inverse") << ", tab " << s["tab"] << ", cut in "
-                       << s["ui"]["clipped_in"]);
+                       << s["ui"]["clipped_in"] << ", labels over labels in " << s["ui"]["overlapping_in"]);
           CHECK(s["robot"] == "3-RRR");
           CHECK(s["ui"]["clipped_texts"] == 0);
           CHECK(s["ui"]["covered_markers"] == 0);
+          CHECK(s["ui"]["overlapping_labels"] == 0);
+        CHECK(s["ui"]["overlapping_labels"] == 0);
         }
       }
     }
