@@ -10,6 +10,7 @@
 #include "ui/plot_events.hpp"
 #include "ui/plot_series.hpp"
 #include "ui/strings.hpp"
+#include "ui/widgets.hpp"
 
 #include <imgui.h>
 #include <imgui_internal.h>  // the current window's extent and the nav focus (issue 12)

@@ -84,17 +84,20 @@ void App::drawControlPanel() {
   mark("options.map");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("opt.map_tip"));
   sameLineIfFits(smallButtonWidth(tr("opt.help")));
-  if (ImGui::SmallButton(trLabel("opt.help", "help").c_str())) welcomeOpen_ = true;
+  if (smallButton(trLabel("opt.help", "help").c_str())) welcomeOpen_ = true;
   mark("options.help");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("opt.help_tip"));
   sameLineIfFits(smallButtonWidth("?"));
-  if (ImGui::SmallButton("?###keys")) keysHelpAppearing_ = keysHelpOpen_ = true;  // issue 12: every key
+  if (smallButton("?###keys")) keysHelpAppearing_ = keysHelpOpen_ = true;  // issue 12: every key
   mark("options.keys");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("keys.button_tip"));
   drawLanguageMenu();
   drawRobotSelector();
   drawFileSection();
   drawLessonBanner();
+  // On a touch screen the tabs and what they hold are finger-sized (issue 12); the rows above
+  // keep their size, so that the tabs stay in sight on a phone.
+  const TouchTargets fingerSized(touch_, scale_);
   if (!ImGui::BeginTabBar("tabs")) return;
   // Narrow windows (a phone): shorter labels, so that every tab — Lessons above all — is
   // readable instead of cut off.

@@ -9,6 +9,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace fivebar::ui {
@@ -108,10 +109,10 @@ void App::drawLessonBanner() {
     ImGui::PopStyleColor();
   }
   mark("lesson.check");
-  if (ImGui::SmallButton(trLabel("lesson.restart", "restart").c_str())) loadLesson(l->id);
+  if (smallButton(trLabel("lesson.restart", "restart").c_str())) loadLesson(l->id);
   mark("lesson.restart");
   sameLineIfFits(smallButtonWidth(tr("lesson.close")));
-  if (ImGui::SmallButton(trLabel("lesson.close", "close").c_str())) lab_.closeLesson();
+  if (smallButton(trLabel("lesson.close", "close").c_str())) lab_.closeLesson();
   mark("lesson.close");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("lesson.close_tip"));
   countOverflow();
@@ -136,9 +137,10 @@ void App::drawLessonsTab() {
       // A wrapped title: the selectable spans the lines it takes.
       const std::string title = lessonText(l, "title");
       const float wrapW = ImGui::GetContentRegionAvail().x;
-      const ImVec2 size(0.0f, ImGui::CalcTextSize(title.c_str(), nullptr, false, wrapW).y);
+      const float textH = ImGui::CalcTextSize(title.c_str(), nullptr, false, wrapW).y;
+      const ImVec2 size(0.0f, std::max(textH, minItemHeight()));  // finger-sized on a touch screen
       ImGui::PushID(l.id.c_str());
-      const ImVec2 at = ImGui::GetCursorScreenPos();
+      const ImVec2 at(ImGui::GetCursorScreenPos().x, ImGui::GetCursorScreenPos().y + 0.5f * (size.y - textH));
       if (ImGui::Selectable("##title", active || selectedLesson_ == l.id, 0, size)) {
         picked = selectedLesson_ != l.id;
         selectedLesson_ = l.id;
@@ -165,13 +167,13 @@ void App::drawLessonsTab() {
 
 void App::drawFileSection() {
   ImGui::BeginDisabled(lab_.undoCount() == 0);
-  if (ImGui::SmallButton(trLabel("edit.undo", "undo").c_str())) lab_.undo();
+  if (smallButton(trLabel("edit.undo", "undo").c_str())) lab_.undo();
   ImGui::EndDisabled();
   mark("edit.undo");
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", tr("edit.undo_tip"));
   ImGui::SameLine();
   ImGui::BeginDisabled(lab_.redoCount() == 0);
-  if (ImGui::SmallButton(trLabel("edit.redo", "redo").c_str())) lab_.redo();
+  if (smallButton(trLabel("edit.redo", "redo").c_str())) lab_.redo();
   ImGui::EndDisabled();
   mark("edit.redo");
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", tr("edit.redo_tip"));
@@ -184,7 +186,7 @@ void App::drawFileSection() {
     ImGui::SameLine(0.0f, gap);
   ImGui::TextDisabled("%s", tr("file.export"));
   sameLineIfFits(smallButtonWidth("CSV"));
-  if (ImGui::SmallButton("CSV") && services_) {  // disabled without one; a nav press too
+  if (smallButton("CSV") && services_) {  // disabled without one; a nav press too
     const std::string where = services_->saveText(withExtension(filePath_, ".csv"), "text/csv", csvText());
     lab_.post(where.empty() ? "could not export the CSV" : "time series exported: " + where,
               where.empty() ? Severity::Error : Severity::Info);
@@ -192,11 +194,11 @@ void App::drawFileSection() {
   mark("file.csv");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("file.csv_tip"));
   sameLineIfFits(smallButtonWidth("PNG"));
-  if (ImGui::SmallButton("PNG") && services_) services_->requestPng(withExtension(filePath_, ".png"));
+  if (smallButton("PNG") && services_) services_->requestPng(withExtension(filePath_, ".png"));
   mark("file.png");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("file.png_tip"));
   sameLineIfFits(smallButtonWidth("SVG"));
-  if (ImGui::SmallButton("SVG")) requestSvg(kAllFigurePanels, true, withExtension(filePath_, ".svg"));
+  if (smallButton("SVG")) requestSvg(kAllFigurePanels, true, withExtension(filePath_, ".svg"));
   mark("file.svg");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("file.svg_tip"));
   ImGui::EndDisabled();
@@ -208,7 +210,7 @@ void App::drawFileSection() {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("file.path_tip"));
   ImGui::BeginDisabled(services_ == nullptr);
   ImGui::SameLine();
-  if (ImGui::SmallButton(trLabel("file.save", "save").c_str()) && services_) {
+  if (smallButton(trLabel("file.save", "save").c_str()) && services_) {
     const std::string where = services_->saveText(withExtension(filePath_, ".json"), "application/json", currentScenarioJson());
     lab_.post(where.empty() ? "could not save the scenario" : "scenario saved: " + where,
               where.empty() ? Severity::Error : Severity::Info);
@@ -216,10 +218,10 @@ void App::drawFileSection() {
   mark("file.save");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("file.save_tip"));
   sameLineIfFits(smallButtonWidth(tr("file.load")));
-  if (ImGui::SmallButton(trLabel("file.load", "load").c_str()) && services_) services_->requestOpenFile(filePath_);
+  if (smallButton(trLabel("file.load", "load").c_str()) && services_) services_->requestOpenFile(filePath_);
   mark("file.load");
   sameLineIfFits(smallButtonWidth(tr("file.link")));
-  if (ImGui::SmallButton(trLabel("file.link", "link").c_str()) && services_) {
+  if (smallButton(trLabel("file.link", "link").c_str()) && services_) {
     const Scenario s = currentScenario();
     const std::string fragment = encodePermalink(s);
     if (!permalinkFits(fragment)) {

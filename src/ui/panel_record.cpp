@@ -109,7 +109,7 @@ void App::drawRecordButton() {
   // why on the status line, and the screen reader hears it.
   const bool cannot = !why.empty() && !recording_;
   if (cannot) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-  if (ImGui::SmallButton((std::string(label) + "###rec").c_str())) toggleRecording();
+  if (smallButton((std::string(label) + "###rec").c_str())) toggleRecording();
   if (cannot) ImGui::PopStyleColor();
   mark("record.toggle");
   if (ImGui::IsItemHovered()) {
@@ -141,7 +141,7 @@ void App::drawRecordProgress() {
     ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(palette(opt_.theme).error), "%s", buf);
   }
   sameLineIfFits(smallButtonWidth(tr("rec.stop_recording")));
-  if (ImGui::SmallButton(trLabel("rec.stop_recording", "record_stop").c_str())) {
+  if (smallButton(trLabel("rec.stop_recording", "record_stop").c_str())) {
     if (playback_ && !playback_->record) playback_.reset();
     else { stopRecording(); playback_.reset(); }
   }

@@ -247,7 +247,7 @@ void App::drawRrrJacobianTab() {
   mark("rrr.L");
   helpMarker(tr("rrr.L_tip"));
   sameLineIfFits(smallButtonWidth(tr("rrr.L_reset")));
-  if (ImGui::SmallButton(trLabel("rrr.L_reset", "rrrL_reset").c_str())) lab_.resetCharacteristicLength();
+  if (smallButton(trLabel("rrr.L_reset", "rrrL_reset").c_str())) lab_.resetCharacteristicLength();
   mark("rrr.L.reset");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("rrr.L_reset_tip"));
   ImGui::Text("det A_h = det A / L = %+.4e m³", K.detAh);

@@ -163,6 +163,30 @@ float checkboxWidth(const char* label) {
   return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(label, nullptr, true).x;
 }
 
+namespace {
+bool gTouchTargets = false;  // an active TouchTargets scope is open
+float gTouchHeight = 0.0f;   // its target height, px
+}  // namespace
+
+TouchTargets::TouchTargets(bool on, float scale) : on_(on && !gTouchTargets), outer_(gTouchTargets) {
+  if (!on_) return;
+  gTouchHeight = kTouchTargetCss * scale;
+  const ImVec2 pad = ImGui::GetStyle().FramePadding;
+  const float y = 0.5f * (kTouchTargetCss * scale - ImGui::GetFontSize());
+  ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(pad.x, std::max(pad.y, y)));
+  gTouchTargets = true;
+}
+
+TouchTargets::~TouchTargets() {
+  if (!on_) return;
+  ImGui::PopStyleVar();
+  gTouchTargets = outer_;
+}
+
+float minItemHeight() { return gTouchTargets ? gTouchHeight : 0.0f; }
+
+bool smallButton(const char* label) { return gTouchTargets ? ImGui::Button(label) : ImGui::SmallButton(label); }
+
 float smallButtonWidth(const char* label) {
   return ImGui::CalcTextSize(label, nullptr, true).x + 2.0f * ImGui::GetStyle().FramePadding.x;
 }

@@ -15,6 +15,27 @@ void textWrappedF(const char* fmt, ...) IM_FMTARGS(1);
 void textWrappedColoredF(ImU32 col, const char* fmt, ...) IM_FMTARGS(2);
 void textWrappedDisabledF(const char* fmt, ...) IM_FMTARGS(1);
 
+// Touch screens (issue 12): hit targets at least kTouchTargetCss CSS px high. Inside an active
+// TouchTargets scope (the control panel's tabs on a touch screen) frames — fields, checkboxes,
+// tabs, buttons — are that high, and smallButton is a full button.
+constexpr float kTouchTargetCss = 40.0f;
+class TouchTargets {
+ public:
+  TouchTargets(bool on, float scale);  // scale: framebuffer px per CSS px
+  ~TouchTargets();
+  TouchTargets(const TouchTargets&) = delete;
+  TouchTargets& operator=(const TouchTargets&) = delete;
+
+ private:
+  bool on_;
+  bool outer_;
+};
+// ImGui::SmallButton, or a full Button inside an active TouchTargets scope.
+bool smallButton(const char* label);
+// The least height of an item (a list entry) in px: kTouchTargetCss inside an active
+// TouchTargets scope, else 0.
+float minItemHeight();
+
 // "(?)" after the last item, with a wrapped tooltip.
 void helpMarker(const char* text);
 

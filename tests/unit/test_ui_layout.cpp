@@ -5,6 +5,7 @@
 #include "io/rrr_lessons.hpp"
 #include "ui/app.hpp"
 #include "ui/strings.hpp"
+#include "ui/widgets.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -19,12 +20,13 @@ namespace {
 struct Viewport {
   float width, height;  // device px
   float scale;          // devicePixelRatio
+  bool touch = false;   // a touch screen (finger-sized control panel)
 };
 // The issue's test screens: phone (390×844 CSS, DPR 3), tablet (820×1180, DPR 2), laptop, desktop.
 // The browser suite's four (390×844 DPR 3, 820×1180 DPR 2, 1280×800, 1920×1080) and issue 12's
 // extremes: 360×640 at DPR 3, 2560×1440, and a laptop at DPR 2.
-constexpr Viewport kViewports[] = {{1170, 2532, 3.0f}, {1640, 2360, 2.0f}, {1280, 800, 1.0f}, {1920, 1080, 1.0f},
-                                   {1080, 1920, 3.0f}, {2560, 1440, 1.0f}, {2560, 1600, 2.0f}};
+constexpr Viewport kViewports[] = {{1170, 2532, 3.0f, true}, {1640, 2360, 2.0f, true}, {1280, 800, 1.0f}, {1920, 1080, 1.0f},
+                                   {1080, 1920, 3.0f, true}, {2560, 1440, 1.0f}, {2560, 1600, 2.0f}};
 
 struct ImGuiFixture {
   ImGuiContext* ctx = nullptr;
@@ -120,12 +122,13 @@ TEST_CASE("layout: no text cut off, no legend over a marker, no label over a lab
       ImGuiFixture imgui(v);
       REQUIRE(setLanguage(lang));
       App app;
+      app.setTouchScreen(v.touch);
       runFrames(app, 2, v.scale);
       for (int t = 0; t < kTabCount; ++t) {
         app.selectTab(static_cast<Tab>(t));
         runFrames(app, 3, v.scale);
         const nlohmann::json s = state(app);
-        INFO(v.width << "×" << v.height << " DPR " << v.scale << ", " << lang << ", tab " << s["tab"] << ", cut in " << s["ui"]["clipped_in"] << ", labels over labels in " << s["ui"]["overlapping_in"]);
+        INFO(v.width << "×" << v.height << " DPR " << v.scale << (v.touch ? " touch" : "") << ", " << lang << ", tab " << s["tab"] << ", cut in " << s["ui"]["clipped_in"] << ", labels over labels in " << s["ui"]["overlapping_in"]);
         CHECK(s["ui"]["clipped_texts"] == 0);
         CHECK(s["ui"]["covered_markers"] == 0);
         CHECK(s["ui"]["overlapping_labels"] == 0);
@@ -190,5 +193,35 @@ TEST_CASE("layout: a 3-RRR lesson's check is said when it turns true - a new les
     REQUIRE(s["lesson"]["holds"] == true);
     const std::string units = s["ui"]["announced"];
     CHECK(units.find(std::string(lang) == "es" ? "según L" : "depending on L") != std::string::npos);
+  }
+}
+
+TEST_CASE("layout: on a touch screen the tabs' fields and buttons are 40 CSS px high - 21 with a mouse") {
+  for (const Viewport& v : {kViewports[0], kViewports[1], kViewports[4]}) {
+    for (const bool touch : {true, false}) {
+      ImGuiFixture imgui(v);
+      App app;
+      app.setTouchScreen(touch);
+      runFrames(app, 2, v.scale);
+      int seen = 0;
+      for (int t = 0; t < kTabCount; ++t) {
+        app.selectTab(static_cast<Tab>(t));
+        runFrames(app, 3, v.scale);
+        const nlohmann::json s = state(app);
+        for (const auto& [name, r] : s["widgets"].items()) {
+          // the tabs' fields and buttons (the rows above the tabs keep their size)
+          const bool control = (name.rfind("field.", 0) == 0 && name != "field.path") || name.rfind("tab.", 0) == 0 ||
+                               name.rfind("setpoint.", 0) == 0 || name.rfind("force.", 0) == 0 ||
+                               name.rfind("lesson.", 0) == 0 || name.rfind("run.", 0) == 0;
+          const double cssH = (r[3].get<double>() - r[1].get<double>()) / v.scale;
+          if (!control || cssH == 0.0) continue;  // 0: not shown this frame (scrolled away)
+          INFO(v.width << "×" << v.height << (touch ? " touch" : " mouse") << ", tab " << s["tab"] << ", " << name << ": " << cssH << " CSS px");
+          if (touch) CHECK(cssH >= kTouchTargetCss - 0.5);
+          else if (name.rfind("lesson.", 0) != 0) CHECK(cssH < kTouchTargetCss - 10.0);  // (a title may wrap)
+          ++seen;
+        }
+      }
+      CHECK(seen > 20);
+    }
   }
 }
