@@ -5,7 +5,7 @@
 // text clipped in it), Esc closes it.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { serveSite, launchBrowser, openApp, state, waitFrames, clickWidget } from './harness.mjs';
+import { serveSite, launchBrowser, openApp, state, waitFrames, clickWidget, saveArtifact } from './harness.mjs';
 
 const kMaxTabs = 60;  // Tab presses allowed to reach a control from the top of the panel
 
@@ -55,6 +55,7 @@ for (const lang of ['en', 'es'])
     // The arrows move between the tabs; Enter selects one.
     await key(page, 'ArrowRight');
     assert.equal((await state(page)).ui.nav_focus, 'tab.Design');
+    await saveArtifact(`keyboard-${lang}-focus-tab.png`, await page.screenshot());  // the focus ring, to look at
     await key(page, 'Enter');
     s = await state(page);
     assert.equal(s.tab, 'Design', 'Enter on the Design tab switches to it');
@@ -66,6 +67,7 @@ for (const lang of ['en', 'es'])
     // Into the tab's controls: Space on the "inverse" button presses it, the simulation stays.
     const running = s.simulation.running;
     await tabTo(page, 'mode.inverse');
+    await saveArtifact(`keyboard-${lang}-focus-button.png`, await page.screenshot());
     await key(page, 'Space');
     s = await state(page);
     assert.equal(s.mode, 'inverse', 'Space pressed the focused button');
