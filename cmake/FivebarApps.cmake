@@ -39,12 +39,15 @@ if(EMSCRIPTEN)
   add_library(imgui_backend_web STATIC ${_im}/backends/imgui_impl_glfw.cpp
               ${_im}/backends/imgui_impl_opengl3.cpp)
   target_compile_definitions(imgui_backend_web PUBLIC IMGUI_IMPL_OPENGL_ES3)
+  target_compile_definitions(imgui_core PUBLIC IMGUI_DISABLE_FILE_FUNCTIONS)  # (-sFILESYSTEM=0 below)
   target_link_libraries(imgui_backend_web PUBLIC imgui_core)
   # Size (issue 12: wasm + js within 450 KB gzip): what runs off the frame's hot path is built
   # for size: the file formats, the session, the GL backend, ImGui's widgets and windows, and
   # the UI's panels. What the frame spends its time in keeps -O3: the core (its steps), ImGui's
   # draw lists (polylines, text) and the UI files that draw loci, planes and plots point by point.
   # Measured (scripts/bench.sh's browser part): 628 -> 584 KB gzip; frame CPU at 20x 2.7 -> 2.8 ms.
+  # The web app opens no file (files come and go through JavaScript, web/fileio.js): no
+  # emscripten file system, and ImGui without its file functions (js 35.5 -> 22.7 KB gzip).
   # Tried and dropped: the core's cold files at -Os (the wasm grew 34 KB: Eigen out of line),
   # binaryen at -Os (-10 KB, 20x frame 2.8 -> 3.5 ms), emmalloc (-3 KB, first frame +350 ms).
   foreach(_t fivebar_io fivebar_session imgui_backend_web)
@@ -66,7 +69,7 @@ if(EMSCRIPTEN)
     -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sALLOW_MEMORY_GROWTH=1
     -sEXPORTED_RUNTIME_METHODS=ccall,cwrap,UTF8ToString,stringToUTF8,lengthBytesUTF8
     -sEXPORTED_FUNCTIONS=_main,_malloc,_free,_fivebar_state_json,_fivebar_frame_stats_json,_fivebar_open_link,_fivebar_open_file,_fivebar_scenario_json
-    -sENVIRONMENT=web)
+    -sENVIRONMENT=web -sFILESYSTEM=0)
   # web/index.html is a plain page (no emscripten shell): web/boot.js loads fivebar.js.
   set_target_properties(fivebar_web PROPERTIES OUTPUT_NAME fivebar SUFFIX ".js"
                         RUNTIME_OUTPUT_DIRECTORY "${FIVEBAR_SITE_DIR}")
