@@ -169,10 +169,12 @@ void drawPlacedLabel(const Canvas& c, const Vec2& asked, ImU32 col, const char* 
   const ImVec2 size = ImGui::CalcTextSize(text);
   const Vec2 sz(size.x, size.y);
   const Vec2 s = place == LabelPlace::Fixed ? asked : freePlace(c, asked, sz);
-  if (place == LabelPlace::Optional && c.labels && meetsPlaced(*c.labels, Rect{s, s + sz})) return;
   if (c.labels) {
-    if (meetsPlaced(*c.labels, Rect{s, s + sz})) ++c.labels->overlaps;
-    c.labels->placed.push_back(Rect{s, s + sz});
+    const Rect box{s, s + sz};
+    const bool meets = meetsPlaced(*c.labels, box);
+    if (meets && place == LabelPlace::Optional) return;
+    if (meets) ++c.labels->overlaps;
+    c.labels->placed.push_back(box);
   }
   const ImVec2 p = toIm(s);
   c.dl->AddRectFilled(ImVec2(p.x - 2, p.y - 1), ImVec2(p.x + size.x + 2, p.y + size.y + 1),

@@ -168,11 +168,11 @@ bool gTouchTargets = false;  // an active TouchTargets scope is open
 float gTouchHeight = 0.0f;   // its target height, px
 }  // namespace
 
-TouchTargets::TouchTargets(bool on, float scale) : on_(on && !gTouchTargets), outer_(gTouchTargets) {
+TouchTargets::TouchTargets(bool on, float scale) : on_(on && !gTouchTargets) {
   if (!on_) return;
   gTouchHeight = kTouchTargetCss * scale;
   const ImVec2 pad = ImGui::GetStyle().FramePadding;
-  const float y = 0.5f * (kTouchTargetCss * scale - ImGui::GetFontSize());
+  const float y = 0.5f * (gTouchHeight - ImGui::GetFontSize());
   ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(pad.x, std::max(pad.y, y)));
   gTouchTargets = true;
 }
@@ -180,7 +180,7 @@ TouchTargets::TouchTargets(bool on, float scale) : on_(on && !gTouchTargets), ou
 TouchTargets::~TouchTargets() {
   if (!on_) return;
   ImGui::PopStyleVar();
-  gTouchTargets = outer_;
+  gTouchTargets = false;
 }
 
 float minItemHeight() { return gTouchTargets ? gTouchHeight : 0.0f; }

@@ -27,8 +27,7 @@ class TouchTargets {
   TouchTargets& operator=(const TouchTargets&) = delete;
 
  private:
-  bool on_;
-  bool outer_;
+  bool on_;  // this scope pushed the padding (false when off, or inside another scope)
 };
 // ImGui::SmallButton, or a full Button inside an active TouchTargets scope.
 bool smallButton(const char* label);

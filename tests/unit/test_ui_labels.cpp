@@ -57,14 +57,20 @@ Rect boxOf(const TextSink::Text& t) {
   return Rect{Vec2(t.at.x, t.at.y), Vec2(t.at.x + s.x, t.at.y + s.y)};
 }
 
-}  // namespace
-
-TEST_CASE("labels: two at one point are drawn apart - the first where it was asked - none counted") {
+// An ImGui frame and a canvas `size` px large whose labels go through a LabelLayout.
+struct Plane {
   ImGuiFrame frame;
   TextSink sink;
   LabelLayout layout;
-  Canvas c{&sink, Rect{Vec2(0, 0), Vec2(400, 300)}, nullptr, 1.0f};
-  c.labels = &layout;
+  Canvas c;
+  explicit Plane(const Vec2& size) : c{&sink, Rect{Vec2(0, 0), size}, nullptr, 1.0f} { c.labels = &layout; }
+};
+
+}  // namespace
+
+TEST_CASE("labels: two at one point are drawn apart - the first where it was asked - none counted") {
+  Plane plane(Vec2(400, 300));
+  auto& [frame, sink, layout, c] = plane;
   drawLabel(c, Vec2(100, 100), 0xFFFFFFFFu, "C1");
   drawLabel(c, Vec2(100, 100), 0xFFFFFFFFu, "C2");
   CHECK(sink.texts.empty());  // queued until placeLabels
@@ -85,11 +91,8 @@ TEST_CASE("labels: two at one point are drawn apart - the first where it was ask
 }
 
 TEST_CASE("labels: a fixed block is placed first and stays - a free label asked on it moves") {
-  ImGuiFrame frame;
-  TextSink sink;
-  LabelLayout layout;
-  Canvas c{&sink, Rect{Vec2(0, 0), Vec2(400, 300)}, nullptr, 1.0f};
-  c.labels = &layout;
+  Plane plane(Vec2(400, 300));
+  auto& [frame, sink, layout, c] = plane;
   drawLabel(c, Vec2(10, 10), 0xFFFFFFFFu, "A3");                                    // asked first…
   drawLabel(c, Vec2(8, 8), 0xFFFFFFFFu, "workspace at φ = 0.1 rad", LabelPlace::Fixed);  // …drawn over it
   placeLabels(c);
@@ -103,13 +106,11 @@ TEST_CASE("labels: a fixed block is placed first and stays - a free label asked 
 }
 
 TEST_CASE("labels: with no free place a label stays and counts - an optional one is left out") {
-  ImGuiFrame frame;
-  TextSink sink;
-  LabelLayout layout;
+  Plane plane(Vec2(400, 300));
+  auto& [frame, sink, layout, c] = plane;
   // a canvas one label high and wide: no place below, above or beside
   const ImVec2 size = ImGui::CalcTextSize("B1");
-  Canvas c{&sink, Rect{Vec2(0, 0), Vec2(size.x + 1, size.y + 1)}, nullptr, 1.0f};
-  c.labels = &layout;
+  c.rect = Rect{Vec2(0, 0), Vec2(size.x + 1, size.y + 1)};
   drawLabel(c, Vec2(0, 0), 0xFFFFFFFFu, "B1");
   drawLabel(c, Vec2(0, 0), 0xFFFFFFFFu, "B1");
   drawLabel(c, Vec2(0, 0), 0xFFFFFFFFu, "∞", LabelPlace::Optional);

@@ -197,6 +197,8 @@ TEST_CASE("layout: a 3-RRR lesson's check is said when it turns true - a new les
 }
 
 TEST_CASE("layout: on a touch screen the tabs' fields and buttons are 40 CSS px high - 21 with a mouse") {
+  constexpr double kHalfPixel = 0.5;         // item rectangles are rounded to whole device px
+  constexpr double kMouseItemMaxCss = 30.0;  // a one-line item with a mouse: 21 CSS px, well under 40
   for (const Viewport& v : {kViewports[0], kViewports[1], kViewports[4]}) {
     for (const bool touch : {true, false}) {
       ImGuiFixture imgui(v);
@@ -216,8 +218,8 @@ TEST_CASE("layout: on a touch screen the tabs' fields and buttons are 40 CSS px 
           const double cssH = (r[3].get<double>() - r[1].get<double>()) / v.scale;
           if (!control || cssH == 0.0) continue;  // 0: not shown this frame (scrolled away)
           INFO(v.width << "×" << v.height << (touch ? " touch" : " mouse") << ", tab " << s["tab"] << ", " << name << ": " << cssH << " CSS px");
-          if (touch) CHECK(cssH >= kTouchTargetCss - 0.5);
-          else if (name.rfind("lesson.", 0) != 0) CHECK(cssH < kTouchTargetCss - 10.0);  // (a title may wrap)
+          if (touch) CHECK(cssH >= kTouchTargetCss - kHalfPixel);
+          else if (name.rfind("lesson.", 0) != 0) CHECK(cssH < kMouseItemMaxCss);  // (a title may wrap)
           ++seen;
         }
       }
