@@ -753,6 +753,7 @@ std::string App::stateJson() const {
                {"nav_focus", focus}, {"clipped_in", shownClippedWhere_}, {"covered_in", shownCoveredWhere_}, {"announced", lastAnnouncement_},
                {"text_input", GImGui ? ImGui::GetIO().WantTextInput : false}, {"keys_help", keysHelpOpen_},
                {"touch", touch_}, {"tooltip", tooltipShown()},
+               {"header_folded", headerFolded_}, {"menu_open", menuOpen_},
                {"touch_gesture", !touchPress_.tracking ? "none" : touchPress_.swiping ? "swipe"
                                  : touchPress_.held ? "hold" : "press"}};
   }

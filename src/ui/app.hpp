@@ -94,6 +94,7 @@ class App {
   UiOptions& options() { return opt_; }
   Tab tab() const { return tab_; }
   void selectTab(Tab t) { requestTab_ = static_cast<int>(t); }
+  void openHeaderMenu() { requestMenu_ = true; }  // a touch screen's menu (tests)
   bool loadScenarioText(const std::string& json, const std::string& label = "load scenario");
   // The whole lab as a scenario file: the session's document and run snapshot, and the
   // "lab" object with the session's and the display's settings (README, "Lifecycle").
@@ -164,7 +165,10 @@ class App {
   void drawJacobianTab();
   void drawLessonsTab();
   void drawLessonBanner();
-  void drawFileSection();
+  void drawOptionsRow();                        // dark, degrees, plots, legend, map, help, keys
+  void drawUndoRedo();
+  void drawExportsAndFile(bool besideUndo);     // CSV PNG SVG Rec, then the file row
+  void drawFoldedHeader();                      // touch: undo, redo and a menu of the rows above
   void drawPlotsWindow();
   void drawStatusLine();
   // The last message when it is an error starting with `prefix` that no accepted edit has
@@ -259,6 +263,8 @@ class App {
   bool welcomeOpen_ = false, welcomeChecked_ = false;
   bool keysHelpOpen_ = false, keysHelpAppearing_ = false;  // issue 12: the help overlay of the keys
   bool touch_ = false;      // issue 12: a touch screen (hit targets, swipe, tap-and-hold)
+  bool headerFolded_ = false, menuOpen_ = false, requestMenu_ = false;  // touch: the rows above the tabs in a menu
+  float menuHeight_ = 0.0f;  // px, the menu's last height (to keep it on screen)
   TouchPress touchPress_;
   // the 3-RRR's views and drags (its planes are not the five-bar's: (−π, π]² joint slice)
   View2D rrrMechView_, rrrJointView_;

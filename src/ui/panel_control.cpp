@@ -66,7 +66,19 @@ constexpr double kDesignDragPerPx = 0.00095;
 
 }  // namespace
 
-void App::drawControlPanel() {
+namespace {
+// A tab's label; on touch padded with spaces to a finger's width ("Ctrl" alone is 31 CSS px).
+std::string tabText(Tab t, bool shortName) {
+  std::string text = tabLabel(t, shortName);
+  const float least = minItemHeight() - 2.0f * ImGui::GetStyle().FramePadding.x;
+  const float space = ImGui::CalcTextSize(" ").x;
+  if (space > 0.0f)
+    while (ImGui::CalcTextSize(text.c_str()).x < least) text = " " + text + " ";
+  return text;
+}
+}  // namespace
+
+void App::drawOptionsRow() {
   // Top row: display options that every tab shares.
   bool dark = opt_.theme == ThemeKind::Dark;
   if (ImGui::Checkbox(trLabel("opt.dark", "dark").c_str(), &dark)) {
@@ -91,25 +103,37 @@ void App::drawControlPanel() {
   if (smallButton("?###keys")) keysHelpAppearing_ = keysHelpOpen_ = true;  // issue 12: every key
   mark("options.keys");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("keys.button_tip"));
-  drawLanguageMenu();
-  drawRobotSelector();
-  drawFileSection();
-  drawLessonBanner();
-  // On a touch screen the tabs and what they hold are finger-sized (issue 12); the rows above
-  // keep their size, so that the tabs stay in sight on a phone.
+}
+
+// Touch screens (issue 12): every target in the panel is finger-sized, so the rarely used rows
+// (options, language, robot, exports, file) fold into a menu, leaving one row above the tabs
+// on a phone — undo and redo, the menu button and a recording's progress.
+void App::drawControlPanel() {
   const TouchTargets fingerSized(touch_, scale_);
+  headerFolded_ = touch_;
+  if (headerFolded_) {
+    drawFoldedHeader();
+  } else {
+    drawOptionsRow();
+    drawLanguageMenu();
+    drawRobotSelector();
+    drawUndoRedo();
+    drawExportsAndFile(true);
+    drawRecordProgress();  // issue 17
+  }
+  drawLessonBanner();
   if (!ImGui::BeginTabBar("tabs")) return;
   // Narrow windows (a phone): shorter labels, so that every tab — Lessons above all — is
   // readable instead of cut off.
   float full = 0.0f;
   for (int i = 0; i < kTabCount; ++i)
-    full += ImGui::CalcTextSize(tabLabel(static_cast<Tab>(i), false)).x + 2.0f * ImGui::GetStyle().FramePadding.x +
+    full += ImGui::CalcTextSize(tabText(static_cast<Tab>(i), false).c_str()).x + 2.0f * ImGui::GetStyle().FramePadding.x +
             ImGui::GetStyle().ItemInnerSpacing.x;
   const bool narrow = full > ImGui::GetContentRegionAvail().x;
   if (narrow) {  // even the short labels cut off: ImGui would shrink the tabs to "Le…"
     float shortW = 0.0f;
     for (int i = 0; i < kTabCount; ++i)
-      shortW += ImGui::CalcTextSize(tabLabel(static_cast<Tab>(i), true)).x + 2.0f * ImGui::GetStyle().FramePadding.x +
+      shortW += ImGui::CalcTextSize(tabText(static_cast<Tab>(i), true).c_str()).x + 2.0f * ImGui::GetStyle().FramePadding.x +
                 ImGui::GetStyle().ItemInnerSpacing.x;
     if (shortW > ImGui::GetContentRegionAvail().x) {
       ++clippedTexts_;
@@ -118,9 +142,8 @@ void App::drawControlPanel() {
   }
   for (int i = 0; i < kTabCount; ++i) {
     ImGuiTabItemFlags flags = requestTab_ == i ? ImGuiTabItemFlags_SetSelected : 0;
-    char label[48];
-    std::snprintf(label, sizeof label, "%s###tab%d", tabLabel(static_cast<Tab>(i), narrow), i);
-    const bool open = ImGui::BeginTabItem(label, nullptr, flags);
+    const std::string label = tabText(static_cast<Tab>(i), narrow) + "###tab" + std::to_string(i);
+    const bool open = ImGui::BeginTabItem(label.c_str(), nullptr, flags);
     mark(std::string("tab.") + tabName(static_cast<Tab>(i)));
     if (open) {
       tab_ = static_cast<Tab>(i);
@@ -148,6 +171,7 @@ void App::drawControlPanel() {
 void App::drawKinematicsTab() {
   const bool running = lab_.running();
   int mode = lab_.mode() == KinematicsMode::Forward ? 0 : 1;
+  ImGui::AlignTextToFramePadding();  // level with the radio buttons (40 px high on touch)
   ImGui::TextUnformatted(tr("kin.mode"));
   ImGui::SameLine();
   if (ImGui::RadioButton(trLabel("kin.forward", "forward").c_str(), &mode, 0)) lab_.setMode(KinematicsMode::Forward);

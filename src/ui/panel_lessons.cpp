@@ -165,7 +165,7 @@ void App::drawLessonsTab() {
   if (picked) ImGui::SetScrollHereY(1.0f);  // a long list (both robots' lessons) on a short panel
 }
 
-void App::drawFileSection() {
+void App::drawUndoRedo() {
   ImGui::BeginDisabled(lab_.undoCount() == 0);
   if (smallButton(trLabel("edit.undo", "undo").c_str())) lab_.undo();
   ImGui::EndDisabled();
@@ -177,13 +177,17 @@ void App::drawFileSection() {
   ImGui::EndDisabled();
   mark("edit.redo");
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", tr("edit.redo_tip"));
+}
+
+void App::drawExportsAndFile(bool besideUndo) {
   // The exports (time series, picture, vector figure, video) on the Undo row: the file row below
   // is full at 1280 px. Each goes to the next line when the panel is too narrow for it.
   ImGui::BeginDisabled(services_ == nullptr);
   const float gap = ImGui::GetFontSize() * 1.5f;
-  if (ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x + gap + ImGui::CalcTextSize(tr("file.export")).x <=
+  if (besideUndo && ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x + gap + ImGui::CalcTextSize(tr("file.export")).x <=
       ImGui::GetWindowContentRegionMax().x)
     ImGui::SameLine(0.0f, gap);
+  ImGui::AlignTextToFramePadding();
   ImGui::TextDisabled("%s", tr("file.export"));
   sameLineIfFits(smallButtonWidth("CSV"));
   if (smallButton("CSV") && services_) {  // disabled without one; a nav press too
@@ -235,7 +239,6 @@ void App::drawFileSection() {
   mark("file.link");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("file.link_tip"));
   ImGui::EndDisabled();
-  drawRecordProgress();  // issue 17
 }
 
 }  // namespace fivebar::ui

@@ -63,6 +63,7 @@ void sigmaText(const rrr::Vec3& s, int unbounded) {
 
 void App::drawRobotSelector() {
   int robot = lab_.robot() == Robot::Rrr ? 1 : 0;
+  ImGui::AlignTextToFramePadding();  // level with the radio buttons (40 px high on touch)
   ImGui::TextUnformatted(tr("rrr.robot"));
   sameLineIfFits(checkboxWidth(tr("rrr.fivebar")));
   if (ImGui::RadioButton(trLabel("rrr.fivebar", "robot_fivebar").c_str(), &robot, 0)) lab_.setRobot(Robot::FiveBar);
@@ -76,6 +77,7 @@ void App::drawRobotSelector() {
 
 void App::drawRrrKinematicsTab() {
   int mode = lab_.mode() == KinematicsMode::Forward ? 0 : 1;
+  ImGui::AlignTextToFramePadding();  // level with the radio buttons (40 px high on touch)
   ImGui::TextUnformatted(tr("kin.mode"));
   sameLineIfFits(checkboxWidth(tr("kin.forward")));
   if (ImGui::RadioButton(trLabel("kin.forward", "rrr_forward").c_str(), &mode, 0)) lab_.setMode(KinematicsMode::Forward);

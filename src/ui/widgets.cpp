@@ -185,10 +185,14 @@ TouchTargets::~TouchTargets() {
 
 float minItemHeight() { return gTouchTargets ? gTouchHeight : 0.0f; }
 
-bool smallButton(const char* label) { return gTouchTargets ? ImGui::Button(label) : ImGui::SmallButton(label); }
+// On touch a full button, at least as wide as it is high ("?" would be a sliver).
+bool smallButton(const char* label) {
+  return gTouchTargets ? ImGui::Button(label, ImVec2(smallButtonWidth(label), 0.0f)) : ImGui::SmallButton(label);
+}
 
 float smallButtonWidth(const char* label) {
-  return ImGui::CalcTextSize(label, nullptr, true).x + 2.0f * ImGui::GetStyle().FramePadding.x;
+  const float natural = ImGui::CalcTextSize(label, nullptr, true).x + 2.0f * ImGui::GetStyle().FramePadding.x;
+  return gTouchTargets ? std::max(natural, gTouchHeight) : natural;
 }
 
 float numberFieldWidth(const char* label, float widthEm) {

@@ -16,8 +16,8 @@ void textWrappedColoredF(ImU32 col, const char* fmt, ...) IM_FMTARGS(2);
 void textWrappedDisabledF(const char* fmt, ...) IM_FMTARGS(1);
 
 // Touch screens (issue 12): hit targets at least kTouchTargetCss CSS px high. Inside an active
-// TouchTargets scope (the control panel's tabs on a touch screen) frames — fields, checkboxes,
-// tabs, buttons — are that high, and smallButton is a full button.
+// TouchTargets scope (the whole control panel on a touch screen) frames — fields, checkboxes,
+// tabs, buttons — are that high, and smallButton is a full button at least that wide.
 constexpr float kTouchTargetCss = 40.0f;
 class TouchTargets {
  public:
@@ -29,7 +29,8 @@ class TouchTargets {
  private:
   bool on_;  // this scope pushed the padding (false when off, or inside another scope)
 };
-// ImGui::SmallButton, or a full Button inside an active TouchTargets scope.
+// ImGui::SmallButton, or inside an active TouchTargets scope a full Button at least as wide as
+// it is high (smallButtonWidth says its width either way).
 bool smallButton(const char* label);
 // The least height of an item (a list entry) in px: kTouchTargetCss inside an active
 // TouchTargets scope, else 0.

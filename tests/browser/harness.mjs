@@ -256,8 +256,18 @@ export async function stableWidget(page, name, timeout = 30000) {
   return found.rect;
 }
 
+// On a touch screen the rows above the tabs (options, language, robot, exports, file) are in a
+// menu (ui.header_folded): a widget of theirs is reached as a user reaches it, by opening the
+// menu first. `press` presses a point in canvas px (a click, or a tap).
+export async function revealWidget(page, name, press = click) {
+  const s = await state(page);
+  if (!s.widgets[name] && s.ui.header_folded && !s.ui.menu_open && s.widgets['menu.open'])
+    await press(page, centreOf(s.widgets['menu.open']));
+  return stableWidget(page, name);
+}
+
 export async function clickWidget(page, name) {
-  await click(page, centreOf(await stableWidget(page, name)));
+  await click(page, centreOf(await revealWidget(page, name)));
 }
 
 export async function typeKey(page, key) {

@@ -4,7 +4,7 @@
 // says why on the status line (a touch screen has no hover for the tooltip) and records nothing.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { serveSite, launchBrowser, openApp, state, waitFrames, centreOf } from './harness.mjs';
+import { serveSite, launchBrowser, openApp, state, waitFrames, centreOf, revealWidget } from './harness.mjs';
 
 let server, browser;
 before(async () => { server = await serveSite(); browser = await launchBrowser(); });
@@ -12,12 +12,14 @@ after(async () => { await browser?.close(); await server?.close(); });
 
 const phone = { width: 390, height: 844, dpr: 3, touch: true, query: '?lang=es' };
 
-// A tap at the centre of a widget (its rectangle is in canvas px: CSS px × DPR).
-async function tap(page, name) {
-  const w = (await state(page)).widgets[name];
-  assert.ok(w, `${name} is on screen`);
-  const [x, y] = centreOf(w);
+// A tap at a point in canvas px (CSS px × DPR).
+async function tapAt(page, [x, y]) {
   await page.touchscreen.tap(x / phone.dpr, y / phone.dpr);
+  await waitFrames(page, 3);
+}
+// A tap at the centre of a widget, through the header's menu for the exports and the file row.
+async function tap(page, name) {
+  await page.touchscreen.tap(...centreOf(await revealWidget(page, name, tapAt)).map((v) => v / phone.dpr));
 }
 
 test('phone, Spanish: a tap on CSV, PNG and SVG downloads each file; Rec records a WebM', { timeout: 180000 }, async () => {

@@ -1,6 +1,6 @@
 // Touch as a first-class input (issue 12, part 2) on a phone, 390x844 touch DPR 3, in English
 // and Spanish: a one-finger swipe up on the control panel scrolls it (the widgets' rects move
-// up; a swipe that starts on a button does not press it); a tap-and-hold on the "?" button shows
+// up; a swipe that starts on a button does not press it); a tap-and-hold on the menu button shows
 // its tooltip and does not press it.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -42,8 +42,9 @@ for (const lang of ['en', 'es'])
     const moved = css(before[1] - s.widgets['field.theta1'][1]);
     assert.ok(moved >= kMinScrollCss, `the panel scrolled up ${moved.toFixed(1)} CSS px`);
 
-    // Tap-and-hold on "?": its tooltip while the finger stays, and the release presses nothing.
-    const at = centreOf(s.widgets['options.keys'] || assert.fail('no ? button'));
+    // Tap-and-hold on the header's menu button: its tooltip while the finger stays, and the
+    // release presses nothing.
+    const at = centreOf(s.widgets['menu.open'] || assert.fail('no menu button'));
     await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: css(at[0]), y: css(at[1]) }] });
     await waitFrames(page, 2);
     await page.waitForTimeout(kHoldMs);
@@ -52,7 +53,7 @@ for (const lang of ['en', 'es'])
     await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
     await waitFrames(page, 4);
     s = await state(page);
-    assert.equal(s.ui.keys_help, false, 'a tap-and-hold does not press the button');
+    assert.equal(s.ui.menu_open, false, 'a tap-and-hold does not press the button');
     assert.equal(s.ui.tooltip, false, 'the tooltip goes with the finger');
     assert.deepEqual(log.errors, []);
     await context.close();

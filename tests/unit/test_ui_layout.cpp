@@ -196,7 +196,7 @@ TEST_CASE("layout: a 3-RRR lesson's check is said when it turns true - a new les
   }
 }
 
-TEST_CASE("layout: on a touch screen the tabs' fields and buttons are 40 CSS px high - 21 with a mouse") {
+TEST_CASE("layout: on a touch screen the tabs' and the header's fields and buttons are 40 CSS px high - 21 with a mouse") {
   constexpr double kHalfPixel = 0.5;         // item rectangles are rounded to whole device px
   constexpr double kMouseItemMaxCss = 30.0;  // a one-line item with a mouse: 21 CSS px, well under 40
   for (const Viewport& v : {kViewports[0], kViewports[1], kViewports[4]}) {
@@ -211,19 +211,65 @@ TEST_CASE("layout: on a touch screen the tabs' fields and buttons are 40 CSS px 
         runFrames(app, 3, v.scale);
         const nlohmann::json s = state(app);
         for (const auto& [name, r] : s["widgets"].items()) {
-          // the tabs' fields and buttons (the rows above the tabs keep their size)
+          // the tabs' fields and buttons, and the header's (on touch: undo, redo, the menu)
           const bool control = (name.rfind("field.", 0) == 0 && name != "field.path") || name.rfind("tab.", 0) == 0 ||
                                name.rfind("setpoint.", 0) == 0 || name.rfind("force.", 0) == 0 ||
-                               name.rfind("lesson.", 0) == 0 || name.rfind("run.", 0) == 0;
+                               name.rfind("lesson.", 0) == 0 || name.rfind("run.", 0) == 0 ||
+                               name.rfind("edit.", 0) == 0 || name == "menu.open";
           const double cssH = (r[3].get<double>() - r[1].get<double>()) / v.scale;
           if (!control || cssH == 0.0) continue;  // 0: not shown this frame (scrolled away)
           INFO(v.width << "×" << v.height << (touch ? " touch" : " mouse") << ", tab " << s["tab"] << ", " << name << ": " << cssH << " CSS px");
-          if (touch) CHECK(cssH >= kTouchTargetCss - kHalfPixel);
+          if (touch) {
+            CHECK(cssH >= kTouchTargetCss - kHalfPixel);
+            CHECK((r[2].get<double>() - r[0].get<double>()) / v.scale >= kTouchTargetCss - kHalfPixel);
+          }
           else if (name.rfind("lesson.", 0) != 0) CHECK(cssH < kMouseItemMaxCss);  // (a title may wrap)
           ++seen;
         }
       }
       CHECK(seen > 20);
+    }
+  }
+}
+
+TEST_CASE("layout: on a touch screen the rows above the tabs fold into a menu of 40 CSS px targets that fits") {
+  constexpr double kHalfPixel = 0.5;
+  const char* const kInMenu[] = {"options.map", "options.help", "options.keys", "options.language", "robot.fivebar",
+                                 "robot.rrr", "file.csv", "file.png", "file.svg", "file.save", "file.load", "file.link",
+                                 "field.path", "record.toggle"};
+  for (const Viewport& v : {kViewports[0], kViewports[1], kViewports[4]}) {
+    for (const char* lang : {"en", "es"}) {
+      ImGuiFixture imgui(v);
+      setLanguage(lang);
+      App app;
+      app.setTouchScreen(true);
+      runFrames(app, 3, v.scale);
+      nlohmann::json s = state(app);
+      INFO(v.width << "×" << v.height << " " << lang);
+      CHECK(s["ui"]["header_folded"] == true);
+      CHECK(s["ui"]["menu_open"] == false);
+      for (const char* w : kInMenu) CHECK_FALSE(s["widgets"].contains(w));  // folded away
+      REQUIRE(s["widgets"].contains("menu.open"));
+      const double tabsTop = s["widgets"]["tab.Kinematics"][1].get<double>();
+      const double menuBottom = s["widgets"]["menu.open"][3].get<double>();
+      CHECK(tabsTop - menuBottom < 2.0 * kTouchTargetCss * v.scale);  // one row between them
+
+      app.openHeaderMenu();
+      runFrames(app, 3, v.scale);
+      s = state(app);
+      CHECK(s["ui"]["menu_open"] == true);
+      CHECK(s["ui"]["clipped_texts"] == 0);
+      for (const char* w : kInMenu) {
+        INFO(w);
+        REQUIRE(s["widgets"].contains(w));
+        const auto& r = s["widgets"][w];
+        CHECK((r[3].get<double>() - r[1].get<double>()) / v.scale >= kTouchTargetCss - kHalfPixel);
+        CHECK((r[2].get<double>() - r[0].get<double>()) / v.scale >= kTouchTargetCss - kHalfPixel);  // "?" too
+        CHECK(r[0].get<double>() >= 0.0);  // on screen
+        CHECK(r[2].get<double>() <= v.width);
+        CHECK(r[1].get<double>() >= 0.0);
+        CHECK(r[3].get<double>() <= v.height);
+      }
     }
   }
 }

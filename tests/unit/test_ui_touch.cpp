@@ -1,6 +1,7 @@
 // Touch without a window (issue 12, part 2): on a phone-sized display a one-finger swipe up that
 // starts on a button scrolls the control panel's tab and presses nothing; a tap-and-hold shows
-// the tooltip of the item under the finger and presses nothing.
+// the tooltip of the item under the finger and presses nothing; the header's menu opens with a
+// tap and closes after an action in it.
 #include "ui/app.hpp"
 
 #include <catch2/catch.hpp>
@@ -70,7 +71,7 @@ TEST_CASE("touch: a swipe up from a button scrolls the tab and does not press th
 
 TEST_CASE("touch: a tap-and-hold shows the tooltip and presses nothing") {
   TouchFixture t;
-  const nlohmann::json button = t.rect("options.keys");
+  const nlohmann::json button = t.rect("menu.open");  // the header's menu (panel_menu.cpp)
   REQUIRE(button.is_array());
   const float x = 0.5f * (button[0].get<float>() + button[2].get<float>());
   const float y = 0.5f * (button[1].get<float>() + button[3].get<float>());
@@ -81,5 +82,29 @@ TEST_CASE("touch: a tap-and-hold shows the tooltip and presses nothing") {
   CHECK(t.state()["ui"]["tooltip"] == true);
   t.finger(x, y, false);
   t.frames(2);
-  CHECK(t.state()["ui"]["keys_help"] == false);
+  CHECK(t.state()["ui"]["menu_open"] == false);
+}
+
+TEST_CASE("touch: a tap opens the header's menu, a tap on ? in it opens the keys and closes the menu") {
+  TouchFixture t;
+  auto tap = [&t](const char* name) {
+    const nlohmann::json r = t.rect(name);
+    REQUIRE(r.is_array());
+    const float x = 0.5f * (r[0].get<float>() + r[2].get<float>());
+    const float y = 0.5f * (r[1].get<float>() + r[3].get<float>());
+    t.finger(x, y, false);
+    t.frames(1);
+    t.finger(x, y, true);
+    t.frames(2);
+    t.finger(x, y, false);
+    t.frames(3);
+  };
+  CHECK(t.state()["ui"]["header_folded"] == true);
+  CHECK_FALSE(t.state()["widgets"].contains("options.keys"));
+  tap("menu.open");
+  CHECK(t.state()["ui"]["menu_open"] == true);
+  tap("options.keys");
+  const nlohmann::json s = t.state();
+  CHECK(s["ui"]["keys_help"] == true);
+  CHECK(s["ui"]["menu_open"] == false);
 }
