@@ -6,8 +6,30 @@ endif()
 set(_im "${FIVEBAR_IMGUI_DIR}")
 
 # ---- ImGui core (no backend: also usable headless in unit tests) ----
-add_library(imgui_core STATIC ${_im}/imgui.cpp ${_im}/imgui_draw.cpp ${_im}/imgui_tables.cpp
-                              ${_im}/imgui_widgets.cpp)
+set(_im_draw "${_im}/imgui_draw.cpp")
+if(EMSCRIPTEN)
+  # Size (issue 12): the web app always loads its own font (src/ui/fonts.cpp), so ImGui's
+  # built-in ProggyClean (12 KB of base85 in imgui_draw.cpp, reached only from a Build() without
+  # a font) is left out: the web build compiles a copy of imgui_draw.cpp whose Build() asserts
+  # a font instead. Native builds keep it (unit tests build atlases without a font).
+  set(_im_draw "${CMAKE_BINARY_DIR}/generated/imgui_draw_own_font.cpp")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_im}/imgui_draw.cpp")
+  file(READ "${_im}/imgui_draw.cpp" _draw)
+  string(REPLACE "if (ConfigData.Size == 0)\n        AddFontDefault();"
+                 "IM_ASSERT(ConfigData.Size > 0 && \"the app loads its font first\");" _patched "${_draw}")
+  if(_patched STREQUAL _draw)
+    message(FATAL_ERROR "imgui_draw.cpp: ImFontAtlas::Build() no longer has the default-font line this build "
+                        "replaces (cmake/FivebarApps.cmake); a new ImGui version needs the patch revised")
+  endif()
+  set(_old "")
+  if(EXISTS "${_im_draw}")
+    file(READ "${_im_draw}" _old)
+  endif()
+  if(NOT _old STREQUAL _patched)  # rewritten only when it changes: no rebuild at each configure
+    file(WRITE "${_im_draw}" "${_patched}")
+  endif()
+endif()
+add_library(imgui_core STATIC ${_im}/imgui.cpp ${_im_draw} ${_im}/imgui_tables.cpp ${_im}/imgui_widgets.cpp)
 target_include_directories(imgui_core SYSTEM PUBLIC ${_im} ${_im}/backends)
 # 32-bit indices: loci, grids and plots together exceed 64k vertices in one window.
 target_compile_definitions(imgui_core PUBLIC IMGUI_DISABLE_OBSOLETE_FUNCTIONS ImDrawIdx=unsigned\ int)

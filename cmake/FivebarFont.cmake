@@ -1,9 +1,10 @@
 # Bakes a subset of DejaVu Sans into the UI library as a byte array.
 # The subset holds only the glyph ranges the UI loads (see src/ui/fonts.cpp), which keeps
-# the wasm small: ~740 KB TTF -> a few tens of KB.
+# the wasm small: ~740 KB TTF -> 30 KB (230 code points: ctest lint:font_glyphs keeps the list
+# and the texts in step).
 set(FIVEBAR_FONT_SOURCE "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEPATH "UI font")
 set(FIVEBAR_FONT_UNICODES
-    "U+0020-007E,U+00A0-00FF,U+0117,U+0120,U+0300-0308,U+0391-03C9,U+03D1,U+03D5,U+1D40,U+1E40,U+1E8B,U+2010-2027,U+2030-203A,U+2070-208E,U+20DB,U+2190-2195,U+21D0-21D4,U+2200-222B,U+2248,U+2260-2265,U+2272-2273,U+22A5,U+22C5,U+25A0-25A1,U+25B2-25BE,U+25CB-25CF,U+2713-2717")
+    "U+0020-007E,U+00A0-00FF,U+0307,U+03B8,U+03C0,U+03C3-03C4,U+03C6,U+03C9,U+1D40,U+1E8B,U+2013-2014,U+2026,U+2070,U+2074-2079,U+207B,U+2190-2193,U+2202,U+2212,U+221E,U+2220,U+222B,U+2248,U+2261,U+2264-2265,U+25A0,U+25B6,U+25B8,U+25BE,U+25CF,U+2713")
 find_program(PYFTSUBSET pyftsubset)
 if(NOT EXISTS "${FIVEBAR_FONT_SOURCE}")
   message(FATAL_ERROR "${FIVEBAR_FONT_SOURCE} not found: install fonts-dejavu-core (scripts/setup.sh)")

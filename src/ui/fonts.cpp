@@ -8,38 +8,41 @@ extern const unsigned int kDejaVuSansSubset_size;
 namespace fivebar::ui {
 
 namespace {
-// Keep in sync with FIVEBAR_FONT_UNICODES in cmake/FivebarFont.cmake.
-// Only the characters the UI's texts use (every non-ASCII character in src/ and include/ is
-// covered), with a small margin: the atlas is rasterised at start-up and at each UI scale
-// change, and its cost grows with the glyph count (1075 glyphs → 407).
+// Keep in sync with FIVEBAR_FONT_UNICODES in cmake/FivebarFont.cmake (ctest lint:font_glyphs checks
+// both against every string literal and language table): the characters the texts use, and
+// ASCII and Latin-1 for what a user types. Each glyph costs wasm bytes (the subset TTF) and
+// start-up time (the atlas is rasterised at start-up and at each UI scale change).
 const ImWchar kGlyphRanges[] = {
     0x0020, 0x007E,  // ASCII
-    0x00A0, 0x00FF,  // Latin-1 (°, ±, ², ·, ×, ½, ë, ó)
-    0x0117, 0x0117,  // ė
-    0x0120, 0x0120,  // Ġ
-    0x0300, 0x0308,  // combining grave … diaeresis (dot above for q̇, θ̇)
-    0x0391, 0x03C9,  // Greek letters
-    0x03D1, 0x03D1,  // ϑ
-    0x03D5, 0x03D5,  // ϕ
+    0x00A0, 0x00FF,  // Latin-1: °, ±, ², ·, ×, and what a user types (á, ñ, ¿)
+    0x0307, 0x0307,  // combining dot above (q̇, θ̇)
+    0x03B8, 0x03B8,  // θ
+    0x03C0, 0x03C0,  // π
+    0x03C3, 0x03C4,  // σ τ
+    0x03C6, 0x03C6,  // φ
+    0x03C9, 0x03C9,  // ω
     0x1D40, 0x1D40,  // ᵀ
-    0x1E40, 0x1E40,  // Ṁ
     0x1E8B, 0x1E8B,  // ẋ
-    0x2010, 0x2027,  // dashes, quotes, bullets, ellipsis
-    0x2030, 0x203A,  // per mille, primes, angle quotes
-    0x2070, 0x208E,  // super- and subscripts (⁻¹, ₁, ₂)
-    0x20DB, 0x20DB,  // combining three dots above
-    0x2190, 0x2195,  // arrows ← ↑ → ↓ ↔ ↕
-    0x21D0, 0x21D4,  // double arrows ⇐ ⇒ ⇔
-    0x2200, 0x222B,  // mathematical operators ∂ ∈ − ∘ √ ∝ ∞ ∠ ∥ ∩ ∫
+    0x2013, 0x2014,  // – —
+    0x2026, 0x2026,  // …
+    0x2070, 0x2070,  // ⁰
+    0x2074, 0x2079,  // ⁴ … ⁹
+    0x207B, 0x207B,  // ⁻
+    0x2190, 0x2193,  // ← ↑ → ↓
+    0x2202, 0x2202,  // ∂
+    0x2212, 0x2212,  // −
+    0x221E, 0x221E,  // ∞
+    0x2220, 0x2220,  // ∠
+    0x222B, 0x222B,  // ∫
     0x2248, 0x2248,  // ≈
-    0x2260, 0x2265,  // ≠ ≤ ≥
-    0x2272, 0x2273,  // ≲ ≳
-    0x22A5, 0x22A5,  // ⊥
-    0x22C5, 0x22C5,  // ⋅
-    0x25A0, 0x25A1,  // ■ □
-    0x25B2, 0x25BE,  // ▲ ▶ ▸ ▼ ▾ (legend fold)
-    0x25CB, 0x25CF,  // ○ … ●
-    0x2713, 0x2717,  // ✓ ✗
+    0x2261, 0x2261,  // ≡ (the touch menu)
+    0x2264, 0x2265,  // ≤ ≥
+    0x25A0, 0x25A0,  // ■
+    0x25B6, 0x25B6,  // ▶
+    0x25B8, 0x25B8,  // ▸
+    0x25BE, 0x25BE,  // ▾
+    0x25CF, 0x25CF,  // ●
+    0x2713, 0x2713,  // ✓
     0,
 };
 }  // namespace
