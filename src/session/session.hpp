@@ -278,7 +278,8 @@ class Session {
   rrr::ForwardSolutions rrrFk_;
   rrr::InverseSolutions rrrIk_;
   rrr::SliceSet rrrWs_, rrrJs_;
-  std::array<rrr::Vec3, 3> rrrSigmaScan_{};
+  // zeros until the 3-RRR is first refreshed (Eigen leaves a vector it default-constructs unset)
+  std::array<rrr::Vec3, 3> rrrSigmaScan_{rrr::Vec3::Zero(), rrr::Vec3::Zero(), rrr::Vec3::Zero()};
   rrr::Design rrrWsDesign_, rrrJsDesign_;
   double rrrWsPhi_ = 0.0, rrrJsTheta3_ = 0.0;
   bool rrrWsValid_ = false, rrrJsValid_ = false;

@@ -1,20 +1,15 @@
-// App: the frame loop of the UI, layout, keyboard, and the JSON views of the state.
+// App: the frame loop of the UI, layout and keyboard (the state JSON: state_json.cpp).
 #include "ui/app.hpp"
 
-#include "fivebar/locus_point.hpp"
-#include "io/permalink.hpp"
 #include "io/scenario.hpp"
 #include "ui/fonts.hpp"
 #include "ui/interaction.hpp"
 #include "ui/keyboard_nav.hpp"
-#include "ui/plot_events.hpp"
-#include "ui/plot_series.hpp"
 #include "ui/strings.hpp"
 #include "ui/widgets.hpp"
 
 #include <imgui.h>
 #include <imgui_internal.h>  // the current window's extent and the nav focus (issue 12)
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -26,96 +21,6 @@ namespace fivebar::ui {
 namespace {
 constexpr const char* kWelcomeKey = "welcome";
 const char* kTabNames[kTabCount] = {"Kinematics", "Design", "Dynamics", "Control", "Jacobian", "Lessons"};
-
-std::string signText(Sign g) { return std::string(1, signChar(g)); }
-
-// The state JSON is built in insertion order, with the JSON type the file formats use: one
-// nlohmann type in the web app, not two (issue 12: size).
-using json = nlohmann::ordered_json;
-
-json vec(const Vec2& v) { return {v.x(), v.y()}; }
-
-json viewJson(const View2D& v) { return {{"center", vec(v.center)}, {"ppu", v.pixelsPerUnit}}; }
-
-json vec3(const rrr::Vec3& v) { return {v(0), v(1), v(2)}; }
-
-// The 3-RRR's part of the state (issue 15): its setup, pose, labels, solutions, Jacobians
-// at L, the slices and the statics. Computed for the five-bar too (the default 3-RRR is kept
-// in the document), so the keys are always there.
-json rrrStateJson(const Session& lab) {
-  const RrrScenario& sc = lab.rrrSetup();
-  const rrr::Design& d = sc.design;
-  const rrr::Pose& p = lab.rrrPose();
-  const rrr::Kinetostatics& k = lab.rrrKinetostatics();
-  auto pts = [](const std::array<Vec2, 3>& a) { return json::array({vec(a[0]), vec(a[1]), vec(a[2])}); };
-  auto work = [](const rrr::Working& w) { return json::array({signText(w[0]), signText(w[1]), signText(w[2])}); };
-  json j;
-  j["design"] = {{"base", pts(d.base)}, {"platform", pts(d.platform)}, {"l1", {d.l1[0], d.l1[1], d.l1[2]}},
-                 {"l2", {d.l2[0], d.l2[1], d.l2[2]}}};
-  j["pose"] = vec3(p.x);
-  j["theta"] = vec3(p.q);
-  j["B"] = pts(p.b);
-  j["C"] = pts(p.c);
-  j["working"] = work(lab.rrrWorking());
-  j["labels"] = work(lab.rrrPoseLabels());
-  j["assembly"] = lab.rrrAssembly();
-  j["initial"] = sc.initial == RrrScenario::Initial::Pose ? "pose" : "theta";
-  j["fk_count"] = lab.rrrForward().count;
-  j["ik_count"] = lab.rrrInverse().count;
-  j["L"] = k.L;
-  j["L_default"] = !sc.L.has_value();
-  j["circumradius"] = rrr::platformCircumradius(d);
-  j["detA"] = k.m.detA;
-  j["detB"] = k.m.detB;
-  j["detAh"] = k.detAh;
-  j["classification"] = singularityName(k.h.kind);
-  j["proximity"] = {{"parallel", k.h.parallelProximity}, {"serial", k.h.serialProximity}};
-  j["sigma"] = vec3(k.sigma);
-  j["sigma_unbounded"] = k.sigmaUnbounded;
-  json scan = json::array();
-  for (std::size_t i = 0; i < Session::kRrrLScan.size(); ++i)
-    scan.push_back({{"L", Session::kRrrLScan[i] * k.L}, {"sigma", vec3(lab.rrrSigmaScan()[i])}});
-  j["sigma_scan"] = scan;
-  const EllipsoidsN<3>& e = lab.rrrEllipsoids();
-  j["ellipsoids"] = {{"defined", e.defined}, {"xdot", vec3(e.xdot.lengths)}, {"f", vec3(e.f.lengths)}};
-  const rrr::TranslationalEllipses& t = lab.rrrTranslational();
-  // semi-axes (major, minor); [0, 0] where undefined (E_v needs J_inv, E_f needs J)
-  j["translational"] = {{"velocity_defined", t.velocityDefined},
-                        {"velocity", t.velocityDefined ? json{t.velocity.major.length, t.velocity.minor.length} : json{0.0, 0.0}},
-                        {"force_defined", t.forceDefined},
-                        {"force", t.forceDefined ? json{t.force.major.length, t.force.minor.length} : json{0.0, 0.0}}};
-  int ws[2] = {0, 0}, js[2] = {0, 0};
-  for (const rrr::SliceCurve& c : lab.rrrWorkspaceSlice().curves) ++ws[c.kind == LocusKind::Serial ? 0 : 1];
-  for (const rrr::SliceCurve& c : lab.rrrJointSlice().curves) ++js[c.kind == LocusKind::Serial ? 0 : 1];
-  j["slices"] = {{"version", lab.rrrSliceVersion()}, {"ms", lab.rrrSliceMs()},
-                 {"workspace_serial", ws[0]}, {"workspace_parallel", ws[1]},
-                 {"joint_serial", js[0]}, {"joint_parallel", js[1]},
-                 {"workspace_points", lab.rrrWorkspaceSlice().points.size()},
-                 {"joint_points", lab.rrrJointSlice().points.size()}};
-  const rrr::Statics& st = lab.rrrStatics();
-  j["wrench"] = vec3(sc.wrench);
-  j["statics"] = {{"parallel", st.parallel}, {"rankA", st.rankA}, {"tau", vec3(st.s.tau)},
-                  {"case", st.s.result == StaticsCase::Unique ? "unique"
-                           : st.s.result == StaticsCase::Line ? "line" : "not_resistible"},
-                  {"concurrent", st.concurrent}, {"centre", vec(st.centre)}, {"work", st.work}};
-  // issue 16: the run (Dynamics and Control tabs): its state and the setup it runs with
-  const rrr::State& rs = lab.rrrSimState();
-  const rrr::Outputs& ro = lab.rrrSimOutputs();
-  const rrr::DynamicsParams& dy = sc.dynamics;
-  const rrr::ControlParams& cp = sc.control;
-  auto a3 = [](const std::array<double, 3>& a) { return json{a[0], a[1], a[2]}; };
-  j["run"] = {{"t", rs.t}, {"theta", vec3(rs.q.head<3>())}, {"pose", vec3(rs.q.tail<3>())},
-              {"omega", vec3(rs.qd.head<3>())}, {"setpoint", vec3(rs.setpoint)}, {"wrench", vec3(rs.wrench)},
-              {"tau", vec3(rs.tau)}, {"energy", ro.energy}, {"constraint_error", ro.constraintError},
-              {"saturated", ro.control.saturated}, {"regularised", ro.control.regularised}};
-  j["dynamics"] = {{"l1_mass", a3(dy.l1Mass)}, {"l2_mass", a3(dy.l2Mass)}, {"platform_mass", dy.platformMass},
-                   {"platform_inertia_given", dy.platformInertia.has_value()},
-                   {"platform_inertia", rrr::platformInertia(d, dy)},  // the one the run uses
-                   {"friction", {{"A", a3(dy.friction.A)}, {"B", a3(dy.friction.B)}, {"C", a3(dy.friction.C)}}}};
-  j["control"] = {{"type", controlTypeName(cp.type)}, {"P", a3(cp.P)}, {"I", a3(cp.I)}, {"D", a3(cp.D)},
-                  {"torque_limit", a3(cp.torqueLimit)}};
-  return j;
-}
 
 }  // namespace
 
@@ -591,173 +496,6 @@ void App::applyDisplay(const LabSettings& l, bool viewsOnly) {
   if (l.showEllipses) opt_.showEllipses = *l.showEllipses;
   if (l.showLoci) opt_.showLoci = *l.showLoci;
   if (l.showWorkspace) opt_.showWorkspace = *l.showWorkspace;
-}
-
-std::string App::stateJson() const {
-  const Design& d = lab_.design();
-  const Pose& s = lab_.pose();
-  const Kinetostatics& k = lab_.kinetostatics();
-  json j;
-  j["version"] = 1;
-  j["design"] = {{"l1", d.l1}, {"l2", d.l2}, {"l3", d.l3}, {"l4", d.l4}, {"l5", d.l5}};
-  j["mode"] = modeName(lab_.mode());
-  j["tab"] = tabName(tab_);
-  j["lang"] = language();
-  j["configuration"] = {{"theta", vec(s.q)},
-                        {"P", vec(s.p)},
-                        {"B1", vec(s.b1)},
-                        {"B2", vec(s.b2)},
-                        {"assembly", signText(lab_.branch().assembly)},
-                        {"working", {signText(lab_.branch().working1), signText(lab_.branch().working2)}}};
-  j["labels"] = {{"assembly", signText(lab_.poseLabels().assembly)},
-                 {"working", {signText(lab_.poseLabels().working1), signText(lab_.poseLabels().working2)}}};
-  j["classification"] = singularityName(status_.kind);  // the one rule (classification.hpp)
-  j["classification_exact"] = singularityName(k.kind);  // det = 0 to the core's 1e-9
-  j["detA"] = k.m.detA;
-  j["detB"] = k.m.detB;
-  j["proximity"] = {{"parallel", k.parallelProximity}, {"serial", {k.serialProximity[0], k.serialProximity[1]}}};
-  j["setpoint"] = vec(lab_.setpoint());
-  j["force"] = vec(lab_.force());
-  j["torque"] = vec(lab_.simState().tau);
-  j["time"] = lab_.simTime();
-  const bool rrrShown = lab_.robot() == Robot::Rrr;
-  j["simulation"] = {{"active", lab_.simulationActive()}, {"running", lab_.running()},
-                     {"time", lab_.simTime()}, {"speed", lab_.speed()}, {"steps", lab_.stepsTaken()},
-                     // of the robot in use (the 3-RRR's own outputs when it is shown)
-                     {"energy", rrrShown ? lab_.rrrSimOutputs().energy : lab_.simOutputs().energy},
-                     {"constraint_error",
-                      rrrShown ? lab_.rrrSimOutputs().constraintError : lab_.simOutputs().constraintError},
-                     {"control", controlTypeName(lab_.model().control.type)}};
-  int counts[2][2] = {{0, 0}, {0, 0}};  // [plane][kind]
-  for (const LocusCurve& c : lab_.loci().curves)
-    ++counts[c.plane == LociPlane::Joint ? 0 : 1][c.kind == LocusKind::Serial ? 0 : 1];
-  j["loci"] = {{"version", lab_.lociVersion()}, {"points", lab_.loci().points.size()},
-               {"joint_serial", counts[0][0]}, {"joint_parallel", counts[0][1]},
-               {"workspace_serial", counts[1][0]}, {"workspace_parallel", counts[1][1]}};
-  const StaticsResult& st = lab_.statics();
-  j["statics"] = {{"case", st.result == StaticsCase::Unique ? "unique"
-                           : st.result == StaticsCase::Line ? "line" : "not_resistible"},
-                  {"tau", vec(st.tau)}, {"residual", st.residual}};
-  {
-    const double latest = lab_.plots().empty() ? 0.0 : lab_.plots().back().t;
-    const TimeRange tr = plotWindow_.range(latest, lab_.speed());
-    j["plots"] = {{"samples", lab_.plots().size()}, {"paused", opt_.plotsPaused},
-                  {"window", tr.span()}, {"mode", plotModeName(plotWindow_.mode)},
-                  {"range", {tr.t0, tr.t1}}, {"zoomed", plotWindow_.zoomed()},
-                  {"stride", lab_.plots().stride()},
-                  {"first_t", lab_.plots().empty() ? 0.0 : lab_.plots()[0].t}};
-    std::vector<PlotEvent> ev;  // the markers the plots draw
-    findPlotEvents(lab_.plots(), 0, lab_.plots().size(), ev);
-    json evj = json::array();
-    for (const PlotEvent& e : ev) evj.push_back({{"t", e.t}, {"kind", e.kind == PlotEventKind::Setpoint ? "setpoint" : "force"}});
-    j["plots"]["events"] = evj;
-    // issue 16: the plots of the robot shown — what they draw and each series' newest value
-    // (for the 3-RRR, its samples and events replace the five-bar's above)
-    PlotData pd;
-    if (rrrShown) {
-      const Ring<rrr::Outputs>& rs = lab_.rrrSamples();
-      buildRrrPlots(rs, rs.empty() ? 0 : rs.size() - 1, rs.size(), pd);
-      std::vector<PlotEvent> rev;
-      findRrrPlotEvents(rs, 0, rs.size(), rev);
-      json revj = json::array();
-      for (const PlotEvent& e : rev) revj.push_back({{"t", e.t}, {"kind", e.kind == PlotEventKind::Setpoint ? "setpoint" : "force"}});
-      j["plots"]["samples"] = rs.size();
-      j["plots"]["stride"] = 1;
-      j["plots"]["first_t"] = rs.empty() ? 0.0 : rs[0].t;
-      j["plots"]["events"] = revj;
-      const TimeRange rtr = plotWindow_.range(rs.empty() ? 0.0 : rs.back().t, lab_.speed());
-      j["plots"]["window"] = rtr.span();
-      j["plots"]["range"] = {rtr.t0, rtr.t1};
-    } else {
-      const Ring<PlotSample>& ps = lab_.plots();
-      buildFiveBarPlots(ps, ps.empty() ? 0 : ps.size() - 1, ps.size(), nullptr, pd);
-    }
-    json last = json::object();
-    for (const PlotSeries& ser : pd.series) last[ser.name] = ser.v.empty() ? 0.0 : ser.v.back();
-    j["plots"]["robot"] = robotName(lab_.robot());
-    j["plots"]["boxes"] = pd.boxes.size();
-    j["plots"]["columns"] = pd.columns;
-    j["plots"]["last"] = last;
-  }
-  // issue 13: where the setpoint lies, the one classification rule, the proximity map.
-  {
-    const SetpointPlace place = locateSetpoint(lab_.design(), lab_.setpoint(), lab_.branch().assembly);
-    j["setpoint_source"] = setpointSourceName(place.source);
-    j["setpoint_place"] = {{"offset", place.offset}, {"detA", place.detA}, {"detB", place.detB},
-                           {"proximity", place.proximity}, {"keep_on_locus", opt_.keepOnLocus}};
-    j["status"] = {{"classification", singularityName(status_.kind)}, {"proximity", status_.proximity},
-                   {"exact", status_.exact}, {"tolerance", kSingularProximityTol},
-                   {"hysteresis", kSingularHysteresis}};
-    j["map"] = opt_.showMap;
-    j["map_cost_ms"] = mapCostMs_;
-    j["force_draft"] = {{"value", vec(forceDraftEdited_ ? forceDraft_ : lab_.force())}, {"pending", forceDraftEdited_}};
-    j["welcome"] = welcomeOpen_;
-    const Palette& pal = palette(opt_.theme);
-    auto rgb = [](ImU32 c) { return json{c & 0xFF, (c >> 8) & 0xFF, (c >> 16) & 0xFF}; };
-    j["colors"] = {{"serial", rgb(pal.serial)}, {"parallel", rgb(pal.parallel)}, {"canvas", rgb(pal.canvas)}};
-  }
-  if (const Lesson* l = lab_.lesson()) {
-    const std::string check = lab_.lessonAttached() ? lab_.lessonCheck().text : std::string(kLessonDetachedNote);
-    j["lesson"] = {{"id", l->id}, {"attached", lab_.lessonAttached()},
-                   {"holds", lab_.lessonAttached() && lab_.lessonCheck().holds},
-                   {"check", check},
-                   {"check_shown", trText(check)}};  // as the panel shows it and the live region says it
-  } else {
-    j["lesson"] = nullptr;
-  }
-  j["undo"] = {{"undo", lab_.undoCount()}, {"redo", lab_.redoCount()}};
-  j["robot"] = robotName(lab_.robot());
-  j["rrr"] = rrrStateJson(lab_);
-  j["rrr"]["views"] = {{"mechanism", viewJson(rrrMechView_)}, {"joint", viewJson(rrrJointView_)}};
-  j["recording"] = {{"active", recording_}, {"playing", playback_ ? playback_->id : std::string()},
-                    {"progress", playback_ && playback_->end > 0.0 ? std::min(1.0, lab_.simTime() / playback_->end) : 0.0},
-                    {"record", playback_ && playback_->record},
-                    {"unsupported", recordSupport_ ? *recordSupport_ : std::string()}};
-  const std::string link = encodePermalink(currentScenario());
-  j["link"] = permalinkFits(link) ? link : "";
-  const Message* m = lab_.lastMessage();
-  j["message"] = m ? m->text : "";
-  j["message_severity"] = !m ? "" : m->severity == Severity::Error ? "error"
-                               : m->severity == Severity::Warning ? "warning" : "info";
-  j["frames"] = stats_.frames;
-  const ImVec2 ds = ImGui::GetCurrentContext() ? ImGui::GetIO().DisplaySize : ImVec2(0, 0);
-  j["display"] = {ds.x, ds.y};
-  j["ui_scale"] = scale_;
-  j["theme"] = opt_.theme == ThemeKind::Dark ? "dark" : "light";
-  j["degrees"] = opt_.degrees;
-  j["views"] = {{"mechanism", viewJson(mechView_)}, {"joint", viewJson(jointView_)}};
-  auto rect = [](const Rect& r) { return json{r.min.x(), r.min.y(), r.max.x(), r.max.y()}; };
-  j["panels"] = {{"mechanism", rect(mechRect_)}, {"joint", rect(jointRect_)}, {"plots", rect(plotsRect_)}};
-  json w = json::object();
-  for (const auto& [name, r] : widgets_) w[name] = rect(r);
-  j["widgets"] = w;
-  {  // issue 12: what the layout measured in the last frame, and where the keyboard is
-    std::string focus;
-    if (GImGui) {
-      const ImGuiContext& g = *GImGui;
-      const ImGuiID id = g.ActiveId && ImGui::GetIO().WantTextInput ? g.ActiveId
-                         : !g.NavDisableHighlight ? g.NavId : 0;
-      if (id) {
-        const auto it = widgetIds_.find(id);
-        char hex[24];
-        std::snprintf(hex, sizeof hex, "id:%08x", id);
-        focus = it != widgetIds_.end() ? it->second : std::string(hex);
-      }
-    }
-    json shortTitles = json::array();  // windows whose title bar shows only the name
-    for (const auto& [id, full] : titleFull_)
-      if (!full.empty()) shortTitles.push_back(id);
-    j["ui"] = {{"clipped_texts", shownClippedTexts_}, {"covered_markers", shownCoveredMarkers_},
-               {"overlapping_labels", shownOverlappingLabels_}, {"overlapping_in", shownOverlappingIn_},
-               {"short_titles", shortTitles},
-               {"nav_focus", focus}, {"clipped_in", shownClippedWhere_}, {"covered_in", shownCoveredWhere_}, {"announced", lastAnnouncement_},
-               {"text_input", GImGui ? ImGui::GetIO().WantTextInput : false}, {"keys_help", keysHelpOpen_},
-               {"touch", touch_}, {"tooltip", tooltipShown()},
-               {"header_folded", headerFolded_}, {"menu_open", menuOpen_},
-               {"touch_gesture", !touchPress_.tracking ? "none" : touchPress_.swiping ? "swipe"
-                                 : touchPress_.held ? "hold" : "press"}};
-  }
-  return j.dump();
 }
 
 }  // namespace fivebar::ui

@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <imgui.h>
 #include <nlohmann/json.hpp>
 
@@ -65,6 +66,9 @@ TEST_CASE("layout: the state JSON has lang, ui and the legend and field rectangl
   CHECK(s["ui"]["covered_markers"].is_number_integer());
   CHECK(s["ui"]["nav_focus"].is_string());
   CHECK(s["ui"]["text_input"] == false);
+  // A five-bar lab's 3-RRR part is set, not left as memory (it was 6.9e-310 garbage once).
+  for (const auto& row : s["rrr"]["sigma_scan"])
+    for (const auto& v : row["sigma"]) CHECK((v.get<double>() == 0.0 || std::abs(v.get<double>()) > 1e-12));
   for (const char* w : {"legend.mechanism", "legend.joint", "field.theta1", "field.theta2", "field.x", "field.y"}) {
     INFO(w);
     REQUIRE(s["widgets"].contains(w));

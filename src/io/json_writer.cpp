@@ -1,0 +1,149 @@
+// json::Writer (json_writer.hpp): compact JSON text as nlohmann's dump() writes it. Numbers go
+// through nlohmann's own shortest round-trip formatting, so a value reads the same in both.
+#include "io/json_writer.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cassert>
+#include <cmath>
+#include <cstdio>
+
+namespace fivebar::json {
+
+Writer::Writer() { out_.reserve(4096); }
+
+void Writer::separate() {
+  if (afterKey_) {  // the value of a key: the key wrote the comma
+    afterKey_ = false;
+    return;
+  }
+  if (!first_.empty()) {
+    if (!first_.back()) out_ += ',';
+    first_.back() = false;
+  }
+}
+
+Writer& Writer::key(std::string_view k) {
+  separate();
+  quoted(k);
+  out_ += ':';
+  afterKey_ = true;
+  return *this;
+}
+
+Writer& Writer::beginObject() {
+  separate();
+  out_ += '{';
+  first_.push_back(true);
+  return *this;
+}
+
+Writer& Writer::endObject() {
+  assert(!first_.empty());
+  first_.pop_back();
+  out_ += '}';
+  return *this;
+}
+
+Writer& Writer::beginArray() {
+  separate();
+  out_ += '[';
+  first_.push_back(true);
+  return *this;
+}
+
+Writer& Writer::endArray() {
+  assert(!first_.empty());
+  first_.pop_back();
+  out_ += ']';
+  return *this;
+}
+
+Writer& Writer::value(double v) {
+  separate();
+  if (!std::isfinite(v)) {
+    out_ += "null";  // as nlohmann writes NaN and ±inf
+    return *this;
+  }
+  std::array<char, 64> buf{};
+  char* end = nlohmann::detail::to_chars(buf.data(), buf.data() + buf.size(), v);
+  out_.append(buf.data(), static_cast<std::size_t>(end - buf.data()));
+  return *this;
+}
+
+Writer& Writer::value(long long v) {
+  separate();
+  out_ += std::to_string(v);
+  return *this;
+}
+
+Writer& Writer::value(unsigned long long v) {
+  separate();
+  out_ += std::to_string(v);
+  return *this;
+}
+
+Writer& Writer::value(bool v) {
+  separate();
+  out_ += v ? "true" : "false";
+  return *this;
+}
+
+Writer& Writer::value(std::string_view v) {
+  separate();
+  quoted(v);
+  return *this;
+}
+
+void Writer::quoted(std::string_view v) {
+  out_ += '"';
+  for (const char ch : v) {
+    const auto c = static_cast<unsigned char>(ch);
+    switch (c) {
+      case '"': out_ += "\\\""; break;
+      case '\\': out_ += "\\\\"; break;
+      case '\b': out_ += "\\b"; break;
+      case '\f': out_ += "\\f"; break;
+      case '\n': out_ += "\\n"; break;
+      case '\r': out_ += "\\r"; break;
+      case '\t': out_ += "\\t"; break;
+      default:
+        if (c < 0x20) {
+          char esc[8];
+          std::snprintf(esc, sizeof esc, "\\u%04x", static_cast<unsigned>(c));
+          out_ += esc;
+        } else {
+          out_ += ch;  // UTF-8 as it is
+        }
+    }
+  }
+  out_ += '"';
+}
+
+Writer& Writer::null() {
+  separate();
+  out_ += "null";
+  return *this;
+}
+
+Writer& Writer::numbers(const double* v, std::size_t n) {
+  beginArray();
+  for (std::size_t i = 0; i < n; ++i) value(v[i]);
+  return endArray();
+}
+
+Writer& Writer::raw(std::string_view json) {
+  separate();
+  out_ += json;
+  return *this;
+}
+
+std::string Writer::take() {
+  assert(first_.empty() && !afterKey_);
+  std::string s = std::move(out_);
+  out_.clear();
+  return s;
+}
+
+}  // namespace fivebar::json

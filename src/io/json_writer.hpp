@@ -1,0 +1,57 @@
+// A streaming JSON writer: keys and values appended to a string in the order they are written,
+// with no document in memory. The state JSON (ui/app.cpp) is written with it: built as an
+// nlohmann document, its ~300 keys were 62 KB of inlined wasm (issue 12: size).
+// Its text is nlohmann's dump(): compact, numbers in their shortest round-trip form (1.0, 1e-07),
+// a non-finite number as null, strings with nlohmann's escapes (UTF-8 kept as it is).
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace fivebar::json {
+
+class Writer {
+ public:
+  Writer();
+  // Inside an object: the next value's key.
+  Writer& key(std::string_view k);
+  Writer& beginObject();
+  Writer& endObject();
+  Writer& beginArray();
+  Writer& endArray();
+  Writer& value(double v);
+  Writer& value(float v) { return value(static_cast<double>(v)); }
+  Writer& value(long long v);
+  Writer& value(unsigned long long v);
+  Writer& value(int v) { return value(static_cast<long long>(v)); }
+  Writer& value(long v) { return value(static_cast<long long>(v)); }
+  Writer& value(unsigned v) { return value(static_cast<unsigned long long>(v)); }
+  Writer& value(unsigned long v) { return value(static_cast<unsigned long long>(v)); }
+  Writer& value(bool v);
+  Writer& value(std::string_view v);
+  Writer& value(const char* v) { return value(std::string_view(v)); }
+  Writer& value(const std::string& v) { return value(std::string_view(v)); }
+  Writer& null();
+  // key(k).value(v)
+  template <class T>
+  Writer& field(std::string_view k, const T& v) {
+    return key(k).value(v);
+  }
+  // An array of n numbers.
+  Writer& numbers(const double* v, std::size_t n);
+  // Appends already-written JSON text as the next value (a nested state written elsewhere).
+  Writer& raw(std::string_view json);
+  // The text; the writer is empty afterwards. Every begin must have had its end.
+  std::string take();
+
+ private:
+  void separate();  // a comma before every element but the first of its container
+  void quoted(std::string_view v);  // v as a JSON string
+  std::string out_;
+  std::vector<bool> first_;  // per open container: no element yet
+  bool afterKey_ = false;
+};
+
+}  // namespace fivebar::json

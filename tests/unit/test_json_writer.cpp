@@ -1,0 +1,84 @@
+// json::Writer (io/json_writer.hpp) writes the text nlohmann's dump() writes for the same
+// document: numbers in their shortest round-trip form, NaN and ±inf as null, the same escapes.
+#include "io/json_writer.hpp"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+
+using fivebar::json::Writer;
+
+TEST_CASE("json writer: numbers are written as nlohmann dumps them") {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double cases[] = {0.0,    -0.0,   1.0,   -1.0,  0.1,    1.0 / 3.0, 1e-7,   1.5e-5, 123456789012.0,
+                          1e15,   1e16,   1e17,  1e300, 5e-324, 2.5e-308,  0.481,  1.3508, -1.519e-01,
+                          3.0f,   1.1f,   1e21,  1e22,  -2e-4,  std::nan(""), inf, -inf};
+  for (const double v : cases) {
+    INFO(v);
+    Writer w;
+    w.beginArray().value(v).endArray();
+    CHECK(w.take() == nlohmann::ordered_json::array({v}).dump());
+  }
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> mant(-1.0, 1.0);
+  std::uniform_int_distribution<int> exp10(-30, 30);
+  for (int i = 0; i < 2000; ++i) {
+    const double v = mant(rng) * std::pow(10.0, exp10(rng));
+    Writer w;
+    w.beginArray().value(v).endArray();
+    const std::string text = w.take();
+    CHECK(text == nlohmann::ordered_json::array({v}).dump());
+    CHECK(nlohmann::json::parse(text)[0].get<double>() == v);  // round trip
+  }
+  const long long ints[] = {0, 1, -1, 2147483647LL, -2147483648LL, 9007199254740993LL,
+                            std::numeric_limits<long long>::min()};
+  for (const long long v : ints) {
+    Writer w;
+    w.beginArray().value(v).endArray();
+    CHECK(w.take() == nlohmann::ordered_json::array({v}).dump());
+  }
+  Writer w;
+  w.beginArray().value(std::numeric_limits<unsigned long long>::max()).value(7u).endArray();
+  CHECK(w.take() == "[18446744073709551615,7]");
+}
+
+TEST_CASE("json writer: strings, nesting and keys in order, as nlohmann dumps them") {
+  const std::string s = "a \"quoted\" \\ back\nslash\t\x01\x1f θ1 = 1.2 rad — ≤ ✓";
+  Writer w;
+  w.beginObject()
+      .field("version", 1)
+      .field("name", s)
+      .field("ok", true)
+      .field("no", false)
+      .key("nothing").null()
+      .key("nested").beginObject().field("x", 0.5).key("list").beginArray().value(1).value("two").beginArray()
+      .endArray().beginObject().endObject().endArray().endObject()
+      .key("empty").beginObject().endObject()
+      .endObject();
+  nlohmann::ordered_json j;
+  j["version"] = 1;
+  j["name"] = s;
+  j["ok"] = true;
+  j["no"] = false;
+  j["nothing"] = nullptr;
+  j["nested"] = {{"x", 0.5}, {"list", nlohmann::ordered_json::array({1, "two", nlohmann::ordered_json::array(),
+                                                                      nlohmann::ordered_json::object()})}};
+  j["empty"] = nlohmann::ordered_json::object();
+  const std::string text = w.take();
+  CHECK(text == j.dump());
+  CHECK(nlohmann::ordered_json::parse(text) == j);
+}
+
+TEST_CASE("json writer: numbers() and raw() append arrays and written text; take() empties it") {
+  const double v[] = {1.0, -2.5, 1e-9};
+  Writer inner;
+  inner.beginObject().field("a", 1).endObject();
+  Writer w;
+  w.beginObject().key("v").numbers(v, 3).key("inner").raw(inner.take()).field("after", "x").endObject();
+  CHECK(w.take() == R"({"v":[1.0,-2.5,1e-09],"inner":{"a":1},"after":"x"})");
+  CHECK(w.take().empty());
+}
