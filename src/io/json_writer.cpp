@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cassert>
 #include <cmath>
@@ -11,7 +12,12 @@
 
 namespace fivebar::json {
 
-Writer::Writer() { out_.reserve(4096); }
+Writer::Writer(int indent) : indent_(indent) { out_.reserve(4096); }
+
+void Writer::newLine(std::size_t depth) {
+  out_ += '\n';
+  out_.append(depth * static_cast<std::size_t>(indent_), ' ');
+}
 
 void Writer::separate() {
   if (afterKey_) {  // the value of a key: the key wrote the comma
@@ -21,13 +27,14 @@ void Writer::separate() {
   if (!first_.empty()) {
     if (!first_.back()) out_ += ',';
     first_.back() = false;
+    if (indent_ >= 0) newLine(first_.size());
   }
 }
 
 Writer& Writer::key(std::string_view k) {
   separate();
   quoted(k);
-  out_ += ':';
+  out_ += indent_ >= 0 ? ": " : ":";
   afterKey_ = true;
   return *this;
 }
@@ -41,7 +48,9 @@ Writer& Writer::beginObject() {
 
 Writer& Writer::endObject() {
   assert(!first_.empty());
+  const bool empty = first_.back();
   first_.pop_back();
+  if (indent_ >= 0 && !empty) newLine(first_.size());  // "{}" and "[]" stay on their line
   out_ += '}';
   return *this;
 }
@@ -55,7 +64,9 @@ Writer& Writer::beginArray() {
 
 Writer& Writer::endArray() {
   assert(!first_.empty());
+  const bool empty = first_.back();
   first_.pop_back();
+  if (indent_ >= 0 && !empty) newLine(first_.size());  // "{}" and "[]" stay on their line
   out_ += ']';
   return *this;
 }
@@ -136,6 +147,17 @@ Writer& Writer::numbers(const double* v, std::size_t n) {
 Writer& Writer::raw(std::string_view json) {
   separate();
   out_ += json;
+  return *this;
+}
+
+Writer& Writer::rawIndented(const std::string& pretty) {
+  separate();
+  // A JSON string holds no raw new line: every one in the text is between elements.
+  const std::string pad(first_.size() * static_cast<std::size_t>(std::max(indent_, 0)), ' ');
+  for (const char c : pretty) {
+    out_ += c;
+    if (c == '\n') out_ += pad;
+  }
   return *this;
 }
 

@@ -1,8 +1,9 @@
 // A streaming JSON writer: keys and values appended to a string in the order they are written,
 // with no document in memory. The state JSON (ui/app.cpp) is written with it: built as an
 // nlohmann document, its ~300 keys were 62 KB of inlined wasm (issue 12: size).
-// Its text is nlohmann's dump(): compact, numbers in their shortest round-trip form (1.0, 1e-07),
-// a non-finite number as null, strings with nlohmann's escapes (UTF-8 kept as it is).
+// Its text is nlohmann's dump() — or dump(indent) for the scenario files: numbers in their
+// shortest round-trip form (1.0, 1e-07), a non-finite number as null, strings with nlohmann's
+// escapes (UTF-8 kept as it is).
 #pragma once
 
 #include <cstddef>
@@ -14,7 +15,8 @@ namespace fivebar::json {
 
 class Writer {
  public:
-  Writer();
+  // indent < 0: compact, as dump(); else one element per line, as dump(indent).
+  explicit Writer(int indent = -1);
   // Inside an object: the next value's key.
   Writer& key(std::string_view k);
   Writer& beginObject();
@@ -41,17 +43,21 @@ class Writer {
   }
   // An array of n numbers.
   Writer& numbers(const double* v, std::size_t n);
-  // Appends already-written JSON text as the next value (a nested state written elsewhere).
+  // Appends JSON text as the next value (a nested state written elsewhere), compact or
+  // indented like this writer when it is indenting (`pretty`: the same text as dump(indent)).
   Writer& raw(std::string_view json);
+  Writer& rawIndented(const std::string& pretty);
   // The text; the writer is empty afterwards. Every begin must have had its end.
   std::string take();
 
  private:
-  void separate();  // a comma before every element but the first of its container
+  void separate();  // a comma (and a new line when indenting) before an element
+  void newLine(std::size_t depth);
   void quoted(std::string_view v);  // v as a JSON string
   std::string out_;
   std::vector<bool> first_;  // per open container: no element yet
   bool afterKey_ = false;
+  int indent_ = -1;
 };
 
 }  // namespace fivebar::json

@@ -31,13 +31,13 @@ bool points(json::Reader& r, const Json& j, const std::string& path, std::array<
   return true;
 }
 
-Json pointsJson(const std::array<Vec2, 3>& p) {
-  Json a = Json::array();
-  for (const Vec2& v : p) a.push_back(Json::array({v.x(), v.y()}));
-  return a;
+void writePoints(json::Writer& w, const std::array<Vec2, 3>& p) {
+  w.beginArray();
+  for (const Vec2& v : p) w.beginArray().value(v.x()).value(v.y()).endArray();
+  w.endArray();
 }
-Json arr3(const rrr::Vec3& v) { return Json::array({v(0), v(1), v(2)}); }
-Json arr3(const std::array<double, 3>& v) { return Json::array({v[0], v[1], v[2]}); }
+void write3(json::Writer& w, const rrr::Vec3& v) { w.beginArray().value(v(0)).value(v(1)).value(v(2)).endArray(); }
+void write3(json::Writer& w, const std::array<double, 3>& v) { w.numbers(v.data(), 3); }
 
 }  // namespace
 
@@ -298,42 +298,60 @@ void readRrrScenario(json::Reader& r, const Json& j, RrrScenario& s) {
   if (!start.ok) r.error = start.message;  // starts with its key path
 }
 
-void writeRrrScenario(const RrrScenario& s, Json& j) {
+void writeRrrScenario(const RrrScenario& s, json::Writer& w) {
   const rrr::Design& d = s.design;
-  j["design"] = {{"base", pointsJson(d.base)}, {"platform", pointsJson(d.platform)}, {"l1", arr3(d.l1)}, {"l2", arr3(d.l2)}};
+  w.key("design").beginObject();
+  writePoints(w.key("base"), d.base);
+  writePoints(w.key("platform"), d.platform);
+  write3(w.key("l1"), d.l1);
+  write3(w.key("l2"), d.l2);
+  w.endObject();
+  w.key("initial").beginObject();
   if (s.initial == RrrScenario::Initial::Theta) {
-    j["initial"] = {{"theta", arr3(s.theta)}};
-    if (s.hasGuess) j["initial"]["pose_guess"] = arr3(s.poseGuess);
+    write3(w.key("theta"), s.theta);
+    if (s.hasGuess) write3(w.key("pose_guess"), s.poseGuess);
   } else {
-    Json w = Json::array();
-    for (Sign x : s.working) w.push_back(std::string(1, signChar(x)));
-    j["initial"] = {{"pose", arr3(s.pose)}, {"working", w}};
+    write3(w.key("pose"), s.pose);
+    w.key("working").beginArray();
+    for (Sign x : s.working) w.value(std::string(1, signChar(x)));
+    w.endArray();
   }
-  if (!s.omega.isZero()) j["initial"]["omega"] = arr3(s.omega);
-  if (s.L) j["characteristic_length"] = *s.L;
-  j["wrench"] = arr3(s.wrench);
+  if (!s.omega.isZero()) write3(w.key("omega"), s.omega);
+  w.endObject();
+  if (s.L) w.field("characteristic_length", *s.L);
+  write3(w.key("wrench"), s.wrench);
   const rrr::DynamicsParams& p = s.dynamics;
-  j["dynamics"] = {{"l1_mass", arr3(p.l1Mass)},
-                   {"l2_mass", arr3(p.l2Mass)},
-                   {"platform_mass", p.platformMass},
-                   {"friction", {{"A", arr3(p.friction.A)}, {"B", arr3(p.friction.B)}, {"C", arr3(p.friction.C)}}}};
-  if (p.platformInertia) j["dynamics"]["platform_inertia"] = *p.platformInertia;
+  w.key("dynamics").beginObject();
+  write3(w.key("l1_mass"), p.l1Mass);
+  write3(w.key("l2_mass"), p.l2Mass);
+  w.field("platform_mass", p.platformMass);
+  w.key("friction").beginObject();
+  write3(w.key("A"), p.friction.A);
+  write3(w.key("B"), p.friction.B);
+  write3(w.key("C"), p.friction.C);
+  w.endObject();
+  if (p.platformInertia) w.field("platform_inertia", *p.platformInertia);
+  w.endObject();
   const rrr::ControlParams& c = s.control;
-  j["control"] = {{"type", controlTypeName(c.type)}, {"P", arr3(c.P)}, {"I", arr3(c.I)}, {"D", arr3(c.D)},
-                  {"torque_limit", arr3(c.torqueLimit)}};
-  j["dt"] = s.dt;
-  j["integrator"] = integratorName(s.integrator);
-  j["tolerance"] = s.tolerance;
-  Json ev = Json::array();
+  w.key("control").beginObject().field("type", controlTypeName(c.type));
+  write3(w.key("P"), c.P);
+  write3(w.key("I"), c.I);
+  write3(w.key("D"), c.D);
+  write3(w.key("torque_limit"), c.torqueLimit);
+  w.endObject();
+  w.field("dt", s.dt);
+  w.field("integrator", integratorName(s.integrator));
+  w.field("tolerance", s.tolerance);
+  w.key("events").beginArray();
   for (const RrrEvent& e : s.events) {
-    Json x = {{"t", e.t}};
-    if (e.hasSetpoint) x["setpoint"] = arr3(e.setpoint);
-    if (e.hasForce) x["force"] = arr3(e.force);
-    ev.push_back(x);
+    w.beginObject().field("t", e.t);
+    if (e.hasSetpoint) write3(w.key("setpoint"), e.setpoint);
+    if (e.hasForce) write3(w.key("force"), e.force);
+    w.endObject();
   }
-  j["events"] = ev;
-  j["duration"] = s.duration;
-  j["output_dt"] = s.outputDt;
+  w.endArray();
+  w.field("duration", s.duration);
+  w.field("output_dt", s.outputDt);
 }
 
 RrrScenarioParse parseRrrScenario(const std::string& text) {

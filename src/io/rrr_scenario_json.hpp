@@ -3,6 +3,7 @@
 #pragma once
 
 #include "io/json_reader.hpp"
+#include "io/json_writer.hpp"
 #include "io/rrr_scenario.hpp"
 
 namespace fivebar {
@@ -10,7 +11,7 @@ namespace fivebar {
 // Reads the top-level object j ("robot" is "3-RRR", checked by the caller) into s, the "lab"
 // object aside (the caller keeps its text); then resolves s.start. Errors go to r.
 void readRrrScenario(json::Reader& r, const json::Json& j, RrrScenario& s);
-// Writes the 3-RRR keys (not "version", "robot", "lab") into j.
-void writeRrrScenario(const RrrScenario& s, json::Json& j);
+// Writes the 3-RRR keys (not "version", "robot", "lab") into the object w has open.
+void writeRrrScenario(const RrrScenario& s, json::Writer& w);
 
 }  // namespace fivebar

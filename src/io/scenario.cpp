@@ -4,6 +4,7 @@
 #include "io/scenario.hpp"
 
 #include "io/json_reader.hpp"
+#include "io/json_writer.hpp"
 #include "io/rrr_scenario_json.hpp"
 #include "io/timeline.hpp"
 
@@ -195,17 +196,22 @@ bool readRunSnapshot(Reader& r, const Json& j, double setpointBound, double forc
 }
 
 template <class V>
-Json arrN(const V& v) {
-  Json a = Json::array();
-  for (int i = 0; i < v.size(); ++i) a.push_back(v[i]);
-  return a;
+void writeN(json::Writer& w, const V& v) {
+  w.beginArray();
+  for (int i = 0; i < v.size(); ++i) w.value(static_cast<double>(v[i]));
+  w.endArray();
 }
 
 template <class St>
-Json runSnapshotJson(const St& st, std::size_t nextEvent) {
-  return {{"step", st.step}, {"t", st.t}, {"q", arrN(st.q)}, {"qd", arrN(st.qd)}, {"integral", arrN(st.integral)},
-          {"setpoint", arrN(st.setpoint)}, {"force", arrN(forceOf(st))}, {"tau", arrN(st.tau)},
-          {"h_next", st.hNext}, {"next_event", nextEvent}};
+void writeRunSnapshot(json::Writer& w, const St& st, std::size_t nextEvent) {
+  w.beginObject().field("step", static_cast<long long>(st.step)).field("t", st.t);
+  writeN(w.key("q"), st.q);
+  writeN(w.key("qd"), st.qd);
+  writeN(w.key("integral"), st.integral);
+  writeN(w.key("setpoint"), st.setpoint);
+  writeN(w.key("force"), forceOf(st));
+  writeN(w.key("tau"), st.tau);
+  w.field("h_next", st.hNext).field("next_event", nextEvent).endObject();
 }
 
 void readRun(Reader& r, const Json& j, std::optional<ScenarioRun>& out) {
@@ -310,12 +316,15 @@ void validate(Reader& r, const Scenario& s) {
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 bool sameV(const Vec2& a, const Vec2& b) { return sameBits(a.x(), b.x()) && sameBits(a.y(), b.y()); }
 
-Json arr(const Vec2& v) { return Json::array({v.x(), v.y()}); }
+void write2(json::Writer& w, const Vec2& v) { w.beginArray().value(v.x()).value(v.y()).endArray(); }
 template <std::size_t N>
-Json arr(const std::array<double, N>& v) {
-  Json a = Json::array();
-  for (double x : v) a.push_back(x);
-  return a;
+void write2(json::Writer& w, const std::array<double, N>& v) { w.numbers(v.data(), N); }
+
+// The "lab" object (its text kept as read, or as the UI wrote it), laid out like the rest.
+void writeLab(json::Writer& w, const std::string& lab, int indent) {
+  const Json j = Json::parse(lab);
+  if (indent < 0) w.key("lab").raw(j.dump());
+  else w.key("lab").rawIndented(j.dump(indent));
 }
 std::string signText(Sign s) { return std::string(1, signChar(s)); }  // ASCII in files
 
@@ -495,53 +504,79 @@ ScenarioParse loadScenarioFile(const std::string& path) {
   return out;
 }
 
-std::string serialiseScenario(const Scenario& s) {
+namespace {
+
+// The whole file into w: "version", then one robot's keys, "lab", "run".
+void writeScenario(json::Writer& w, const Scenario& s, int indent) {
   const Model& m = s.model;
-  Json j;
-  j["version"] = kScenarioVersion;
+  w.beginObject().field("version", kScenarioVersion);
   if (s.robot == Robot::Rrr) {  // a file holds one robot: the 3-RRR's keys only
-    j["robot"] = robotName(s.robot);
-    writeRrrScenario(s.rrr, j);
-    if (!s.lab.empty()) j["lab"] = Json::parse(s.lab);
-    if (s.run) j["run"] = runSnapshotJson(s.run->rrr.state, s.run->rrr.nextEvent);
-    return j.dump(2) + "\n";
+    w.field("robot", robotName(s.robot));
+    writeRrrScenario(s.rrr, w);
+    if (!s.lab.empty()) writeLab(w, s.lab, indent);
+    if (s.run) writeRunSnapshot(w.key("run"), s.run->rrr.state, s.run->rrr.nextEvent);
+    w.endObject();
+    return;
   }
-  j["design"] = {{"l1", m.design.l1}, {"l2", m.design.l2}, {"l3", m.design.l3},
-                 {"l4", m.design.l4}, {"l5", m.design.l5}};
+  w.key("design").beginObject().field("l1", m.design.l1).field("l2", m.design.l2).field("l3", m.design.l3)
+      .field("l4", m.design.l4).field("l5", m.design.l5).endObject();
   const Friction& f = m.dynamics.friction;
-  j["dynamics"] = {{"mass", arr(m.dynamics.mass)},
-                   {"friction", {{"A1", f.A1}, {"A2", f.A2}, {"B1", f.B1}, {"B2", f.B2}, {"P", f.P}}}};
-  j["control"] = {{"type", controlTypeName(m.control.type)}, {"P", arr(m.control.P)},
-                  {"I", arr(m.control.I)}, {"D", arr(m.control.D)},
-                  {"torque_limit", arr(m.control.torqueLimit)}};
-  j["dt"] = m.dt;
-  j["integrator"] = integratorName(m.integrator);
-  j["tolerance"] = m.tolerance;
-  const Json working = Json::array({signText(s.initial.working1), signText(s.initial.working2)});
+  w.key("dynamics").beginObject();
+  write2(w.key("mass"), m.dynamics.mass);
+  w.key("friction").beginObject().field("A1", f.A1).field("A2", f.A2).field("B1", f.B1).field("B2", f.B2)
+      .field("P", f.P).endObject().endObject();
+  w.key("control").beginObject().field("type", controlTypeName(m.control.type));
+  write2(w.key("P"), m.control.P);
+  write2(w.key("I"), m.control.I);
+  write2(w.key("D"), m.control.D);
+  write2(w.key("torque_limit"), m.control.torqueLimit);
+  w.endObject();
+  w.field("dt", m.dt);
+  w.field("integrator", integratorName(m.integrator));
+  w.field("tolerance", m.tolerance);
+  auto working = [&s](json::Writer& out) {
+    out.beginArray().value(signText(s.initial.working1)).value(signText(s.initial.working2)).endArray();
+  };
+  w.key("initial").beginObject();
   if (s.initial.kind == InitialState::Kind::Angles) {
-    j["initial"] = {{"theta", arr(s.initial.theta)}, {"assembly", signText(s.initial.assembly)},
-                    {"working", working}, {"omega", arr(s.initial.omega)}};
+    write2(w.key("theta"), s.initial.theta);
+    w.field("assembly", signText(s.initial.assembly));
+    working(w.key("working"));
   } else {
-    j["initial"] = {{"P", arr(s.initial.p)}, {"working", working},
-                    {"assembly", signText(s.initial.assembly)}, {"omega", arr(s.initial.omega)}};
+    write2(w.key("P"), s.initial.p);
+    working(w.key("working"));
+    w.field("assembly", signText(s.initial.assembly));
   }
-  Json ev = Json::array();
+  write2(w.key("omega"), s.initial.omega);
+  w.endObject();
+  w.key("events").beginArray();
   for (const Event& e : s.events) {
-    Json o;
-    o["t"] = e.t;
-    if (e.hasSetpoint) o["setpoint"] = arr(e.setpoint);
-    if (e.hasForce) o["force"] = arr(e.force);
-    ev.push_back(o);
+    w.beginObject().field("t", e.t);
+    if (e.hasSetpoint) write2(w.key("setpoint"), e.setpoint);
+    if (e.hasForce) write2(w.key("force"), e.force);
+    w.endObject();
   }
-  j["events"] = ev;
-  j["duration"] = s.duration;
-  j["output_dt"] = s.outputDt;
-  if (!s.lab.empty()) j["lab"] = Json::parse(s.lab);
-  if (s.run) j["run"] = runSnapshotJson(s.run->state, s.run->nextEvent);
+  w.endArray();
+  w.field("duration", s.duration);
+  w.field("output_dt", s.outputDt);
+  if (!s.lab.empty()) writeLab(w, s.lab, indent);
+  if (s.run) writeRunSnapshot(w.key("run"), s.run->state, s.run->nextEvent);
+  w.endObject();
+}
+
+std::string scenarioText(const Scenario& s, int indent) {
+  json::Writer w(indent);
+  writeScenario(w, s, indent);
+  return w.take() + "\n";
+}
+
+}  // namespace
+
+std::string serialiseScenario(const Scenario& s) {
   // Indented for people; compact when indenting would push an accepted scenario (e.g. one
   // with tens of thousands of events) past kMaxScenarioBytes, so that it still loads back.
-  std::string text = j.dump(2) + "\n";
-  if (text.size() > kMaxScenarioBytes) text = j.dump() + "\n";
+  std::string text = scenarioText(s, 2);
+  if (text.size() > kMaxScenarioBytes) text = scenarioText(s, -1);
   return text;
 }
 

@@ -82,3 +82,29 @@ TEST_CASE("json writer: numbers() and raw() append arrays and written text; take
   CHECK(w.take() == R"({"v":[1.0,-2.5,1e-09],"inner":{"a":1},"after":"x"})");
   CHECK(w.take().empty());
 }
+
+TEST_CASE("json writer: indented, as nlohmann's dump(2), with an indented nested text") {
+  nlohmann::ordered_json lab;
+  lab["theme"] = "dark";
+  lab["views"] = {{"mechanism", {{"center", {0.2, 0.1}}, {"ppu", 1200.0}}}, {"empty", nlohmann::ordered_json::array()}};
+  nlohmann::ordered_json j;
+  j["version"] = 2;
+  j["design"] = {{"l1", 0.2}, {"l2", 0.3}};
+  j["events"] = nlohmann::ordered_json::array();
+  j["list"] = {nlohmann::ordered_json::object(), {{"t", 60.0}, {"force", {-9.2, -3.9}}}};
+  j["lab"] = lab;
+  j["last"] = nullptr;
+  for (const int indent : {2, 4, 0}) {
+    INFO(indent);
+    Writer w(indent);
+    w.beginObject().field("version", 2);
+    w.key("design").beginObject().field("l1", 0.2).field("l2", 0.3).endObject();
+    w.key("events").beginArray().endArray();
+    w.key("list").beginArray().beginObject().endObject().beginObject().field("t", 60.0);
+    const double f[] = {-9.2, -3.9};
+    w.key("force").numbers(f, 2).endObject().endArray();
+    w.key("lab").rawIndented(lab.dump(indent));
+    w.key("last").null().endObject();
+    CHECK(w.take() == j.dump(indent));
+  }
+}
