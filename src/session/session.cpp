@@ -120,6 +120,12 @@ const Lesson* Session::lesson() const { return doc_.lesson.empty() ? nullptr : f
 
 bool Session::rrrLessonAttached() const { return lessonAttached() && lesson()->scenario.robot == Robot::Rrr; }
 
+// A kinematic lesson's check reads the shown pose, so it follows every change. A control
+// lesson's follows the samples alone (recordSample), as `simulate --lesson` does, once it has
+// its first: updated at a frame's end too, it saw a crossing at a step the frame rate set
+// (t = 0.078 s instead of the sample's 0.08 s when the frames were slow).
+bool Session::checkFollowsFrames() const { return lesson()->kinematic || lessonCheck_.text.empty(); }
+
 void Session::restartLessonWatch() {
   const Lesson* l = lesson();
   const bool rrrLesson = l && l->scenario.robot == Robot::Rrr;
@@ -261,7 +267,8 @@ void Session::refresh() {
   solveStatics(kin_, run_.state.force, statics_);
   fk_ = solveForward(d, pose_.q);
   ik_ = solveInverse(d, pose_.p);
-  if (lessonAttached() && !rrrLessonAttached()) lessonCheck_ = watch_.update(doc_.setup.model, run_.state, &pose_);
+  if (lessonAttached() && !rrrLessonAttached() && checkFollowsFrames())
+    lessonCheck_ = watch_.update(doc_.setup.model, run_.state, &pose_);
   if (doc_.setup.robot == Robot::Rrr) refreshRrr();
 }
 

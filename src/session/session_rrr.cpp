@@ -381,8 +381,8 @@ void Session::refreshRrr() {
   rrrFk_ = rrr::solveForward(d, rrrPose_.q);
   rrrIk_ = rrr::solveInverse(d, rrrPose_.x);
   // a kinematic lesson (d) reads the shown pose at the L in use; a control lesson's check is
-  // fed by every sample (recordRrrSample) and by the current state here
-  if (rrrLessonAttached()) lessonCheck_ = rrrWatch_.update(rrrModel(s), st, &rrrPose_, rrrKin_.L);
+  // fed by the samples (recordRrrSample), here only for its first (checkFollowsFrames)
+  if (rrrLessonAttached() && checkFollowsFrames()) lessonCheck_ = rrrWatch_.update(rrrModel(s), st, &rrrPose_, rrrKin_.L);
   rrrAssembly_ = -1;
   double best = 1e300;
   for (int k = 0; k < rrrFk_.count; ++k) {
