@@ -14,6 +14,9 @@
 namespace fivebar::ui {
 
 namespace {
+bool gTouchTargets = false;  // an active TouchTargets scope is open
+float gTouchHeight = 0.0f;   // its target height, px
+
 // The value being typed into each number field, by widget id, until it is committed.
 std::unordered_map<ImGuiID, double>& pendingEdits() {
   static std::unordered_map<ImGuiID, double> pending;
@@ -92,8 +95,18 @@ void textWrappedDisabledF(const char* fmt, ...) {
 }
 
 void helpMarker(const char* text) {
-  sameLineIfFits(ImGui::CalcTextSize("(?)").x);
-  ImGui::TextDisabled("(?)");
+  const ImVec2 mark = ImGui::CalcTextSize("(?)");
+  if (gTouchTargets) {  // a finger-sized target: "(?)" centred in a 40 px square (hold for the text)
+    const ImVec2 box(std::max(mark.x, gTouchHeight), std::max(mark.y, gTouchHeight));
+    sameLineIfFits(box.x);
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    ImGui::InvisibleButton("##help", box);
+    ImGui::GetWindowDrawList()->AddText(ImVec2(at.x + 0.5f * (box.x - mark.x), at.y + 0.5f * (box.y - mark.y)),
+                                        ImGui::GetColorU32(ImGuiCol_TextDisabled), "(?)");
+  } else {
+    sameLineIfFits(mark.x);
+    ImGui::TextDisabled("(?)");
+  }
   if (ImGui::IsItemHovered()) {
     ImGui::BeginTooltip();
     ImGui::PushTextWrapPos(ImGui::GetFontSize() * 26.0f);
@@ -162,11 +175,6 @@ void sameLineIfFits(float width) {
 float checkboxWidth(const char* label) {
   return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(label, nullptr, true).x;
 }
-
-namespace {
-bool gTouchTargets = false;  // an active TouchTargets scope is open
-float gTouchHeight = 0.0f;   // its target height, px
-}  // namespace
 
 TouchTargets::TouchTargets(bool on, float scale) : on_(on && !gTouchTargets) {
   if (!on_) return;
