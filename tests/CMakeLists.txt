@@ -34,14 +34,15 @@ if(Python3_Interpreter_FOUND)
            ${CMAKE_SOURCE_DIR}/tests/lint/planted)
   set_tests_properties(lint:ui_strings_planted PROPERTIES PASS_REGULAR_EXPRESSION
                        "planted.cpp:5: \"Start\".*planted.cpp:6: \"Pause plots\".*planted.cpp:7: \"Drag the %s point\"")
-  # Every text the UI shows has its glyphs in the embedded font; the planted text has one that
-  # is not (its comment, not a text, may have any).
+  # Every text the UI shows has its glyphs in the embedded font; the planted texts have one
+  # that is not — plain, after a "/*" in a comment, escaped, raw — and their comments (not
+  # texts) may have any.
   add_test(NAME lint:font_glyphs COMMAND Python3::Interpreter ${CMAKE_SOURCE_DIR}/tests/lint/font_glyphs.py
            ${CMAKE_SOURCE_DIR})
   add_test(NAME lint:font_glyphs_planted COMMAND Python3::Interpreter ${CMAKE_SOURCE_DIR}/tests/lint/font_glyphs.py
            ${CMAKE_SOURCE_DIR} tests/lint/planted_glyphs)
   set_tests_properties(lint:font_glyphs_planted PROPERTIES PASS_REGULAR_EXPRESSION
-                       "planted.cpp:2: ★ \\(U\\+2605\\) is not in the font\n1 problem")
+                       "planted.cpp:2: ★.*planted.cpp:4: ★.*planted.cpp:5: ★.*planted.cpp:6: ★ \\(U\\+2605\\) is not in the font\n4 problem")
 endif()
 
 # The fk / ik commands of fivebar-headless for both robots (shell check, fails on any check).

@@ -1,4 +1,4 @@
-// json::Writer (json_writer.hpp): compact JSON text as nlohmann's dump() writes it. Numbers go
+// json::Writer (json_writer.hpp): JSON text as nlohmann's dump() or dump(indent) writes it. Numbers go
 // through nlohmann's own shortest round-trip formatting, so a value reads the same in both.
 #include "io/json_writer.hpp"
 

@@ -1,6 +1,7 @@
 // A streaming JSON writer: keys and values appended to a string in the order they are written,
-// with no document in memory. The state JSON (ui/app.cpp) is written with it: built as an
-// nlohmann document, its ~300 keys were 62 KB of inlined wasm (issue 12: size).
+// with no document in memory. The state JSON (ui/state_json.cpp) and the scenario files
+// (io/scenario.cpp) are written with it: built as nlohmann documents, they were ~90 KB of
+// inlined wasm (issue 12: size).
 // Its text is nlohmann's dump() — or dump(indent) for the scenario files: numbers in their
 // shortest round-trip form (1.0, 1e-07), a non-finite number as null, strings with nlohmann's
 // escapes (UTF-8 kept as it is).

@@ -181,6 +181,7 @@ void Session::restore(const UndoEntry& e) {
   doc_ = e.document;
   if (e.kind != EditKind::Setting) {
     running_ = false;
+    lessonCheck_ = LessonCheck{};  // checked anew at the restored moment (refresh: checkFollowsFrames)
     if (e.runId == runId_ && e.run.rrr.state.step <= run_.rrr.state.step) {
       const double t = e.run.rrr.state.t;  // the 3-RRR's samples up to the restored moment
       Ring<rrr::Outputs> sm(rrrSamples_.capacity());

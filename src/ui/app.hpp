@@ -167,7 +167,7 @@ class App {
   void drawLessonBanner();
   void drawOptionsRow();                        // dark, degrees, plots, legend, map, help, keys
   void drawUndoRedo();
-  void drawExportsAndFile(bool besideUndo);     // CSV PNG SVG Rec, then the file row
+  bool drawExportsAndFile(bool besideUndo);     // CSV PNG SVG Rec, then the file row; true: one pressed
   void drawFoldedHeader();                      // touch: undo, redo and a menu of the rows above
   void drawPlotsWindow();
   void drawStatusLine();
@@ -265,6 +265,7 @@ class App {
   bool touch_ = false;      // issue 12: a touch screen (hit targets, swipe, tap-and-hold)
   bool headerFolded_ = false, menuOpen_ = false, requestMenu_ = false;  // touch: the rows above the tabs in a menu
   float menuHeight_ = 0.0f;  // px, the menu's last height (to keep it on screen)
+  std::optional<std::string> pngAfterMenu_;  // a PNG asked for in the menu: taken once it has closed
   TouchPress touchPress_;
   // the 3-RRR's views and drags (its planes are not the five-bar's: (−π, π]² joint slice)
   View2D rrrMechView_, rrrJointView_;

@@ -114,6 +114,9 @@ void App::drawControlPanel() {
   if (headerFolded_) {
     drawFoldedHeader();
   } else {
+    menuOpen_ = requestMenu_ = false;  // (a touch screen's only)
+    if (pngAfterMenu_ && services_) services_->requestPng(*pngAfterMenu_);
+    pngAfterMenu_.reset();
     drawOptionsRow();
     drawLanguageMenu();
     drawRobotSelector();

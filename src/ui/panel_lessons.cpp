@@ -179,7 +179,8 @@ void App::drawUndoRedo() {
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", tr("edit.redo_tip"));
 }
 
-void App::drawExportsAndFile(bool besideUndo) {
+bool App::drawExportsAndFile(bool besideUndo) {
+  bool acted = false;
   // The exports (time series, picture, vector figure, video) on the Undo row: the file row below
   // is full at 1280 px. Each goes to the next line when the panel is too narrow for it.
   ImGui::BeginDisabled(services_ == nullptr);
@@ -191,6 +192,7 @@ void App::drawExportsAndFile(bool besideUndo) {
   ImGui::TextDisabled("%s", tr("file.export"));
   sameLineIfFits(smallButtonWidth("CSV"));
   if (smallButton("CSV") && services_) {  // disabled without one; a nav press too
+    acted = true;
     const std::string where = services_->saveText(withExtension(filePath_, ".csv"), "text/csv", csvText());
     lab_.post(where.empty() ? "could not export the CSV" : "time series exported: " + where,
               where.empty() ? Severity::Error : Severity::Info);
@@ -198,11 +200,19 @@ void App::drawExportsAndFile(bool besideUndo) {
   mark("file.csv");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("file.csv_tip"));
   sameLineIfFits(smallButtonWidth("PNG"));
-  if (smallButton("PNG") && services_) services_->requestPng(withExtension(filePath_, ".png"));
+  if (smallButton("PNG") && services_) {
+    acted = true;
+    // In the touch menu, the picture is taken once the menu has closed (the next frame).
+    if (menuOpen_) pngAfterMenu_ = withExtension(filePath_, ".png");
+    else services_->requestPng(withExtension(filePath_, ".png"));
+  }
   mark("file.png");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("file.png_tip"));
   sameLineIfFits(smallButtonWidth("SVG"));
-  if (smallButton("SVG")) requestSvg(kAllFigurePanels, true, withExtension(filePath_, ".svg"));
+  if (smallButton("SVG")) {
+    acted = true;
+    requestSvg(kAllFigurePanels, true, withExtension(filePath_, ".svg"));
+  }
   mark("file.svg");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("file.svg_tip"));
   ImGui::EndDisabled();
@@ -215,6 +225,7 @@ void App::drawExportsAndFile(bool besideUndo) {
   ImGui::BeginDisabled(services_ == nullptr);
   ImGui::SameLine();
   if (smallButton(trLabel("file.save", "save").c_str()) && services_) {
+    acted = true;
     const std::string where = services_->saveText(withExtension(filePath_, ".json"), "application/json", currentScenarioJson());
     lab_.post(where.empty() ? "could not save the scenario" : "scenario saved: " + where,
               where.empty() ? Severity::Error : Severity::Info);
@@ -222,10 +233,14 @@ void App::drawExportsAndFile(bool besideUndo) {
   mark("file.save");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("file.save_tip"));
   sameLineIfFits(smallButtonWidth(tr("file.load")));
-  if (smallButton(trLabel("file.load", "load").c_str()) && services_) services_->requestOpenFile(filePath_);
+  if (smallButton(trLabel("file.load", "load").c_str()) && services_) {
+    acted = true;
+    services_->requestOpenFile(filePath_);
+  }
   mark("file.load");
   sameLineIfFits(smallButtonWidth(tr("file.link")));
   if (smallButton(trLabel("file.link", "link").c_str()) && services_) {
+    acted = true;
     const Scenario s = currentScenario();
     const std::string fragment = encodePermalink(s);
     if (!permalinkFits(fragment)) {
@@ -239,6 +254,7 @@ void App::drawExportsAndFile(bool besideUndo) {
   mark("file.link");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("file.link_tip"));
   ImGui::EndDisabled();
+  return acted;
 }
 
 }  // namespace fivebar::ui

@@ -18,6 +18,10 @@ constexpr const char* kMenuPopup = "##header_menu";
 }  // namespace
 
 void App::drawFoldedHeader() {
+  if (pngAfterMenu_ && !menuOpen_) {  // the frame after the menu closed: the picture without it
+    if (services_) services_->requestPng(*pngAfterMenu_);
+    pngAfterMenu_.reset();
+  }
   const ImVec2 panelPos = ImGui::GetWindowPos();
   const float panelW = ImGui::GetWindowWidth();
   if (ImGui::Button(trLabel("menu.open", "menu").c_str()) || requestMenu_) ImGui::OpenPopup(kMenuPopup);
@@ -42,7 +46,8 @@ void App::drawFoldedHeader() {
   menuOpen_ = ImGui::BeginPopup(kMenuPopup);
   ImGui::PopStyleColor();
   if (!menuOpen_) return;
-  // What a tap in the menu did; an action that shows something else closes the menu.
+  // What a tap in the menu did: a button pressed, or a change that shows something else (a
+  // robot, a language, help), closes the menu; a checkbox leaves it open.
   const Robot robot = lab_.robot();
   const std::string lang = language();
   const bool welcome = welcomeOpen_, keys = keysHelpOpen_, rec = recording_;
@@ -53,13 +58,13 @@ void App::drawFoldedHeader() {
   drawOptionsRow();
   drawLanguageMenu();
   drawRobotSelector();
-  drawExportsAndFile(false);
+  const bool acted = drawExportsAndFile(false);
   countOverflow();
   menuHeight_ = ImGui::GetWindowHeight();
 
   const Message* after = lab_.lastMessage();
   const bool posted = after && (after->wallTime != beforeAt || after->text != beforeText);
-  if (lab_.robot() != robot || language() != lang || welcomeOpen_ != welcome || keysHelpOpen_ != keys ||
+  if (acted || lab_.robot() != robot || language() != lang || welcomeOpen_ != welcome || keysHelpOpen_ != keys ||
       recording_ != rec || posted) {
     ImGui::CloseCurrentPopup();
     menuOpen_ = false;

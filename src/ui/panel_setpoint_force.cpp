@@ -75,7 +75,7 @@ void App::drawSetpointEntry() {
   mark("setpoint.keep_on_locus");
   ImGui::EndDisabled();
   helpMarker(tr("sp.keep_tip"));
-  sameLineIfFits(checkboxWidth(tr("sp.snap")) + ImGui::CalcTextSize("(?)").x + 2.0f * ImGui::GetStyle().ItemSpacing.x);
+  sameLineIfFits(checkboxWidth(tr("sp.snap")) + helpMarkerWidth() + 2.0f * ImGui::GetStyle().ItemSpacing.x);
   ImGui::Checkbox(trLabel("sp.snap", "snap").c_str(), &opt_.snapSetpoint);
   helpMarker(tr("sp.snap_tip"));
   char buf[256];

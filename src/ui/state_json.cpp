@@ -1,6 +1,6 @@
 // App::stateJson (fivebar_state_json() on the web, --state in the command line): the whole
 // lab's state for scripts and tests, written key by key with the streaming json::Writer, in
-// the order the keys have always had. Keys are only ever added (README, "State JSON").
+// the order the keys had as an nlohmann document; new keys are added (never renamed or dropped).
 #include "ui/app.hpp"
 
 #include "fivebar/locus_point.hpp"

@@ -94,13 +94,20 @@ void textWrappedDisabledF(const char* fmt, ...) {
   va_end(args);
 }
 
+float helpMarkerWidth() {
+  const float mark = ImGui::CalcTextSize("(?)").x;
+  return gTouchTargets ? std::max(mark, gTouchHeight) : mark;
+}
+
 void helpMarker(const char* text) {
   const ImVec2 mark = ImGui::CalcTextSize("(?)");
   if (gTouchTargets) {  // a finger-sized target: "(?)" centred in a 40 px square (hold for the text)
-    const ImVec2 box(std::max(mark.x, gTouchHeight), std::max(mark.y, gTouchHeight));
+    const ImVec2 box(helpMarkerWidth(), std::max(mark.y, gTouchHeight));
     sameLineIfFits(box.x);
     const ImVec2 at = ImGui::GetCursorScreenPos();
+    ImGui::PushID(text);  // one id per marker: two in a row would share "##help"
     ImGui::InvisibleButton("##help", box);
+    ImGui::PopID();
     ImGui::GetWindowDrawList()->AddText(ImVec2(at.x + 0.5f * (box.x - mark.x), at.y + 0.5f * (box.y - mark.y)),
                                         ImGui::GetColorU32(ImGuiCol_TextDisabled), "(?)");
   } else {

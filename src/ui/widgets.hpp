@@ -36,8 +36,9 @@ bool smallButton(const char* label);
 // TouchTargets scope, else 0.
 float minItemHeight();
 
-// "(?)" after the last item, with a wrapped tooltip.
+// "(?)" after the last item, with a wrapped tooltip; on touch a 40 CSS px square.
 void helpMarker(const char* text);
+float helpMarkerWidth();  // px, its width where it is drawn
 
 // A number field that commits when the edit ends (Enter, Tab or a click elsewhere), so
 // half-typed numbers ("0.") never reach the lab; shows 0 for a non-finite value.

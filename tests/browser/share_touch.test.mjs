@@ -31,6 +31,7 @@ test('phone, Spanish: a tap on CSV, PNG and SVG downloads each file; Rec records
     const body = Buffer.concat(await (await download.createReadStream()).toArray());
     assert.ok(body.length > 100, `${name}: ${body.length} bytes`);
     await waitFrames(page, 2);
+    assert.equal((await state(page)).ui.menu_open, false, `${name}: the tap closed the header's menu`);
   }
   await tap(page, 'record.toggle');
   await waitFrames(page, 8);

@@ -15,8 +15,6 @@ import os
 import re
 import sys
 
-LITERAL = re.compile(r'"((?:[^"\\\n]|\\.)*)"')
-LINE_COMMENT = re.compile(r"//.*$")
 HEX_PAIR = re.compile(r"0x([0-9A-Fa-f]{4,5}),\s*0x([0-9A-Fa-f]{4,5})")
 
 
@@ -37,6 +35,71 @@ def ranges_in_cmake(path):
     return out
 
 
+def literals(source):
+    """(line, text) of each string literal of a C++ source: comments skipped, raw strings and
+    escapes (\\n, \\x.., \\u...., octal) decoded; character literals skipped."""
+    i, n, line = 0, len(source), 1
+    while i < n:
+        c = source[i]
+        if c == "\n":
+            line += 1
+            i += 1
+        elif source.startswith("//", i):
+            i = source.find("\n", i)
+            i = n if i < 0 else i
+        elif source.startswith("/*", i):
+            end = source.find("*/", i + 2)
+            end = n if end < 0 else end + 2
+            line += source.count("\n", i, end)
+            i = end
+        elif c == "'" and not (i > 0 and (source[i - 1].isalnum() or source[i - 1] == "_")):  # not 1'000
+            j = i + 1
+            while j < n and source[j] != "'":
+                j += 2 if source[j] == "\\" else 1
+            i = j + 1
+        elif c == '"':
+            start = line
+            if i > 0 and source[i - 1] == "R":  # R"delim( ... )delim"
+                open_paren = source.index("(", i)
+                close = ")" + source[i + 1:open_paren] + '"'
+                end = source.index(close, open_paren)
+                text = source[open_paren + 1:end]
+                line += text.count("\n")
+                i = end + len(close)
+                yield start, text
+                continue
+            j, raw = i + 1, bytearray()
+            while j < n and source[j] != '"':
+                if source[j] == "\\":
+                    e = source[j + 1]
+                    if e == "x":
+                        k = j + 2
+                        while k < n and source[k] in "0123456789abcdefABCDEF":
+                            k += 1
+                        raw.append(int(source[j + 2:k], 16) & 0xFF)
+                        j = k
+                    elif e in "uU":
+                        width = 4 if e == "u" else 8
+                        raw += chr(int(source[j + 2:j + 2 + width], 16)).encode()
+                        j += 2 + width
+                    elif e in "01234567":
+                        k = j + 1
+                        while k < j + 4 and source[k] in "01234567":
+                            k += 1
+                        raw.append(int(source[j + 1:k], 8) & 0xFF)
+                        j = k
+                    else:
+                        raw += {"n": b"\n", "t": b"\t", "r": b"\r"}.get(e, e.encode())
+                        j += 2
+                else:
+                    raw += source[j].encode()
+                    j += 1
+            i = j + 1
+            yield start, raw.decode("utf-8", "replace")
+        else:
+            i += 1
+
+
 def texts(dirs):
     """(file, line, text) of each string literal and language-table string."""
     for d in dirs:
@@ -44,20 +107,13 @@ def texts(dirs):
             for name in sorted(files):
                 path = os.path.join(root, name)
                 if name.endswith((".cpp", ".hpp", ".h")):
-                    in_block = False
-                    for n, line in enumerate(open(path, encoding="utf-8"), 1):
-                        if in_block:
-                            if "*/" not in line:
-                                continue
-                            line, in_block = line.split("*/", 1)[1], False
-                        if "/*" in line and "*/" not in line.split("/*", 1)[1] and '"' not in line.split("/*", 1)[0]:
-                            line, in_block = line.split("/*", 1)[0], True
-                        for lit in LITERAL.findall(line):
-                            yield path, n, lit
+                    for n, lit in literals(open(path, encoding="utf-8").read()):
+                        yield path, n, lit
                 elif name.endswith(".json") and os.path.basename(root) == "lang":
+                    table = json.load(open(path, encoding="utf-8"))  # a table that does not parse fails here
                     for n, line in enumerate(open(path, encoding="utf-8"), 1):
                         yield path, n, line
-                    json.load(open(path, encoding="utf-8"))  # a table that does not parse fails here
+                    del table
 
 
 def main():
