@@ -144,6 +144,16 @@ Writer& Writer::numbers(const double* v, std::size_t n) {
   return endArray();
 }
 
+Writer& Writer::vec2(const Vec2& v) { return beginArray().value(v.x()).value(v.y()).endArray(); }
+
+Writer& Writer::vec3(const Eigen::Vector3d& v) { return beginArray().value(v(0)).value(v(1)).value(v(2)).endArray(); }
+
+Writer& Writer::points(const std::array<Vec2, 3>& p) {
+  beginArray();
+  for (const Vec2& v : p) vec2(v);
+  return endArray();
+}
+
 Writer& Writer::raw(std::string_view json) {
   separate();
   out_ += json;

@@ -7,6 +7,11 @@
 // escapes (UTF-8 kept as it is).
 #pragma once
 
+#include "fivebar/types.hpp"
+
+#include <Eigen/Core>
+
+#include <array>
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -44,6 +49,20 @@ class Writer {
   }
   // An array of n numbers.
   Writer& numbers(const double* v, std::size_t n);
+  template <std::size_t N>
+  Writer& numbers(const std::array<double, N>& v) {
+    return numbers(v.data(), N);
+  }
+  Writer& vec2(const Vec2& v);                       // [x, y]
+  Writer& vec3(const Eigen::Vector3d& v);            // [a, b, c]
+  Writer& points(const std::array<Vec2, 3>& p);      // [[x, y], [x, y], [x, y]]
+  // A vector of the core as an array (an Eigen expression: vec2/vec3, it would be ambiguous).
+  Writer& value(const Vec2& v) { return vec2(v); }
+  Writer& value(const Eigen::Vector3d& v) { return vec3(v); }
+  template <std::size_t N>
+  Writer& value(const std::array<double, N>& v) {
+    return numbers(v.data(), N);
+  }
   // Appends JSON text as the next value (a nested state written elsewhere), compact or
   // indented like this writer when it is indenting (`pretty`: the same text as dump(indent)).
   Writer& raw(std::string_view json);

@@ -31,13 +31,6 @@ bool points(json::Reader& r, const Json& j, const std::string& path, std::array<
   return true;
 }
 
-void writePoints(json::Writer& w, const std::array<Vec2, 3>& p) {
-  w.beginArray();
-  for (const Vec2& v : p) w.beginArray().value(v.x()).value(v.y()).endArray();
-  w.endArray();
-}
-void write3(json::Writer& w, const rrr::Vec3& v) { w.beginArray().value(v(0)).value(v(1)).value(v(2)).endArray(); }
-void write3(json::Writer& w, const std::array<double, 3>& v) { w.numbers(v.data(), 3); }
 
 }  // namespace
 
@@ -301,43 +294,43 @@ void readRrrScenario(json::Reader& r, const Json& j, RrrScenario& s) {
 void writeRrrScenario(const RrrScenario& s, json::Writer& w) {
   const rrr::Design& d = s.design;
   w.key("design").beginObject();
-  writePoints(w.key("base"), d.base);
-  writePoints(w.key("platform"), d.platform);
-  write3(w.key("l1"), d.l1);
-  write3(w.key("l2"), d.l2);
+  w.key("base").points(d.base);
+  w.key("platform").points(d.platform);
+  w.key("l1").value(d.l1);
+  w.key("l2").value(d.l2);
   w.endObject();
   w.key("initial").beginObject();
   if (s.initial == RrrScenario::Initial::Theta) {
-    write3(w.key("theta"), s.theta);
-    if (s.hasGuess) write3(w.key("pose_guess"), s.poseGuess);
+    w.key("theta").value(s.theta);
+    if (s.hasGuess) w.key("pose_guess").value(s.poseGuess);
   } else {
-    write3(w.key("pose"), s.pose);
+    w.key("pose").value(s.pose);
     w.key("working").beginArray();
     for (Sign x : s.working) w.value(std::string(1, signChar(x)));
     w.endArray();
   }
-  if (!s.omega.isZero()) write3(w.key("omega"), s.omega);
+  if (!s.omega.isZero()) w.key("omega").value(s.omega);
   w.endObject();
   if (s.L) w.field("characteristic_length", *s.L);
-  write3(w.key("wrench"), s.wrench);
+  w.key("wrench").value(s.wrench);
   const rrr::DynamicsParams& p = s.dynamics;
   w.key("dynamics").beginObject();
-  write3(w.key("l1_mass"), p.l1Mass);
-  write3(w.key("l2_mass"), p.l2Mass);
+  w.key("l1_mass").value(p.l1Mass);
+  w.key("l2_mass").value(p.l2Mass);
   w.field("platform_mass", p.platformMass);
   w.key("friction").beginObject();
-  write3(w.key("A"), p.friction.A);
-  write3(w.key("B"), p.friction.B);
-  write3(w.key("C"), p.friction.C);
+  w.key("A").value(p.friction.A);
+  w.key("B").value(p.friction.B);
+  w.key("C").value(p.friction.C);
   w.endObject();
   if (p.platformInertia) w.field("platform_inertia", *p.platformInertia);
   w.endObject();
   const rrr::ControlParams& c = s.control;
   w.key("control").beginObject().field("type", controlTypeName(c.type));
-  write3(w.key("P"), c.P);
-  write3(w.key("I"), c.I);
-  write3(w.key("D"), c.D);
-  write3(w.key("torque_limit"), c.torqueLimit);
+  w.key("P").value(c.P);
+  w.key("I").value(c.I);
+  w.key("D").value(c.D);
+  w.key("torque_limit").value(c.torqueLimit);
   w.endObject();
   w.field("dt", s.dt);
   w.field("integrator", integratorName(s.integrator));
@@ -345,8 +338,8 @@ void writeRrrScenario(const RrrScenario& s, json::Writer& w) {
   w.key("events").beginArray();
   for (const RrrEvent& e : s.events) {
     w.beginObject().field("t", e.t);
-    if (e.hasSetpoint) write3(w.key("setpoint"), e.setpoint);
-    if (e.hasForce) write3(w.key("force"), e.force);
+    if (e.hasSetpoint) w.key("setpoint").value(e.setpoint);
+    if (e.hasForce) w.key("force").value(e.force);
     w.endObject();
   }
   w.endArray();

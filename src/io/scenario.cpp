@@ -316,9 +316,6 @@ void validate(Reader& r, const Scenario& s) {
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 bool sameV(const Vec2& a, const Vec2& b) { return sameBits(a.x(), b.x()) && sameBits(a.y(), b.y()); }
 
-void write2(json::Writer& w, const Vec2& v) { w.beginArray().value(v.x()).value(v.y()).endArray(); }
-template <std::size_t N>
-void write2(json::Writer& w, const std::array<double, N>& v) { w.numbers(v.data(), N); }
 
 // The "lab" object (its text kept as read, or as the UI wrote it), laid out like the rest.
 void writeLab(json::Writer& w, const std::string& lab, int indent) {
@@ -522,14 +519,14 @@ void writeScenario(json::Writer& w, const Scenario& s, int indent) {
       .field("l4", m.design.l4).field("l5", m.design.l5).endObject();
   const Friction& f = m.dynamics.friction;
   w.key("dynamics").beginObject();
-  write2(w.key("mass"), m.dynamics.mass);
+  w.key("mass").value(m.dynamics.mass);
   w.key("friction").beginObject().field("A1", f.A1).field("A2", f.A2).field("B1", f.B1).field("B2", f.B2)
       .field("P", f.P).endObject().endObject();
   w.key("control").beginObject().field("type", controlTypeName(m.control.type));
-  write2(w.key("P"), m.control.P);
-  write2(w.key("I"), m.control.I);
-  write2(w.key("D"), m.control.D);
-  write2(w.key("torque_limit"), m.control.torqueLimit);
+  w.key("P").value(m.control.P);
+  w.key("I").value(m.control.I);
+  w.key("D").value(m.control.D);
+  w.key("torque_limit").value(m.control.torqueLimit);
   w.endObject();
   w.field("dt", m.dt);
   w.field("integrator", integratorName(m.integrator));
@@ -539,21 +536,21 @@ void writeScenario(json::Writer& w, const Scenario& s, int indent) {
   };
   w.key("initial").beginObject();
   if (s.initial.kind == InitialState::Kind::Angles) {
-    write2(w.key("theta"), s.initial.theta);
+    w.key("theta").value(s.initial.theta);
     w.field("assembly", signText(s.initial.assembly));
     working(w.key("working"));
   } else {
-    write2(w.key("P"), s.initial.p);
+    w.key("P").value(s.initial.p);
     working(w.key("working"));
     w.field("assembly", signText(s.initial.assembly));
   }
-  write2(w.key("omega"), s.initial.omega);
+  w.key("omega").value(s.initial.omega);
   w.endObject();
   w.key("events").beginArray();
   for (const Event& e : s.events) {
     w.beginObject().field("t", e.t);
-    if (e.hasSetpoint) write2(w.key("setpoint"), e.setpoint);
-    if (e.hasForce) write2(w.key("force"), e.force);
+    if (e.hasSetpoint) w.key("setpoint").value(e.setpoint);
+    if (e.hasForce) w.key("force").value(e.force);
     w.endObject();
   }
   w.endArray();

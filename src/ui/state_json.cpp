@@ -25,20 +25,12 @@ using Writer = json::Writer;
 
 std::string signText(Sign g) { return std::string(1, signChar(g)); }
 
-Writer& vec(Writer& w, const Vec2& v) { return w.beginArray().value(v.x()).value(v.y()).endArray(); }
-Writer& vec3(Writer& w, const rrr::Vec3& v) { return w.beginArray().value(v(0)).value(v(1)).value(v(2)).endArray(); }
-Writer& arr3(Writer& w, const std::array<double, 3>& a) { return w.numbers(a.data(), 3); }
-Writer& points(Writer& w, const std::array<Vec2, 3>& a) {
-  w.beginArray();
-  for (const Vec2& p : a) vec(w, p);
-  return w.endArray();
-}
 Writer& working(Writer& w, const rrr::Working& g) {
   return w.beginArray().value(signText(g[0])).value(signText(g[1])).value(signText(g[2])).endArray();
 }
 Writer& view(Writer& w, const View2D& v) {
   w.beginObject().key("center");
-  vec(w, v.center);
+  w.vec2(v.center);
   return w.field("ppu", v.pixelsPerUnit).endObject();
 }
 Writer& rect(Writer& w, const Rect& r) {
@@ -67,15 +59,15 @@ void rrrState(Writer& w, const Session& lab) {
   const rrr::Kinetostatics& k = lab.rrrKinetostatics();
   w.beginObject();
   w.key("design").beginObject();
-  points(w.key("base"), d.base);
-  points(w.key("platform"), d.platform);
-  arr3(w.key("l1"), d.l1);
-  arr3(w.key("l2"), d.l2);
+  w.key("base").points(d.base);
+  w.key("platform").points(d.platform);
+  w.key("l1").numbers(d.l1);
+  w.key("l2").numbers(d.l2);
   w.endObject();
-  vec3(w.key("pose"), p.x);
-  vec3(w.key("theta"), p.q);
-  points(w.key("B"), p.b);
-  points(w.key("C"), p.c);
+  w.key("pose").vec3(p.x);
+  w.key("theta").vec3(p.q);
+  w.key("B").points(p.b);
+  w.key("C").points(p.c);
   working(w.key("working"), lab.rrrWorking());
   working(w.key("labels"), lab.rrrPoseLabels());
   w.field("assembly", lab.rrrAssembly());
@@ -90,19 +82,19 @@ void rrrState(Writer& w, const Session& lab) {
   w.field("detAh", k.detAh);
   w.field("classification", singularityName(k.h.kind));
   w.key("proximity").beginObject().field("parallel", k.h.parallelProximity).field("serial", k.h.serialProximity).endObject();
-  vec3(w.key("sigma"), k.sigma);
+  w.key("sigma").vec3(k.sigma);
   w.field("sigma_unbounded", k.sigmaUnbounded);
   w.key("sigma_scan").beginArray();
   for (std::size_t i = 0; i < Session::kRrrLScan.size(); ++i) {
     w.beginObject().field("L", Session::kRrrLScan[i] * k.L);
-    vec3(w.key("sigma"), lab.rrrSigmaScan()[i]);
+    w.key("sigma").vec3(lab.rrrSigmaScan()[i]);
     w.endObject();
   }
   w.endArray();
   const EllipsoidsN<3>& e = lab.rrrEllipsoids();
   w.key("ellipsoids").beginObject().field("defined", e.defined);
-  vec3(w.key("xdot"), e.xdot.lengths);
-  vec3(w.key("f"), e.f.lengths);
+  w.key("xdot").vec3(e.xdot.lengths);
+  w.key("f").vec3(e.f.lengths);
   w.endObject();
   const rrr::TranslationalEllipses& t = lab.rrrTranslational();
   // semi-axes (major, minor); [0, 0] where undefined (E_v needs J_inv, E_f needs J)
@@ -124,11 +116,11 @@ void rrrState(Writer& w, const Session& lab) {
       .field("workspace_points", lab.rrrWorkspaceSlice().points.size())
       .field("joint_points", lab.rrrJointSlice().points.size()).endObject();
   const rrr::Statics& st = lab.rrrStatics();
-  vec3(w.key("wrench"), sc.wrench);
+  w.key("wrench").vec3(sc.wrench);
   w.key("statics").beginObject().field("parallel", st.parallel).field("rankA", st.rankA);
-  vec3(w.key("tau"), st.s.tau);
+  w.key("tau").vec3(st.s.tau);
   w.field("case", staticsCaseName(st.s.result)).field("concurrent", st.concurrent);
-  vec(w.key("centre"), st.centre);
+  w.key("centre").vec2(st.centre);
   w.field("work", st.work).endObject();
   // issue 16: the run (Dynamics and Control tabs): its state and the setup it runs with
   const rrr::State& rs = lab.rrrSimState();
@@ -136,29 +128,29 @@ void rrrState(Writer& w, const Session& lab) {
   const rrr::DynamicsParams& dy = sc.dynamics;
   const rrr::ControlParams& cp = sc.control;
   w.key("run").beginObject().field("t", rs.t);
-  vec3(w.key("theta"), rs.q.head<3>());
-  vec3(w.key("pose"), rs.q.tail<3>());
-  vec3(w.key("omega"), rs.qd.head<3>());
-  vec3(w.key("setpoint"), rs.setpoint);
-  vec3(w.key("wrench"), rs.wrench);
-  vec3(w.key("tau"), rs.tau);
+  w.key("theta").vec3(rs.q.head<3>());
+  w.key("pose").vec3(rs.q.tail<3>());
+  w.key("omega").vec3(rs.qd.head<3>());
+  w.key("setpoint").vec3(rs.setpoint);
+  w.key("wrench").vec3(rs.wrench);
+  w.key("tau").vec3(rs.tau);
   w.field("energy", ro.energy).field("constraint_error", ro.constraintError)
       .field("saturated", ro.control.saturated).field("regularised", ro.control.regularised).endObject();
   w.key("dynamics").beginObject();
-  arr3(w.key("l1_mass"), dy.l1Mass);
-  arr3(w.key("l2_mass"), dy.l2Mass);
+  w.key("l1_mass").numbers(dy.l1Mass);
+  w.key("l2_mass").numbers(dy.l2Mass);
   w.field("platform_mass", dy.platformMass).field("platform_inertia_given", dy.platformInertia.has_value())
       .field("platform_inertia", rrr::platformInertia(d, dy));  // the one the run uses
   w.key("friction").beginObject();
-  arr3(w.key("A"), dy.friction.A);
-  arr3(w.key("B"), dy.friction.B);
-  arr3(w.key("C"), dy.friction.C);
+  w.key("A").numbers(dy.friction.A);
+  w.key("B").numbers(dy.friction.B);
+  w.key("C").numbers(dy.friction.C);
   w.endObject().endObject();
   w.key("control").beginObject().field("type", controlTypeName(cp.type));
-  arr3(w.key("P"), cp.P);
-  arr3(w.key("I"), cp.I);
-  arr3(w.key("D"), cp.D);
-  arr3(w.key("torque_limit"), cp.torqueLimit);
+  w.key("P").numbers(cp.P);
+  w.key("I").numbers(cp.I);
+  w.key("D").numbers(cp.D);
+  w.key("torque_limit").numbers(cp.torqueLimit);
   w.endObject();
 }
 
@@ -177,10 +169,10 @@ std::string App::stateJson() const {
   w.field("tab", tabName(tab_));
   w.field("lang", language());
   w.key("configuration").beginObject();
-  vec(w.key("theta"), s.q);
-  vec(w.key("P"), s.p);
-  vec(w.key("B1"), s.b1);
-  vec(w.key("B2"), s.b2);
+  w.key("theta").vec2(s.q);
+  w.key("P").vec2(s.p);
+  w.key("B1").vec2(s.b1);
+  w.key("B2").vec2(s.b2);
   w.field("assembly", signText(lab_.branch().assembly));
   w.key("working").beginArray().value(signText(lab_.branch().working1)).value(signText(lab_.branch().working2))
       .endArray().endObject();
@@ -193,9 +185,9 @@ std::string App::stateJson() const {
   w.field("detB", k.m.detB);
   w.key("proximity").beginObject().field("parallel", k.parallelProximity);
   w.key("serial").beginArray().value(k.serialProximity[0]).value(k.serialProximity[1]).endArray().endObject();
-  vec(w.key("setpoint"), lab_.setpoint());
-  vec(w.key("force"), lab_.force());
-  vec(w.key("torque"), lab_.simState().tau);
+  w.key("setpoint").vec2(lab_.setpoint());
+  w.key("force").vec2(lab_.force());
+  w.key("torque").vec2(lab_.simState().tau);
   w.field("time", lab_.simTime());
   const bool rrrShown = lab_.robot() == Robot::Rrr;
   w.key("simulation").beginObject().field("active", lab_.simulationActive()).field("running", lab_.running())
@@ -212,7 +204,7 @@ std::string App::stateJson() const {
       .field("workspace_serial", counts[1][0]).field("workspace_parallel", counts[1][1]).endObject();
   const StaticsResult& st = lab_.statics();
   w.key("statics").beginObject().field("case", staticsCaseName(st.result));
-  vec(w.key("tau"), st.tau);
+  w.key("tau").vec2(st.tau);
   w.field("residual", st.residual).endObject();
   {
     // The plots of the robot shown (issue 16): what they draw, their window and events, and
@@ -267,7 +259,7 @@ std::string App::stateJson() const {
     w.field("map", opt_.showMap);
     w.field("map_cost_ms", mapCostMs_);
     w.key("force_draft").beginObject();
-    vec(w.key("value"), forceDraftEdited_ ? forceDraft_ : lab_.force());
+    w.key("value").vec2(forceDraftEdited_ ? forceDraft_ : lab_.force());
     w.field("pending", forceDraftEdited_).endObject();
     w.field("welcome", welcomeOpen_);
     const Palette& pal = palette(opt_.theme);
