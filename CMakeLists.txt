@@ -35,11 +35,10 @@ target_compile_options(fivebar_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow
 # Same results on every target: no fused multiply-add contraction.
 target_compile_options(fivebar_flags INTERFACE -ffp-contract=off)
 if(EMSCRIPTEN)
-  # nlohmann-json throws. WebAssembly's own exceptions, not emscripten's JavaScript ones:
-  # no invoke_* trampoline around every call that may throw (with -Os for io and session,
-  # FivebarApps.cmake: wasm + js 662 -> 587 KB gzip).
-  target_compile_options(fivebar_flags INTERFACE -fwasm-exceptions)
-  target_link_options(fivebar_flags INTERFACE -fwasm-exceptions)
+  # Nothing of ours throws (io/json_value.hpp reads JSON without exceptions): no unwinding
+  # tables or landing pads in the wasm (issue 12: size). A throw inside the C++ library
+  # (an allocation failure) aborts.
+  target_compile_options(fivebar_flags INTERFACE -fno-exceptions)
 endif()
 if(FIVEBAR_SANITIZE)
   add_compile_options(-fsanitize=${FIVEBAR_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)

@@ -4,9 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <unordered_set>
 #include <utility>
-#include <vector>
 
 namespace fivebar::json {
 
@@ -16,64 +14,6 @@ std::string num(double v) {
   return buf;
 }
 
-namespace {
-
-// The DOM builder of nlohmann (no callback), watched for nesting and duplicate keys. The
-// callback parser (Json::parse with a callback) scans the whole parent after every object,
-// to drop discarded values: 30,000 events took 1.5 s to read in Release and 100 s under
-// ASan. This one is linear. A handler returning false stops the parse.
-class StrictSax {
- public:
-  explicit StrictSax(Json& root) : dom_(root, true) {}
-  bool tooDeep = false;
-  std::string duplicate;
-
-  bool null() { return dom_.null(); }
-  bool boolean(bool v) { return dom_.boolean(v); }
-  bool number_integer(Json::number_integer_t v) { return dom_.number_integer(v); }
-  bool number_unsigned(Json::number_unsigned_t v) { return dom_.number_unsigned(v); }
-  bool number_float(Json::number_float_t v, const Json::string_t& s) { return dom_.number_float(v, s); }
-  bool string(Json::string_t& v) { return dom_.string(v); }
-  bool binary(Json::binary_t& v) { return dom_.binary(v); }
-  bool start_object(std::size_t n) {
-    keys_.emplace_back();
-    return deeper() && dom_.start_object(n);
-  }
-  bool key(Json::string_t& k) {
-    if (!keys_.back().insert(k).second) {  // the first duplicate is the one reported
-      duplicate = k;
-      return false;
-    }
-    return dom_.key(k);
-  }
-  bool end_object() {
-    keys_.pop_back();
-    --depth_;
-    return dom_.end_object();
-  }
-  bool start_array(std::size_t n) { return deeper() && dom_.start_array(n); }
-  bool end_array() {
-    --depth_;
-    return dom_.end_array();
-  }
-  template <class Exception>
-  bool parse_error(std::size_t at, const std::string& token, const Exception& e) {
-    return dom_.parse_error(at, token, e);  // throws: the message says where and why
-  }
-
- private:
-  // Bounds dump()/destruction recursion of what is built.
-  bool deeper() {
-    if (++depth_ > kMaxJsonDepth) tooDeep = true;
-    return !tooDeep;
-  }
-  nlohmann::detail::json_sax_dom_parser<Json> dom_;
-  std::vector<std::unordered_set<std::string>> keys_;
-  int depth_ = 0;
-};
-
-}  // namespace
-
 bool parseStrict(const std::string& text, std::size_t maxBytes, Json& j, std::string& message) {
   if (text.size() > maxBytes) {
     message = "scenario too large: " + std::to_string(text.size()) + " bytes > " + std::to_string(maxBytes) +
@@ -81,15 +21,13 @@ bool parseStrict(const std::string& text, std::size_t maxBytes, Json& j, std::st
     return false;
   }
   Json parsed;
-  StrictSax sax(parsed);
-  try {
-    Json::sax_parse(text, &sax);
-  } catch (const Json::exception& e) {
-    message = std::string("not valid JSON: ") + e.what();
-    return false;
+  const ParseResult p = parse(text, kMaxJsonDepth, parsed);
+  switch (p.error) {
+    case ParseError::None: break;
+    case ParseError::Syntax: message = "not valid JSON: " + p.message; return false;
+    case ParseError::TooDeep: message = "nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels"; return false;
+    case ParseError::DuplicateKey: message = "duplicate key \"" + p.message + "\""; return false;
   }
-  if (sax.tooDeep) { message = "nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels"; return false; }
-  if (!sax.duplicate.empty()) { message = "duplicate key \"" + sax.duplicate + "\""; return false; }
   if (!parsed.is_object()) { message = "(top level): must be an object"; return false; }
   j = std::move(parsed);
   return true;

@@ -6,7 +6,7 @@
 
 #include "fivebar/types.hpp"
 
-#include <nlohmann/json.hpp>
+#include "io/json_value.hpp"
 
 #include <array>
 #include <cstddef>
@@ -15,7 +15,7 @@
 
 namespace fivebar::json {
 
-using Json = nlohmann::ordered_json;
+using Json = Value;
 
 constexpr int kMaxJsonDepth = 64;  // arrays/objects inside each other (also inside "lab")
 

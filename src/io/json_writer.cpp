@@ -4,7 +4,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
 #include <array>
 #include <cassert>
 #include <cmath>
@@ -152,23 +151,6 @@ Writer& Writer::points(const std::array<Vec2, 3>& p) {
   beginArray();
   for (const Vec2& v : p) vec2(v);
   return endArray();
-}
-
-Writer& Writer::raw(std::string_view json) {
-  separate();
-  out_ += json;
-  return *this;
-}
-
-Writer& Writer::rawIndented(const std::string& pretty) {
-  separate();
-  // A JSON string holds no raw new line: every one in the text is between elements.
-  const std::string pad(first_.size() * static_cast<std::size_t>(std::max(indent_, 0)), ' ');
-  for (const char c : pretty) {
-    out_ += c;
-    if (c == '\n') out_ += pad;
-  }
-  return *this;
 }
 
 std::string Writer::take() {

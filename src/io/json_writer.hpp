@@ -63,10 +63,7 @@ class Writer {
   Writer& value(const std::array<double, N>& v) {
     return numbers(v.data(), N);
   }
-  // Appends JSON text as the next value (a nested state written elsewhere), compact or
-  // indented like this writer when it is indenting (`pretty`: the same text as dump(indent)).
-  Writer& raw(std::string_view json);
-  Writer& rawIndented(const std::string& pretty);
+  // A document read earlier (json::Value) is written with json::write (json_value.hpp).
   // The text; the writer is empty afterwards. Every begin must have had its end.
   std::string take();
 

@@ -8,7 +8,7 @@
 #include "io/rrr_scenario.hpp"
 #include "io/scenario.hpp"
 
-#include <nlohmann/json.hpp>
+#include "io/json_writer.hpp"
 
 #include <array>
 #include <cmath>
@@ -18,8 +18,6 @@
 namespace fivebar {
 
 namespace {
-
-using Json = nlohmann::ordered_json;
 
 const char* const kUsage =
     "usage: fivebar-headless fk --scenario FILE.json   every assembly mode for initial.theta\n"
@@ -33,60 +31,64 @@ double wrapAngle(double a) {  // (−π, π]
 }
 
 template <int N>
-Json vecJson(const Eigen::Matrix<double, N, 1>& v, int angleFrom) {
-  Json a = Json::array();
-  for (int i = 0; i < N; ++i) a.push_back(i >= angleFrom ? wrapAngle(v(i)) : v(i));
-  return a;
+void writeVec(json::Writer& w, const Eigen::Matrix<double, N, 1>& v, int angleFrom) {
+  w.beginArray();
+  for (int i = 0; i < N; ++i) w.value(i >= angleFrom ? wrapAngle(v(i)) : v(i));
+  w.endArray();
 }
 
 template <int N>
-Json signsJson(const std::array<Sign, N>& s) {
-  Json a = Json::array();
-  for (Sign x : s) a.push_back(std::string(1, signChar(x)));
-  return a;
+void writeWorking(json::Writer& w, const std::array<Sign, N>& s) {
+  w.key("working").beginArray();
+  for (Sign x : s) w.value(std::string(1, signChar(x)));
+  w.endArray();
 }
 
-// One solution's common fields through the interface: working modes, det A, det B.
 template <int N>
-void fillCommon(const ParallelMechanism<N>& m, const Eigen::Matrix<double, N, 1>& x,
-                const Eigen::Matrix<double, N, 1>& q, Json& s) {
+void writeDeterminants(json::Writer& w, const ParallelMechanism<N>& m, const Eigen::Matrix<double, N, 1>& x,
+                       const Eigen::Matrix<double, N, 1>& q) {
   typename ParallelMechanism<N>::Mat A, B;
   m.velocityMatrices(x, q, A, B);
-  s["working"] = signsJson<N>(m.workingModes(x, q));
-  s["detA"] = A.determinant();
-  s["detB"] = B.determinant();
+  w.field("detA", A.determinant()).field("detB", B.determinant());
 }
 
 // x's angle entries start at index N − 1 for the 3-RRR (φ), none for the five-bar (P).
+// Each solution: pose, assembly (the five-bar's), working modes, det A, det B.
 template <int N>
-Json forwardJson(const ParallelMechanism<N>& m, const Eigen::Matrix<double, N, 1>& q, int poseAngleFrom,
-                 const std::vector<std::string>& extraAssembly) {
+std::string forwardJson(const ParallelMechanism<N>& m, const Eigen::Matrix<double, N, 1>& q, int poseAngleFrom,
+                        const std::vector<std::string>& extraAssembly) {
   typename ParallelMechanism<N>::Solutions xs;
   m.forwardSolutions(q, xs);
-  Json out = {{"robot", m.robotName()}, {"solutions", Json::array()}};
+  json::Writer w;
+  w.beginObject().field("robot", m.robotName()).key("solutions").beginArray();
   for (int k = 0; k < xs.count; ++k) {
-    Json s;
-    s["pose"] = vecJson<N>(xs.v[k], poseAngleFrom);
-    if (k < static_cast<int>(extraAssembly.size())) s["assembly"] = extraAssembly[static_cast<size_t>(k)];
-    fillCommon<N>(m, xs.v[k], q, s);
-    out["solutions"].push_back(s);
+    w.beginObject();
+    writeVec<N>(w.key("pose"), xs.v[k], poseAngleFrom);
+    if (k < static_cast<int>(extraAssembly.size())) w.field("assembly", extraAssembly[static_cast<size_t>(k)]);
+    writeWorking<N>(w, m.workingModes(xs.v[k], q));
+    writeDeterminants<N>(w, m, xs.v[k], q);
+    w.endObject();
   }
-  return out;
+  w.endArray().endObject();
+  return w.take();
 }
 
+// Each solution: working modes, θ, det A, det B.
 template <int N>
-Json inverseJson(const ParallelMechanism<N>& m, const Eigen::Matrix<double, N, 1>& x) {
+std::string inverseJson(const ParallelMechanism<N>& m, const Eigen::Matrix<double, N, 1>& x) {
   typename ParallelMechanism<N>::Solutions qs;
   m.inverseSolutions(x, qs);
-  Json out = {{"robot", m.robotName()}, {"solutions", Json::array()}};
+  json::Writer w;
+  w.beginObject().field("robot", m.robotName()).key("solutions").beginArray();
   for (int k = 0; k < qs.count; ++k) {
-    Json s;
-    fillCommon<N>(m, x, qs.v[k], s);
-    s["theta"] = vecJson<N>(qs.v[k], 0);
-    Json ordered = {{"working", s["working"]}, {"theta", s["theta"]}, {"detA", s["detA"]}, {"detB", s["detB"]}};
-    out["solutions"].push_back(ordered);
+    w.beginObject();
+    writeWorking<N>(w, m.workingModes(x, qs.v[k]));
+    writeVec<N>(w.key("theta"), qs.v[k], 0);
+    writeDeterminants<N>(w, m, x, qs.v[k]);
+    w.endObject();
   }
-  return out;
+  w.endArray().endObject();
+  return w.take();
 }
 
 bool readText(const std::string& path, std::string& text, std::string& error) {
@@ -123,7 +125,7 @@ int runKinematicsCommand(const std::string& command, const std::vector<std::stri
   if (!readText(path, text, error)) { err << command << ": " << error << "\n"; return 1; }
   const ScenarioParse p = parseScenario(text);  // the one parser, for both robots
   if (!p.ok) { err << command << ": " << path << ": " << p.message << "\n"; return 1; }
-  Json result;
+  std::string result;
   if (p.scenario.robot == Robot::Rrr) {
     const RrrScenario& s = p.scenario.rrr;
     const rrr::RrrMechanism mech(s.design);
@@ -156,7 +158,7 @@ int runKinematicsCommand(const std::string& command, const std::vector<std::stri
       result = inverseJson<2>(mech, s.initial.p);
     }
   }
-  out << result.dump() << "\n";
+  out << result << "\n";
   return 0;
 }
 

@@ -1,7 +1,8 @@
 // The "lab" object ↔ LabSettings (lab_settings.hpp).
 #include "io/lab_settings.hpp"
 
-#include <nlohmann/json.hpp>
+#include "io/json_reader.hpp"
+#include "io/json_writer.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -10,7 +11,7 @@ namespace fivebar {
 
 namespace {
 
-using Json = nlohmann::ordered_json;
+using json::Json;
 
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
@@ -36,8 +37,8 @@ bool readView(const Json& j, ViewSetting& v) {
   return true;
 }
 
-Json viewJson(const ViewSetting& v) {
-  return Json{{"center", Json::array({v.center.x(), v.center.y()})}, {"ppu", v.ppu}};
+void writeView(json::Writer& w, const char* name, const ViewSetting& v) {
+  w.key(name).beginObject().key("center").vec2(v.center).field("ppu", v.ppu).endObject();
 }
 
 bool oneOf(const Json& v, std::initializer_list<const char*> names) {
@@ -50,7 +51,7 @@ bool oneOf(const Json& v, std::initializer_list<const char*> names) {
 // A primary language subtag (BCP 47): 2 or 3 lowercase letters.
 bool isLanguageCode(const Json& v) {
   if (!v.is_string()) return false;
-  const std::string& c = v.get_ref<const std::string&>();
+  const std::string c = v.get<std::string>();
   if (c.size() < 2 || c.size() > 3) return false;
   for (char ch : c)
     if (ch < 'a' || ch > 'z') return false;
@@ -70,8 +71,8 @@ bool operator==(const LabSettings& a, const LabSettings& b) {
 LabSettings readLabSettings(const std::string& text, std::vector<std::string>& ignored) {
   LabSettings s;
   if (text.empty()) return s;
-  const Json j = Json::parse(text, nullptr, false);
-  if (!j.is_object()) {
+  Json j;
+  if (!json::parse(text, json::kMaxJsonDepth, j).ok() || !j.is_object()) {
     ignored.push_back("lab ignored (must be an object)");
     return s;
   }
@@ -115,27 +116,30 @@ LabSettings readLabSettings(const std::string& text, std::vector<std::string>& i
 }
 
 std::string writeLabSettings(const LabSettings& s) {
-  Json j = Json::object();
-  if (s.mode) j["mode"] = *s.mode;
-  if (s.tab) j["tab"] = *s.tab;
-  if (s.degrees) j["degrees"] = *s.degrees;
-  if (s.theme) j["theme"] = *s.theme;
-  if (s.lang) j["lang"] = *s.lang;
-  if (s.speed) j["speed"] = *s.speed;
-  if (s.running) j["running"] = *s.running;
-  if (s.showPlots) j["show_plots"] = *s.showPlots;
-  if (s.showEllipses) j["show_ellipses"] = *s.showEllipses;
-  if (s.showLoci) j["show_loci"] = *s.showLoci;
-  if (s.showWorkspace) j["show_workspace"] = *s.showWorkspace;
+  json::Writer w;
+  w.beginObject();
+  if (s.mode) w.field("mode", *s.mode);
+  if (s.tab) w.field("tab", *s.tab);
+  if (s.degrees) w.field("degrees", *s.degrees);
+  if (s.theme) w.field("theme", *s.theme);
+  if (s.lang) w.field("lang", *s.lang);
+  if (s.speed) w.field("speed", *s.speed);
+  if (s.running) w.field("running", *s.running);
+  if (s.showPlots) w.field("show_plots", *s.showPlots);
+  if (s.showEllipses) w.field("show_ellipses", *s.showEllipses);
+  if (s.showLoci) w.field("show_loci", *s.showLoci);
+  if (s.showWorkspace) w.field("show_workspace", *s.showWorkspace);
   if (s.mechanismView || s.jointView) {
-    Json v = Json::object();
-    if (s.mechanismView) v["mechanism"] = viewJson(*s.mechanismView);
-    if (s.jointView) v["joint"] = viewJson(*s.jointView);
-    j["views"] = v;
+    w.key("views").beginObject();
+    if (s.mechanismView) writeView(w, "mechanism", *s.mechanismView);
+    if (s.jointView) writeView(w, "joint", *s.jointView);
+    w.endObject();
   }
-  if (s.lesson) j["lesson"] = *s.lesson;
-  if (s.lessonAttached) j["lesson_attached"] = *s.lessonAttached;
-  return j.empty() ? std::string() : j.dump();
+  if (s.lesson) w.field("lesson", *s.lesson);
+  if (s.lessonAttached) w.field("lesson_attached", *s.lessonAttached);
+  w.endObject();
+  const std::string text = w.take();
+  return text == "{}" ? std::string() : text;
 }
 
 }  // namespace fivebar

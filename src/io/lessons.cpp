@@ -13,8 +13,6 @@
 #include "fivebar/loci.hpp"
 #include "fivebar/statics.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -25,7 +23,6 @@ namespace fivebar {
 
 namespace {
 
-using Json = nlohmann::ordered_json;
 
 // Section IV's chosen points and experiment timing.
 constexpr double kSerialTheta1 = 0.4;        // rad, Fig. 4 / 6

@@ -3,7 +3,6 @@
 
 #include <cstring>
 
-#include <nlohmann/json.hpp>
 
 #include <cstdint>
 #include <cstdio>
@@ -144,16 +143,7 @@ bool decodeBase64Url(const std::string& text, std::string& bytes, std::string& m
 }
 
 std::string encodePermalink(const Scenario& s) {
-  std::string json;
-  try {
-    json = nlohmann::ordered_json::parse(serialiseScenario(s)).dump();
-  } catch (const nlohmann::json::exception&) {
-    // Only an unparsable s.lab gets here (serialiseScenario parses it): drop the UI part.
-    Scenario copy = s;
-    copy.lab.clear();
-    json = nlohmann::ordered_json::parse(serialiseScenario(copy)).dump();
-  }
-  return std::string(kPermalinkPrefix) + encodeBase64Url(json);
+  return std::string(kPermalinkPrefix) + encodeBase64Url(serialiseScenarioCompact(s));
 }
 
 PermalinkDecode decodePermalink(const std::string& fragment) {

@@ -318,10 +318,12 @@ bool sameV(const Vec2& a, const Vec2& b) { return sameBits(a.x(), b.x()) && same
 
 
 // The "lab" object (its text kept as read, or as the UI wrote it), laid out like the rest.
-void writeLab(json::Writer& w, const std::string& lab, int indent) {
-  const Json j = Json::parse(lab);
-  if (indent < 0) w.key("lab").raw(j.dump());
-  else w.key("lab").rawIndented(j.dump(indent));
+// Text that is not a JSON object (only code can set it) is left out: the UI's part is lost,
+// never the file.
+void writeLab(json::Writer& w, const std::string& lab) {
+  Json j;
+  if (!json::parse(lab, json::kMaxJsonDepth, j).ok() || !j.is_object()) return;
+  json::write(w.key("lab"), j);
 }
 std::string signText(Sign s) { return std::string(1, signChar(s)); }  // ASCII in files
 
@@ -504,13 +506,13 @@ ScenarioParse loadScenarioFile(const std::string& path) {
 namespace {
 
 // The whole file into w: "version", then one robot's keys, "lab", "run".
-void writeScenario(json::Writer& w, const Scenario& s, int indent) {
+void writeScenario(json::Writer& w, const Scenario& s) {
   const Model& m = s.model;
   w.beginObject().field("version", kScenarioVersion);
   if (s.robot == Robot::Rrr) {  // a file holds one robot: the 3-RRR's keys only
     w.field("robot", robotName(s.robot));
     writeRrrScenario(s.rrr, w);
-    if (!s.lab.empty()) writeLab(w, s.lab, indent);
+    if (!s.lab.empty()) writeLab(w, s.lab);
     if (s.run) writeRunSnapshot(w.key("run"), s.run->rrr.state, s.run->rrr.nextEvent);
     w.endObject();
     return;
@@ -556,15 +558,15 @@ void writeScenario(json::Writer& w, const Scenario& s, int indent) {
   w.endArray();
   w.field("duration", s.duration);
   w.field("output_dt", s.outputDt);
-  if (!s.lab.empty()) writeLab(w, s.lab, indent);
+  if (!s.lab.empty()) writeLab(w, s.lab);
   if (s.run) writeRunSnapshot(w.key("run"), s.run->state, s.run->nextEvent);
   w.endObject();
 }
 
 std::string scenarioText(const Scenario& s, int indent) {
   json::Writer w(indent);
-  writeScenario(w, s, indent);
-  return w.take() + "\n";
+  writeScenario(w, s);
+  return w.take();
 }
 
 }  // namespace
@@ -572,9 +574,11 @@ std::string scenarioText(const Scenario& s, int indent) {
 std::string serialiseScenario(const Scenario& s) {
   // Indented for people; compact when indenting would push an accepted scenario (e.g. one
   // with tens of thousands of events) past kMaxScenarioBytes, so that it still loads back.
-  std::string text = scenarioText(s, 2);
-  if (text.size() > kMaxScenarioBytes) text = scenarioText(s, -1);
+  std::string text = scenarioText(s, 2) + "\n";
+  if (text.size() > kMaxScenarioBytes) text = scenarioText(s, -1) + "\n";
   return text;
 }
+
+std::string serialiseScenarioCompact(const Scenario& s) { return scenarioText(s, -1); }
 
 }  // namespace fivebar

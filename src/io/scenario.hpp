@@ -97,6 +97,8 @@ ScenarioParse loadScenarioFile(const std::string& path);
 // JSON text that parses back to an identical Scenario (numbers in shortest round-trip form);
 // indented, or compact if the indented text would exceed kMaxScenarioBytes.
 std::string serialiseScenario(const Scenario& s);
+// The same on one line, no spaces (a link's text).
+std::string serialiseScenarioCompact(const Scenario& s);
 
 // The configuration exactly as the initial state gives it: θ through FK in its assembly
 // mode, or P through IK in its working modes. False if no solution has those labels.

@@ -9,12 +9,12 @@
 #include "platform/headless_fuzz.hpp"
 
 #include "fivebar/rrr/simulation.hpp"
+#include "io/json_value.hpp"
 #include "io/rrr_scenario.hpp"
 #include "ui/app.hpp"
 #include "ui/ui_fuzzer.hpp"
 
 #include <imgui.h>
-#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -27,8 +27,8 @@ namespace fivebar::platform {
 namespace {
 constexpr double kClosureTol = 1e-9;  // m: the drawn robot never "breaks"
 
-bool allFinite(const nlohmann::json& j, std::string& where, const std::string& path) {
-  if (j.is_number_float()) {
+bool allFinite(const json::Value& j, std::string& where, const std::string& path) {
+  if (j.type() == json::Value::Type::Float) {
     if (!std::isfinite(j.get<double>())) { where = path; return false; }
   } else if (j.is_null() && path != "$.lesson") {  // "lesson": null means no lesson, by contract
     where = path + " (null: a NaN or infinity was exported)";
@@ -127,10 +127,11 @@ int runUiFuzz(const FuzzOptions& opt) {
       }
       if (opt.checkEvery > 0 && f % opt.checkEvery == 0) {
         ++checks;
-        const nlohmann::json j = nlohmann::json::parse(app.stateJson(), nullptr, false);
+        json::Value j;
+        const json::ParseResult parsed = json::parse(app.stateJson(), 64, j);
         std::string where;
-        if (j.is_discarded()) {
-          std::fprintf(stderr, "fuzz: frame %ld: the state is not valid JSON\n", f);
+        if (!parsed.ok()) {
+          std::fprintf(stderr, "fuzz: frame %ld: the state is not valid JSON (%s)\n", f, parsed.message.c_str());
           ++failures;
         } else if (!allFinite(j, where, "$")) {
           std::fprintf(stderr, "fuzz: frame %ld: non-finite number at %s\n", f, where.c_str());

@@ -324,7 +324,7 @@ TEST_CASE("bad input: scenario that is not an object") {
 }
 TEST_CASE("bad input: scenario with NaN or an overflowing number") {
   checkBadScenario(R"({"design": {"l1": NaN}})", "not valid JSON: ");
-  checkBadScenario(R"({"design": {"l1": 1e999}})", "not valid JSON: [json.exception.out_of_range.406] number overflow parsing '1e999'");
+  checkBadScenario(R"({"design": {"l1": 1e999}})", "not valid JSON: line 1, column 19: number overflow parsing '1e999'");
 }
 TEST_CASE("bad input: scenario with a duplicate key") {
   checkBadScenario(R"({"design": {"l1": 0.2, "l1": 0.3}})", "duplicate key \"l1\"");

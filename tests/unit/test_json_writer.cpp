@@ -1,5 +1,6 @@
 // json::Writer (io/json_writer.hpp) writes the text nlohmann's dump() writes for the same
 // document: numbers in their shortest round-trip form, NaN and ±inf as null, the same escapes.
+#include "io/json_value.hpp"
 #include "io/json_writer.hpp"
 
 #include <catch2/catch.hpp>
@@ -73,17 +74,19 @@ TEST_CASE("json writer: strings, nesting and keys in order, as nlohmann dumps th
   CHECK(nlohmann::ordered_json::parse(text) == j);
 }
 
-TEST_CASE("json writer: numbers() and raw() append arrays and written text; take() empties it") {
+TEST_CASE("json writer: numbers() and a document read earlier append arrays and values; take() empties it") {
   const double v[] = {1.0, -2.5, 1e-9};
-  Writer inner;
-  inner.beginObject().field("a", 1).endObject();
+  fivebar::json::Value inner;
+  REQUIRE(fivebar::json::parse(R"({ "a" : 1 })", 8, inner).ok());
   Writer w;
-  w.beginObject().key("v").numbers(v, 3).key("inner").raw(inner.take()).field("after", "x").endObject();
+  w.beginObject().key("v").numbers(v, 3).key("inner");
+  fivebar::json::write(w, inner);
+  w.field("after", "x").endObject();
   CHECK(w.take() == R"({"v":[1.0,-2.5,1e-09],"inner":{"a":1},"after":"x"})");
   CHECK(w.take().empty());
 }
 
-TEST_CASE("json writer: indented, as nlohmann's dump(2), with an indented nested text") {
+TEST_CASE("json writer: indented, as nlohmann's dump(2), with a nested document read earlier") {
   nlohmann::ordered_json lab;
   lab["theme"] = "dark";
   lab["views"] = {{"mechanism", {{"center", {0.2, 0.1}}, {"ppu", 1200.0}}}, {"empty", nlohmann::ordered_json::array()}};
@@ -103,7 +106,9 @@ TEST_CASE("json writer: indented, as nlohmann's dump(2), with an indented nested
     w.key("list").beginArray().beginObject().endObject().beginObject().field("t", 60.0);
     const double f[] = {-9.2, -3.9};
     w.key("force").numbers(f, 2).endObject().endArray();
-    w.key("lab").rawIndented(lab.dump(indent));
+    fivebar::json::Value read;
+    REQUIRE(fivebar::json::parse(lab.dump(), 8, read).ok());
+    fivebar::json::write(w.key("lab"), read);
     w.key("last").null().endObject();
     CHECK(w.take() == j.dump(indent));
   }

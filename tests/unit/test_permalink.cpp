@@ -110,6 +110,15 @@ TEST_CASE("permalink: a scenario with views, P start, computed torque and many e
   const PermalinkDecode ds = decodePermalink(encodePermalink(spaced));
   REQUIRE(ds.ok);
   CHECK(ds.scenario.lab == "{\"mode\":\"forward\"}");
+  // a lab text that is not a JSON object (only code can set one) is left out of the link and the file
+  for (const char* bad : {"not json", "[1, 2]", "{\"mode\": "}) {
+    Scenario broken = p.scenario;
+    broken.lab = bad;
+    const PermalinkDecode db = decodePermalink(encodePermalink(broken));
+    REQUIRE(db.ok);
+    CHECK(db.scenario.lab.empty());
+    CHECK(serialiseScenario(broken).find("\"lab\"") == std::string::npos);
+  }
 }
 
 TEST_CASE("permalink: random valid scenarios round-trip bit for bit") {
