@@ -39,17 +39,18 @@ include(FivebarFont)
 
 # ---- UI layer: ImGui panels over the core; no GLFW/GL/emscripten/OSMesa here ----
 file(GLOB FIVEBAR_UI_SOURCES CONFIGURE_DEPENDS src/ui/*.cpp)
-# The string tables, one JSON file per language (src/ui/strings.hpp), embedded as text.
+# The string tables, one JSON file per language (src/ui/strings.hpp), embedded as one table.
 file(GLOB FIVEBAR_LANG_FILES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/src/ui/lang/*.json")
 set(FIVEBAR_LANG_CPP "${CMAKE_BINARY_DIR}/generated/languages.cpp")
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_custom_command(OUTPUT "${FIVEBAR_LANG_CPP}"
   COMMAND ${CMAKE_COMMAND} -E make_directory "${CMAKE_BINARY_DIR}/generated"
-  COMMAND ${CMAKE_COMMAND} "-DFILES=${FIVEBAR_LANG_FILES}" -DOUT=${FIVEBAR_LANG_CPP}
-          -P "${CMAKE_SOURCE_DIR}/cmake/EmbedLanguages.cmake"
-  DEPENDS ${FIVEBAR_LANG_FILES} "${CMAKE_SOURCE_DIR}/cmake/EmbedLanguages.cmake" VERBATIM
+  COMMAND Python3::Interpreter "${CMAKE_SOURCE_DIR}/scripts/embed_languages.py" "${FIVEBAR_LANG_CPP}"
+          ${FIVEBAR_LANG_FILES}
+  DEPENDS ${FIVEBAR_LANG_FILES} "${CMAKE_SOURCE_DIR}/scripts/embed_languages.py" VERBATIM
   COMMENT "Embedding the string tables")
 add_library(fivebar_ui STATIC ${FIVEBAR_UI_SOURCES} ${FIVEBAR_FONT_CPP} ${FIVEBAR_LANG_CPP})
-# A language file is one long string literal (more than the 64 K ISO C++ asks compilers to take).
+# The string table is one long string literal (more than the 64 K ISO C++ asks compilers to take).
 set_source_files_properties("${FIVEBAR_LANG_CPP}" PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
 target_include_directories(fivebar_ui PUBLIC src)
 target_link_libraries(fivebar_ui PUBLIC fivebar_core fivebar_session fivebar::json imgui_core
@@ -95,6 +96,21 @@ if(EMSCRIPTEN)
   # web/index.html is a plain page (no emscripten shell): web/boot.js loads fivebar.js.
   set_target_properties(fivebar_web PROPERTIES OUTPUT_NAME fivebar SUFFIX ".js"
                         RUNTIME_OUTPUT_DIRECTORY "${FIVEBAR_SITE_DIR}")
+  # fivebar.js minified further (issue 12: size): without the closure compiler (not in Debian)
+  # emscripten 3.1.6 keeps its top-level names whole; terser (Debian's package) renames them:
+  # 23.1 -> 17.3 KB gzip. `Module` is the one top-level name the page (web/boot.js) shares
+  # with it. The first step after the link: the stamp and the single file below hash its result.
+  find_program(FIVEBAR_TERSER terser)
+  if(FIVEBAR_TERSER)
+    add_custom_command(TARGET fivebar_web POST_BUILD
+      COMMAND ${FIVEBAR_TERSER} fivebar.js --compress passes=2 --mangle "toplevel,reserved=['Module']"
+              --toplevel -o fivebar.min.js
+      COMMAND ${CMAKE_COMMAND} -E rename fivebar.min.js fivebar.js
+      WORKING_DIRECTORY "${FIVEBAR_SITE_DIR}" VERBATIM COMMENT "Minifying fivebar.js (terser)")
+  else()
+    message(WARNING "terser not found (scripts/setup.sh installs it): fivebar.js stays as emscripten "
+                    "writes it, ~6 KB gzip larger")
+  endif()
   file(GLOB _web_assets CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/web/*")
   # The copy below (and the service worker's stamp and the single file after it) run when
   # fivebar_web links: a changed web/* file relinks it, so an edit of a .js alone reaches the site.

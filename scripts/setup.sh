@@ -13,7 +13,7 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 what=${1:-all}
 
 web_pkgs=(emscripten libeigen3-dev nlohmann-json3-dev fonts-dejavu-core cmake ninja-build
-          python3 xz-utils gzip fonttools)
+          python3 xz-utils gzip fonttools terser)
 all_pkgs=("${web_pkgs[@]}" g++ clang-14 libclang-rt-14-dev catch2 libosmesa6-dev libglfw3-dev
           libstb-dev pkg-config chromium xvfb xauth nodejs npm ffmpeg)
 # ffmpeg: optional for the tool (render --video says how to install it), needed by the tests.

@@ -43,6 +43,16 @@ if(Python3_Interpreter_FOUND)
            ${CMAKE_SOURCE_DIR} tests/lint/planted_glyphs)
   set_tests_properties(lint:font_glyphs_planted PROPERTIES PASS_REGULAR_EXPRESSION
                        "planted.cpp:2: ★.*planted.cpp:4: ★.*planted.cpp:5: ★.*planted.cpp:6: ★ \\(U\\+2605\\) is not in the font\n4 problem")
+  # A language file the table cannot take stops the build, naming the file and the key.
+  set(_planted_dup "dup.json: key \"a\" appears twice")
+  set(_planted_number "number.json: \"n\" must be a string")
+  set(_planted_broken "broken.json: Expecting property name")
+  foreach(_file dup number broken)
+    add_test(NAME lint:embed_languages_${_file} COMMAND Python3::Interpreter
+             ${CMAKE_SOURCE_DIR}/scripts/embed_languages.py ${CMAKE_BINARY_DIR}/planted_languages.cpp
+             ${CMAKE_SOURCE_DIR}/tests/lint/planted_lang/${_file}.json)
+    set_tests_properties(lint:embed_languages_${_file} PROPERTIES PASS_REGULAR_EXPRESSION "${_planted_${_file}}")
+  endforeach()
 endif()
 
 # The fk / ik commands of fivebar-headless for both robots (shell check, fails on any check).

@@ -1,17 +1,17 @@
-// The string table (strings.hpp): the embedded src/ui/lang/*.json parsed once, on first use.
+// The string table (strings.hpp): src/ui/lang/*.json, embedded by scripts/embed_languages.py as
+// one byte string of rows (key, then a text per language), read once, on first use.
 #include "ui/strings.hpp"
-
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cctype>
 #include <map>
+#include <string_view>
 #include <utility>
 
 namespace fivebar::ui {
 
-extern const LanguageSource kLanguageSources[];
-extern const int kLanguageSourceCount;
+extern const char kLanguageTable[];
+extern const std::size_t kLanguageTableSize;
 
 namespace {
 
@@ -46,18 +46,40 @@ void addPhrases(const Table& en, Table& tab, const char* prefix, PhraseList& out
   std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.first.size() > b.first.size(); });
 }
 
+// The table's fields, one after the other (each ends with 0x1F; a text a language lacks is 0x1E).
+class Fields {
+ public:
+  Fields() : p_(kLanguageTable), end_(kLanguageTable + kLanguageTableSize) {}
+  bool done() const { return p_ >= end_; }
+  std::string_view next() {
+    const char* start = p_;
+    while (p_ < end_ && *p_ != '\x1f') ++p_;
+    const std::string_view f(start, static_cast<std::size_t>(p_ - start));
+    if (p_ < end_) ++p_;
+    return f;
+  }
+
+ private:
+  const char* p_;
+  const char* end_;
+};
+
 Tables build() {
   Tables t;
-  for (int i = 0; i < kLanguageSourceCount; ++i) {
+  Fields fields;
+  for (std::string_view code = fields.next(); !code.empty(); code = fields.next()) {
     Table tab;
-    tab.code = kLanguageSources[i].code;
-    const nlohmann::ordered_json j = nlohmann::ordered_json::parse(kLanguageSources[i].json, nullptr, false);
-    if (!j.is_object()) continue;  // a broken file: the test of the tables names it
-    for (auto it = j.begin(); it != j.end(); ++it)
-      if (it.value().is_string()) tab.text[it.key()] = it.value().get<std::string>();
-    tab.name = tab.text.count("_name") ? tab.text["_name"] : tab.code;
+    tab.code = std::string(code);
     t.all.push_back(std::move(tab));
   }
+  while (!fields.done()) {
+    const std::string key(fields.next());
+    for (Table& tab : t.all) {
+      const std::string_view text = fields.next();
+      if (text != "\x1e") tab.text[key] = std::string(text);
+    }
+  }
+  for (Table& tab : t.all) tab.name = tab.text.count("_name") ? tab.text["_name"] : tab.code;
   std::stable_sort(t.all.begin(), t.all.end(), [](const Table& a, const Table& b) {
     return (a.code == "en") > (b.code == "en");
   });

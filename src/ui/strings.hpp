@@ -19,11 +19,6 @@
 
 namespace fivebar::ui {
 
-struct LanguageSource {
-  const char* code;  // "en"
-  const char* json;  // {"_name": "English", "key": "text", …}
-};
-
 const char* tr(const char* key);
 std::string trLabel(const char* key, const char* id);
 std::string trText(const std::string& english);
