@@ -239,6 +239,12 @@ void App::countOverflow() {
   }
 }
 
+void App::countGridOverflow(int cells, const char* where) {
+  if (cells <= 0) return;
+  clippedTexts_ += cells;
+  clippedWhere_.push_back(where);
+}
+
 // A window's title as its title bar can show it: the whole title when it fits the bar, else
 // its name alone (the text before the title's first double space: "Espacio articular" of
 // "Espacio articular  (θ1, θ2) [rad]"), the whole title then a tooltip of the bar (titleTooltip).

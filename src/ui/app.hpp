@@ -178,6 +178,7 @@ class App {
                   const std::vector<Rect>& avoid = {});
   void drawLegendButton(bool mechanism);
   void countOverflow();
+  void countGridOverflow(int cells, const char* where);  // a Grid's cells wider than their column
   std::string fittedTitle(const char* key, const char* id, float windowWidth);
   void titleTooltip(const char* id);
   void applyActiveText(const std::string& utf8);

@@ -2,12 +2,14 @@
 // Control, Jacobian. Widgets edit copies; the Lab validates and applies (or refuses with
 // a message, keeping the last valid value).
 #include "ui/app.hpp"
+#include "ui/grid.hpp"
 #include "ui/help_text.hpp"
 #include "ui/strings.hpp"
 #include "ui/widgets.hpp"
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -18,22 +20,28 @@ namespace {
 
 const char* signLabel(Sign s) { return s == Sign::Plus ? "+" : s == Sign::Minus ? "−" : "0"; }
 
-// One or two 2×2 matrices side by side, each with a title, in fixed-width columns.
-void matrixPair(const char* id, const char* nameA, const Mat2* a, const char* nameB, const Mat2* b,
-                const char* missingB = nullptr) {
-  const float cw = ImGui::GetFontSize() * 5.2f;
+// One or two 2×2 matrices side by side, each with a title, in fixed-width columns; the
+// number of cells wider than their column.
+int matrixPair(const char* nameA, const Mat2* a, const char* nameB, const Mat2* b, const char* missingB = nullptr) {
+  // As wide as the widest entry (near a singularity J's grow to ±1e4 and more).
+  float cw = ImGui::GetFontSize() * 5.2f;
+  char buf[32];
+  for (const Mat2* m : {a, b})
+    for (int k = 0; m && k < 4; ++k) {
+      std::snprintf(buf, sizeof buf, "%+.5f", (*m)(k / 2, k % 2));
+      cw = std::max(cw, ImGui::CalcTextSize(buf).x);
+    }
   // A narrow panel (a phone): one matrix under the other instead of side by side.
   const float pairW = cw * 4.25f + 10.0f * ImGui::GetStyle().CellPadding.x;
   if (nameB && pairW > ImGui::GetContentRegionAvail().x) {
-    const std::string idA = std::string(id) + "a", idB = std::string(id) + "b";
-    matrixPair(idA.c_str(), nameA, a, nullptr, nullptr);
+    int over = matrixPair(nameA, a, nullptr, nullptr);
     if (b) {
-      matrixPair(idB.c_str(), nameB, b, nullptr, nullptr);
+      over += matrixPair(nameB, b, nullptr, nullptr);
     } else {
       ImGui::TextUnformatted(nameB);
       if (missingB) ImGui::TextDisabled("%s", missingB);
     }
-    return;
+    return over;
   }
   const float x0 = ImGui::GetCursorPosX();
   ImGui::TextUnformatted(nameA);
@@ -41,21 +49,23 @@ void matrixPair(const char* id, const char* nameA, const Mat2* a, const char* na
     ImGui::SameLine(x0 + cw * 2.25f + 3.0f * ImGui::GetStyle().CellPadding.x * 2.0f);
     ImGui::TextUnformatted(nameB);
   }
-  const int columns = nameB ? 5 : 2;
-  if (!ImGui::BeginTable(id, columns, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_NoHostExtendX)) return;
-  for (int c = 0; c < columns; ++c) ImGui::TableSetupColumn(nullptr, ImGuiTableColumnFlags_WidthFixed, c == 2 ? cw * 0.25f : cw);
+  Grid grid = nameB ? Grid({cw, cw, cw * 0.25f, cw, cw}) : Grid({cw, cw});
   for (int i = 0; i < 2; ++i) {
-    ImGui::TableNextRow();
+    grid.nextRow();
     for (int j = 0; j < 2; ++j) {
-      ImGui::TableSetColumnIndex(j);
+      grid.column(j);
       if (a) ImGui::Text("%+.5f", (*a)(i, j));
-      if (columns == 2) continue;
-      ImGui::TableSetColumnIndex(3 + j);
-      if (b) ImGui::Text("%+.5f", (*b)(i, j));
-      else if (missingB && i == 0 && j == 0) ImGui::TextDisabled("%s", missingB);
+      if (!nameB) continue;
+      if (b) {
+        grid.column(3 + j);
+        ImGui::Text("%+.5f", (*b)(i, j));
+      } else if (missingB && i == 0 && j == 0) {
+        grid.column(3, 2);  // the message across both columns of the missing matrix
+        ImGui::TextDisabled("%s", missingB);
+      }
     }
   }
-  ImGui::EndTable();
+  return grid.overflowed();
 }
 
 ImVec4 col4(ImU32 c) { return ImGui::ColorConvertU32ToFloat4(c); }
@@ -399,10 +409,11 @@ void App::drawJacobianTab() {
               status_.kind == SingularityKind::Regular ? "" : status_.exact ? tr("jac.exactly") : tr("jac.within"));
   textWrappedF(tr("jac.proximity"), k.parallelProximity, k.serialProximity[0], k.serialProximity[1]);
   helpMarker(tr("jac.proximity_tip"));
-  matrixPair("##AB", "A = ∂C/∂x [m]", &k.m.A, "B = ∂C/∂q [m²/rad]", &k.m.B);
+  countGridOverflow(matrixPair("A = ∂C/∂x [m]", &k.m.A, "B = ∂C/∂q [m²/rad]", &k.m.B), "jacobian A B");
   textWrappedF("det A = %+.6e    det B = %+.6e", k.m.detA, k.m.detB);
-  matrixPair("##J", "J = −A⁻¹B [m/rad]", k.J ? &*k.J : nullptr, "J_inv = −B⁻¹A [rad/m]", k.Jinv ? &*k.Jinv : nullptr,
-             tr("jac.missing"));
+  countGridOverflow(matrixPair("J = −A⁻¹B [m/rad]", k.J ? &*k.J : nullptr, "J_inv = −B⁻¹A [rad/m]",
+                               k.Jinv ? &*k.Jinv : nullptr, tr("jac.missing")),
+                    "jacobian J");
   auto wrapped = [](ImU32 c, const char* text) {
     ImGui::PushStyleColor(ImGuiCol_Text, col4(c));
     textWrappedF("%s", text);

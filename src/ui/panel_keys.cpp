@@ -2,6 +2,7 @@
 // opened by the ? key or the "?" button of the control panel, closed by Esc or Close.
 // The shortcuts themselves are App::handleKeyboard (app.cpp); this list must follow it.
 #include "ui/app.hpp"
+#include "ui/grid.hpp"
 #include "ui/strings.hpp"
 
 #include <imgui.h>
@@ -37,19 +38,16 @@ void App::drawKeysHelp() {
   bool open = true;
   if (ImGui::Begin(trLabel("keys.title", "keys_help").c_str(), &open, flags)) {
     const float keyW = ImGui::GetFontSize() * 8.5f;
-    if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
-      ImGui::TableSetupColumn(nullptr, ImGuiTableColumnFlags_WidthFixed, keyW);
-      ImGui::TableSetupColumn(nullptr, ImGuiTableColumnFlags_WidthStretch);
+    {
+      Grid grid({keyW, 0.0f}, true);
       for (const KeyRow& row : kKeyRows) {
-        ImGui::TableNextRow();
-        ImGui::TableSetColumnIndex(0);
-        ImGui::PushTextWrapPos(0.0f);  // wrap inside the column: "Ctrl+Shift+Z, Ctrl+Y"
+        grid.nextRow();
+        grid.column(0);  // wraps inside the column: "Ctrl+Shift+Z, Ctrl+Y"
         ImGui::TextUnformatted(row.keys);
-        ImGui::TableSetColumnIndex(1);
+        grid.column(1);
         ImGui::TextUnformatted(tr(row.action));
-        ImGui::PopTextWrapPos();
       }
-      ImGui::EndTable();
+      countGridOverflow(grid.overflowed(), "keys help");
     }
     if (ImGui::Button(trLabel("keys.close", "keys_close").c_str())) open = false;
     mark("keys.close");

@@ -7,11 +7,13 @@
 // Widgets edit copies; the session validates and applies. Texts from the string table (rrr.*,
 // shared words from kin.*); the session's and the core's messages through trText.
 #include "ui/app.hpp"
+#include "ui/grid.hpp"
 #include "ui/strings.hpp"
 #include "ui/widgets.hpp"
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -29,24 +31,28 @@ bool fitsLine(const char* label) {
 constexpr float kLSliderMin = 0.005f;  // m
 constexpr float kLSliderMax = 1.0f;    // m
 
-// A 3×3 matrix with a title, "—" when undefined.
-void matrix3(const char* id, const char* title, const rrr::Mat3* m, const char* missing) {
+// A 3×3 matrix with a title, "—" when undefined; the number of cells wider than their column.
+int matrix3(const char* title, const rrr::Mat3* m, const char* missing) {
   textWrappedF("%s", title);
   if (!m) {
     textWrappedDisabledF("%s", missing);
-    return;
+    return 0;
   }
-  const float cw = ImGui::GetFontSize() * 5.2f;
-  if (!ImGui::BeginTable(id, 3, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_NoHostExtendX)) return;
-  for (int c = 0; c < 3; ++c) ImGui::TableSetupColumn(nullptr, ImGuiTableColumnFlags_WidthFixed, cw);
+  float cw = ImGui::GetFontSize() * 5.2f;  // as wide as the widest entry
+  char buf[32];
+  for (int k = 0; k < 9; ++k) {
+    std::snprintf(buf, sizeof buf, "%+.5f", (*m)(k / 3, k % 3));
+    cw = std::max(cw, ImGui::CalcTextSize(buf).x);
+  }
+  Grid grid({cw, cw, cw});
   for (int i = 0; i < 3; ++i) {
-    ImGui::TableNextRow();
+    grid.nextRow();
     for (int j = 0; j < 3; ++j) {
-      ImGui::TableSetColumnIndex(j);
+      grid.column(j);
       ImGui::Text("%+.5f", (*m)(i, j));
     }
   }
-  ImGui::EndTable();
+  return grid.overflowed();
 }
 
 void sigmaText(const rrr::Vec3& s, int unbounded) {
@@ -259,32 +265,34 @@ void App::drawRrrJacobianTab() {
   if (K.sigmaUnbounded == 0 && K.sigma(2) > 0.0) ImGui::Text(tr("rrr.condition"), K.sigma(0) / K.sigma(2));
   else ImGui::TextDisabled("%s", tr("rrr.condition_inf"));
   ImGui::TextUnformatted(tr("rrr.sigma_L"));
-  if (ImGui::BeginTable("##sigmaL", 4, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_NoHostExtendX)) {
-    ImGui::TableNextRow();
-    ImGui::TableSetColumnIndex(0); ImGui::TextUnformatted("L [m]");
-    ImGui::TableSetColumnIndex(1); ImGui::TextUnformatted("σ1");
-    ImGui::TableSetColumnIndex(2); ImGui::TextUnformatted("σ2");
-    ImGui::TableSetColumnIndex(3); ImGui::TextUnformatted("σ3");
+  {
+    const float cw = ImGui::CalcTextSize("-0.0000e-00").x;
+    Grid grid({cw, cw, cw, cw});
+    grid.nextRow();
+    grid.column(0); ImGui::TextUnformatted("L [m]");
+    grid.column(1); ImGui::TextUnformatted("σ1");
+    grid.column(2); ImGui::TextUnformatted("σ2");
+    grid.column(3); ImGui::TextUnformatted("σ3");
     for (std::size_t i = 0; i < Session::kRrrLScan.size(); ++i) {
-      ImGui::TableNextRow();
-      ImGui::TableSetColumnIndex(0);
+      grid.nextRow();
+      grid.column(0);
       ImGui::Text("%.4g", Session::kRrrLScan[i] * K.L);
       for (int j = 0; j < 3; ++j) {
-        ImGui::TableSetColumnIndex(j + 1);
+        grid.column(j + 1);
         const double v = lab_.rrrSigmaScan()[i](j);
         if (j < K.sigmaUnbounded) ImGui::TextUnformatted("∞");
         else ImGui::Text("%.4g", v);
       }
     }
-    ImGui::EndTable();
+    countGridOverflow(grid.overflowed(), "sigma L");
   }
   textWrappedDisabledF("%s", tr("rrr.sigma_monotone"));
   // matrices
   ImGui::Separator();
-  matrix3("##rA", tr("rrr.matrix_a"), &K.m.A, "");
-  matrix3("##rB", tr("rrr.matrix_b"), &K.m.B, "");
-  matrix3("##rJ", tr("rrr.matrix_j"), K.J ? &*K.J : nullptr, tr("rrr.no_j"));
-  matrix3("##rJi", "J_inv = −B⁻¹A", K.Jinv ? &*K.Jinv : nullptr, tr("rrr.no_jinv"));
+  countGridOverflow(matrix3(tr("rrr.matrix_a"), &K.m.A, "") + matrix3(tr("rrr.matrix_b"), &K.m.B, "") +
+                        matrix3(tr("rrr.matrix_j"), K.J ? &*K.J : nullptr, tr("rrr.no_j")) +
+                        matrix3("J_inv = −B⁻¹A", K.Jinv ? &*K.Jinv : nullptr, tr("rrr.no_jinv")),
+                    "3-RRR matrices");
   // L-free answer
   ImGui::Separator();
   const rrr::TranslationalEllipses& T = lab_.rrrTranslational();
