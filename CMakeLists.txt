@@ -39,6 +39,11 @@ if(EMSCRIPTEN)
   # tables or landing pads in the wasm (issue 12: size). A throw inside the C++ library
   # (an allocation failure) aborts.
   target_compile_options(fivebar_flags INTERFACE -fno-exceptions)
+  # The whole program optimised at link time (ImGui inlined into the panels, code no call
+  # reaches dropped) and no RTTI (nothing asks a type at run time; std::function's type
+  # names go): wasm gzip 476.7 -> 467.1 KB. Every target of the web build, ImGui included.
+  add_compile_options(-flto -fno-rtti)
+  add_link_options(-flto)
 endif()
 if(FIVEBAR_SANITIZE)
   add_compile_options(-fsanitize=${FIVEBAR_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
