@@ -72,7 +72,9 @@ if(EMSCRIPTEN)
   # The web app opens no file (files come and go through JavaScript, web/fileio.js): no
   # emscripten file system, and ImGui without its file functions (js 35.5 -> 22.7 KB gzip).
   # Tried and dropped: the core's cold files at -Os (the wasm grew 34 KB: Eigen out of line),
-  # binaryen at -Os (-10 KB, 20x frame 2.8 -> 3.5 ms), emmalloc (-3 KB, first frame +350 ms).
+  # binaryen at -Os (-10 KB, 20x frame 2.8 -> 3.5 ms), emmalloc (-3 KB, first frame +350 ms);
+  # with LTO, the link at -Os (-6.6 KB; binaryen -Os alone -4.8 KB) and the cold files at -Oz
+  # (-1.7 KB), their frame cost not yet measured apart from the machine's noise.
   foreach(_t fivebar_io fivebar_session imgui_backend_web)
     target_compile_options(${_t} PRIVATE -Os)
   endforeach()
@@ -100,11 +102,13 @@ if(EMSCRIPTEN)
   # emscripten 3.1.6 keeps its top-level names whole; terser (Debian's package) renames them:
   # 23.1 -> 17.3 KB gzip. `Module` is the one top-level name the page (web/boot.js) shares
   # with it. The first step after the link: the stamp and the single file below hash its result.
+  # NODE_PATH: Debian's terser takes its modules from /usr/share/nodejs, where a node other
+  # than Debian's does not look by itself.
   find_program(FIVEBAR_TERSER terser)
   if(FIVEBAR_TERSER)
     add_custom_command(TARGET fivebar_web POST_BUILD
-      COMMAND ${FIVEBAR_TERSER} fivebar.js --compress passes=2 --mangle "toplevel,reserved=['Module']"
-              --toplevel -o fivebar.min.js
+      COMMAND ${CMAKE_COMMAND} -E env "NODE_PATH=/usr/share/nodejs" ${FIVEBAR_TERSER} fivebar.js
+              --compress passes=2 --mangle "toplevel,reserved=['Module']" --toplevel -o fivebar.min.js
       COMMAND ${CMAKE_COMMAND} -E rename fivebar.min.js fivebar.js
       WORKING_DIRECTORY "${FIVEBAR_SITE_DIR}" VERBATIM COMMENT "Minifying fivebar.js (terser)")
   else()
