@@ -32,7 +32,7 @@ def load(path):
             seen[k] = v
         return seen
     try:
-        with open(path, encoding="utf-8") as f:
+        with open(path, encoding="utf-8-sig") as f:  # a byte order mark is skipped
             table = json.load(f, object_pairs_hook=no_duplicates)
     except (OSError, ValueError) as e:
         fail(f"{path}: {e}")
@@ -43,6 +43,10 @@ def load(path):
             fail(f"{path}: \"{k}\" must be a string")
         if US in k + v or RS in k + v:
             fail(f"{path}: \"{k}\" holds a control character 0x1E or 0x1F")
+        try:
+            (k + v).encode("utf-8")
+        except UnicodeEncodeError:
+            fail(f"{path}: \"{k}\" holds a lone surrogate (a \\u escape that is half a pair)")
     return table
 
 
@@ -59,6 +63,8 @@ def c_literal(text):
             cur.append("\\\\")
         elif ch == '"':
             cur.append('\\"')
+        elif ch == "?":
+            cur.append("\\?")  # no "??" trigraph warning
         elif ch == "\n":
             cur.append("\\n")
         elif ch == "\t":
@@ -97,9 +103,10 @@ def main():
     if os.path.exists(out_path):
         with open(out_path, encoding="utf-8") as f:
             old = f.read()
-    if old != text:
-        with open(out_path, "w", encoding="utf-8") as f:
+    if old != text:  # written whole or not at all
+        with open(out_path + ".tmp", "w", encoding="utf-8") as f:
             f.write(text)
+        os.replace(out_path + ".tmp", out_path)
 
 
 main()

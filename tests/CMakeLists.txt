@@ -47,7 +47,8 @@ if(Python3_Interpreter_FOUND)
   set(_planted_dup "dup.json: key \"a\" appears twice")
   set(_planted_number "number.json: \"n\" must be a string")
   set(_planted_broken "broken.json: Expecting property name")
-  foreach(_file dup number broken)
+  set(_planted_surrogate "surrogate.json: \"s\" holds a lone surrogate")
+  foreach(_file dup number broken surrogate)
     add_test(NAME lint:embed_languages_${_file} COMMAND Python3::Interpreter
              ${CMAKE_SOURCE_DIR}/scripts/embed_languages.py ${CMAKE_BINARY_DIR}/planted_languages.cpp
              ${CMAKE_SOURCE_DIR}/tests/lint/planted_lang/${_file}.json)

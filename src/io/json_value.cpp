@@ -200,7 +200,10 @@ class Parser {
 
   bool deeper(int depth) {
     if (depth <= maxDepth_) return true;
-    if (result_.ok()) result_.error = ParseError::TooDeep;
+    if (result_.ok()) {
+      result_.error = ParseError::TooDeep;
+      result_.message = "nesting deeper than " + std::to_string(maxDepth_) + " levels";
+    }
     return false;
   }
 

@@ -108,7 +108,7 @@ enum class ParseError { None, Syntax, TooDeep, DuplicateKey };
 
 struct ParseResult {
   ParseError error = ParseError::None;
-  // Syntax: "line L, column C: why"; DuplicateKey: the key.
+  // Syntax: "line L, column C: why"; TooDeep: "nesting deeper than N levels"; DuplicateKey: the key.
   std::string message;
   bool ok() const { return error == ParseError::None; }
 };

@@ -47,6 +47,11 @@ void Grid::closeCell() {
   column_ = -1;
 }
 
+int Grid::overflowed() {
+  closeCell();
+  return overflowed_;
+}
+
 void Grid::shadeRow() {
   if (!drawList_ || row_ < 0 || row_ % 2 == 0) return;
   const float pad = 0.5f * ImGui::GetStyle().ItemSpacing.y;

@@ -23,8 +23,9 @@ class Grid {
   void nextRow();
   // The cursor to column c of the row; text wraps at the right edge of column c + span − 1.
   void column(int c, int span = 1);
-  // Cells whose content ran past their column's right edge so far.
-  int overflowed() const { return overflowed_; }
+  // Cells whose content ran past their column's right edge, the open cell included (it is
+  // closed: call it after the grid's last cell).
+  int overflowed();
 
  private:
   void closeCell();  // the open cell's extent into the row's

@@ -289,10 +289,11 @@ void App::drawRrrJacobianTab() {
   textWrappedDisabledF("%s", tr("rrr.sigma_monotone"));
   // matrices
   ImGui::Separator();
-  countGridOverflow(matrix3(tr("rrr.matrix_a"), &K.m.A, "") + matrix3(tr("rrr.matrix_b"), &K.m.B, "") +
-                        matrix3(tr("rrr.matrix_j"), K.J ? &*K.J : nullptr, tr("rrr.no_j")) +
-                        matrix3("J_inv = −B⁻¹A", K.Jinv ? &*K.Jinv : nullptr, tr("rrr.no_jinv")),
-                    "3-RRR matrices");
+  int over = matrix3(tr("rrr.matrix_a"), &K.m.A, "");  // one statement each: drawn in this order
+  over += matrix3(tr("rrr.matrix_b"), &K.m.B, "");
+  over += matrix3(tr("rrr.matrix_j"), K.J ? &*K.J : nullptr, tr("rrr.no_j"));
+  over += matrix3("J_inv = −B⁻¹A", K.Jinv ? &*K.Jinv : nullptr, tr("rrr.no_jinv"));
+  countGridOverflow(over, "3-RRR matrices");
   // L-free answer
   ImGui::Separator();
   const rrr::TranslationalEllipses& T = lab_.rrrTranslational();

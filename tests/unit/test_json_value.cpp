@@ -123,7 +123,9 @@ TEST_CASE("json value: nesting is bounded and a key may not repeat") {
   const auto nested = [](int n) { return std::string(static_cast<std::size_t>(n), '[') + std::string(static_cast<std::size_t>(n), ']'); };
   Value v;
   CHECK(parse(nested(64), 64, v).ok());
-  CHECK(parse(nested(65), 64, v).error == ParseError::TooDeep);
+  const ParseResult deep = parse(nested(65), 64, v);
+  CHECK(deep.error == ParseError::TooDeep);
+  CHECK(deep.message == "nesting deeper than 64 levels");
   CHECK(parse("{\"a\":" + nested(64) + "}", 64, v).error == ParseError::TooDeep);
   // 200,000 levels stop at the limit, without using the stack for them.
   CHECK(parse(nested(200000), 64, v).error == ParseError::TooDeep);
