@@ -4,8 +4,19 @@
 #include <imgui_internal.h>
 
 #include <algorithm>
+#include <cstdio>
 
 namespace fivebar::ui {
+
+float numberColumnWidth(const char* fmt, const double* v, int n, float least) {
+  float w = least * ImGui::GetFontSize();
+  char buf[48];
+  for (int i = 0; i < n; ++i) {
+    std::snprintf(buf, sizeof buf, fmt, v[i]);
+    w = std::max(w, ImGui::CalcTextSize(buf).x);
+  }
+  return w;
+}
 
 Grid::Grid(std::initializer_list<float> widths, bool shadeOddRows) : shade_(shadeOddRows) {
   const ImVec2 origin = ImGui::GetCursorScreenPos();

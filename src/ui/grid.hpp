@@ -11,6 +11,10 @@
 
 namespace fivebar::ui {
 
+// The width of a column of numbers: the widest of v[0..n) printed with fmt, and at least
+// `least` em (a matrix's entries grow near a singularity: J's reach ±1e4 and more).
+float numberColumnWidth(const char* fmt, const double* v, int n, float least);
+
 class Grid {
  public:
   // Column widths in px (a width ≤ 0 takes the rest of the line); columns are 2 cell paddings

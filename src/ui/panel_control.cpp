@@ -20,17 +20,14 @@ namespace {
 
 const char* signLabel(Sign s) { return s == Sign::Plus ? "+" : s == Sign::Minus ? "−" : "0"; }
 
+constexpr const char* kEntryFormat = "%+.5f";  // a matrix entry
+
 // One or two 2×2 matrices side by side, each with a title, in fixed-width columns; the
 // number of cells wider than their column.
 int matrixPair(const char* nameA, const Mat2* a, const char* nameB, const Mat2* b, const char* missingB = nullptr) {
-  // As wide as the widest entry (near a singularity J's grow to ±1e4 and more).
-  float cw = ImGui::GetFontSize() * 5.2f;
-  char buf[32];
-  for (const Mat2* m : {a, b})
-    for (int k = 0; m && k < 4; ++k) {
-      std::snprintf(buf, sizeof buf, "%+.5f", (*m)(k / 2, k % 2));
-      cw = std::max(cw, ImGui::CalcTextSize(buf).x);
-    }
+  constexpr float kLeastEm = 5.2f;  // "+0.12345" and room
+  float cw = 0.0f;
+  for (const Mat2* m : {a, b}) cw = std::max(cw, numberColumnWidth(kEntryFormat, m ? m->data() : nullptr, m ? 4 : 0, kLeastEm));
   // A narrow panel (a phone): one matrix under the other instead of side by side.
   const float pairW = cw * 4.25f + 10.0f * ImGui::GetStyle().CellPadding.x;
   if (nameB && pairW > ImGui::GetContentRegionAvail().x) {
@@ -54,11 +51,11 @@ int matrixPair(const char* nameA, const Mat2* a, const char* nameB, const Mat2* 
     grid.nextRow();
     for (int j = 0; j < 2; ++j) {
       grid.column(j);
-      if (a) ImGui::Text("%+.5f", (*a)(i, j));
+      if (a) ImGui::Text(kEntryFormat, (*a)(i, j));
       if (!nameB) continue;
       if (b) {
         grid.column(3 + j);
-        ImGui::Text("%+.5f", (*b)(i, j));
+        ImGui::Text(kEntryFormat, (*b)(i, j));
       } else if (missingB && i == 0 && j == 0) {
         grid.column(3, 2);  // the message across both columns of the missing matrix
         ImGui::TextDisabled("%s", missingB);

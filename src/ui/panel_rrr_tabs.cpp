@@ -38,18 +38,15 @@ int matrix3(const char* title, const rrr::Mat3* m, const char* missing) {
     textWrappedDisabledF("%s", missing);
     return 0;
   }
-  float cw = ImGui::GetFontSize() * 5.2f;  // as wide as the widest entry
-  char buf[32];
-  for (int k = 0; k < 9; ++k) {
-    std::snprintf(buf, sizeof buf, "%+.5f", (*m)(k / 3, k % 3));
-    cw = std::max(cw, ImGui::CalcTextSize(buf).x);
-  }
+  constexpr const char* kEntryFormat = "%+.5f";
+  constexpr float kLeastEm = 5.2f;  // "+0.12345" and room
+  const float cw = numberColumnWidth(kEntryFormat, m->data(), 9, kLeastEm);
   Grid grid({cw, cw, cw});
   for (int i = 0; i < 3; ++i) {
     grid.nextRow();
     for (int j = 0; j < 3; ++j) {
       grid.column(j);
-      ImGui::Text("%+.5f", (*m)(i, j));
+      ImGui::Text(kEntryFormat, (*m)(i, j));
     }
   }
   return grid.overflowed();
@@ -266,7 +263,7 @@ void App::drawRrrJacobianTab() {
   else ImGui::TextDisabled("%s", tr("rrr.condition_inf"));
   ImGui::TextUnformatted(tr("rrr.sigma_L"));
   {
-    const float cw = ImGui::CalcTextSize("-0.0000e-00").x;
+    const float cw = ImGui::CalcTextSize("-0.0000e-00").x;  // the widest "%.4g"
     Grid grid({cw, cw, cw, cw});
     grid.nextRow();
     grid.column(0); ImGui::TextUnformatted("L [m]");

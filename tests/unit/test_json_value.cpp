@@ -101,22 +101,22 @@ TEST_CASE("json value: invalid texts are refused, as nlohmann refuses them") {
 }
 
 TEST_CASE("json value: a syntax error says the line and column where it is") {
-  Value v;
-  ParseResult r = parse("{\"a\":1,,}", 64, v);
-  CHECK(r.error == ParseError::Syntax);
-  CHECK(r.message == "line 1, column 8: expected '\"' to start a key, got ','");
-  r = parse("{\n  \"a\": [1, 2\n  \"b\": 3\n}", 64, v);
-  CHECK(r.message == "line 3, column 3: expected ',' or ']' in an array, got '\"'");
-  r = parse("{\"l1\": 1e999}", 64, v);
-  CHECK(r.message == "line 1, column 8: number overflow parsing '1e999'");
-  r = parse("{\"l1\": NaN}", 64, v);
-  CHECK(r.message == "line 1, column 8: expected a value, got 'N'");
-  r = parse("{\"s\": \"\xff\"}", 64, v);
-  CHECK(r.message == "line 1, column 8: invalid UTF-8 in a string");
-  r = parse("", 64, v);
-  CHECK(r.message == "line 1, column 1: expected a value, got the end of the text");
-  r = parse("{} \x01", 64, v);
-  CHECK(r.message == "line 1, column 4: expected the end of the text after the value, got byte 0x01");
+  const struct { const char* text; const char* message; } cases[] = {
+      {"{\"a\":1,,}", "line 1, column 8: expected '\"' to start a key, got ','"},
+      {"{\n  \"a\": [1, 2\n  \"b\": 3\n}", "line 3, column 3: expected ',' or ']' in an array, got '\"'"},
+      {"{\"l1\": 1e999}", "line 1, column 8: number overflow parsing '1e999'"},
+      {"{\"l1\": NaN}", "line 1, column 8: expected a value, got 'N'"},
+      {"{\"s\": \"\xff\"}", "line 1, column 8: invalid UTF-8 in a string"},
+      {"", "line 1, column 1: expected a value, got the end of the text"},
+      {"{} \x01", "line 1, column 4: expected the end of the text after the value, got byte 0x01"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.text);
+    Value v;
+    const ParseResult r = parse(c.text, 64, v);
+    CHECK(r.error == ParseError::Syntax);
+    CHECK(r.message == c.message);
+  }
 }
 
 TEST_CASE("json value: nesting is bounded and a key may not repeat") {
