@@ -6,13 +6,14 @@
 // FK: the trigonometric polynomial F(φ) of the header, its roots, Newton polish, merge, sort.
 #include "fivebar/rrr/kinematics.hpp"
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Eigenvalues>  // RealSchur
 #include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <limits>
 
 namespace fivebar::rrr {
 
@@ -258,13 +259,49 @@ Poly binomialProduct(int m, int n) {
   return out;
 }
 
+using MatC = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 12, 12>;
+
+// The eigenvalues of an upper Hessenberg matrix H (a companion matrix is one), exactly as
+// Eigen::EigenSolver(H, false) finds them (the same scaling, Schur form and 2×2 blocks, so
+// the same bits) without its Hessenberg reduction, which leaves such an H unchanged, and
+// without its eigenvector code: ~20 KB less wasm (issue 12). False: no convergence, or a
+// value not finite.
+bool companionEigenvalues(const MatC& H, std::array<std::complex<double>, 12>& out) {
+  const Eigen::Index n = H.rows();
+  const double scale = H.cwiseAbs().maxCoeff();
+  MatC T = MatC::Zero(n, n);
+  if (!(scale < std::numeric_limits<double>::min())) {
+    Eigen::RealSchur<MatC> schur(n);
+    schur.computeFromHessenberg(MatC(H / scale), H, false);
+    if (schur.info() != Eigen::Success) return false;
+    T = schur.matrixT() * scale;
+  }
+  for (Eigen::Index i = 0; i < n;) {
+    if (i == n - 1 || T(i + 1, i) == 0.0) {
+      out[i] = T(i, i);
+      if (!std::isfinite(T(i, i))) return false;
+      ++i;
+      continue;
+    }
+    // A 2×2 block: a complex pair; z = √|p² + t0 t1| without overflow (as EigenSolver).
+    const double p = 0.5 * (T(i, i) - T(i + 1, i + 1));
+    const double maxval = std::max(std::fabs(p), std::max(std::fabs(T(i + 1, i)), std::fabs(T(i, i + 1))));
+    const double t0 = T(i + 1, i) / maxval, t1 = T(i, i + 1) / maxval, p0 = p / maxval;
+    const double z = maxval * std::sqrt(std::fabs(p0 * p0 + t0 * t1));
+    out[i] = std::complex<double>(T(i + 1, i + 1) + p, z);
+    out[i + 1] = std::complex<double>(T(i + 1, i + 1) + p, -z);
+    if (!std::isfinite(out[i].real()) || !std::isfinite(z)) return false;
+    i += 2;
+  }
+  return true;
+}
+
 // Real roots (and near-real ones) of Σ c_k T^k, k ≤ deg.
 int candidateRoots(const std::array<double, 13>& c, int deg, std::array<double, 12>& roots) {
   while (deg > 0 && c[deg] == 0.0) --deg;
   if (deg <= 0) return 0;
   // Scale T = σ S so that the first and last coefficients match in size.
   const double sigma = c[0] != 0.0 ? std::pow(std::fabs(c[0] / c[deg]), 1.0 / deg) : 1.0;
-  using MatC = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 12, 12>;
   MatC C = MatC::Zero(deg, deg);
   double sp = 1.0;
   std::array<double, 13> s{};
@@ -274,11 +311,11 @@ int candidateRoots(const std::array<double, 13>& c, int deg, std::array<double, 
   }
   for (int k = 0; k < deg; ++k) C(0, k) = -s[deg - 1 - k] / s[deg];
   for (int k = 1; k < deg; ++k) C(k, k - 1) = 1.0;
-  Eigen::EigenSolver<MatC> es(C, false);
-  if (es.info() != Eigen::Success) return -1;
+  std::array<std::complex<double>, 12> eig{};
+  if (!companionEigenvalues(C, eig)) return -1;
   int n = 0;
   for (int k = 0; k < deg; ++k) {
-    const std::complex<double> z = es.eigenvalues()(k) * sigma;
+    const std::complex<double> z = eig[k] * sigma;
     if (std::fabs(z.imag()) <= kNearReal * (1.0 + std::abs(z))) roots[n++] = z.real();
   }
   return n;

@@ -2,7 +2,8 @@
 // and the statics of the 3-RRR (rrr/kinetostatics.hpp, eqs. (2)–(8), (15), (16) for N = 3).
 #include "fivebar/rrr/kinetostatics.hpp"
 
-#include <Eigen/Eigenvalues>
+#include "fivebar/svd2.hpp"
+
 #include <Eigen/SVD>
 
 #include <algorithm>
@@ -14,27 +15,31 @@ namespace {
 
 constexpr double kAxisEps = 1e-12;  // a projected unit direction this short is zero
 
+// The two ellipses below come from symmetric positive semi-definite 2×2 matrices, whose
+// eigen-decomposition is their SVD: the closed-form computeSvd2 (svd2.hpp) gives it, with
+// the values decreasing and unit vectors in V. (Eigen's SelfAdjointEigenSolver, used here
+// before, weighed ~17 KB of wasm for these 2×2s: issue 12.)
+
 // Ellipse {z : zᵀ S⁻¹ z ≤ 1} from its shape matrix S (semi-axes √eig S), PSD.
 Ellipse fromShape(const Mat2& S) {
   Ellipse e;
-  const Eigen::SelfAdjointEigenSolver<Mat2> es(S);
-  const Vec2 ev = es.eigenvalues();  // increasing
-  e.major.length = std::sqrt(std::max(0.0, ev(1)));
-  e.major.dir = es.eigenvectors().col(1).normalized();
-  e.minor.length = std::sqrt(std::max(0.0, ev(0)));
-  e.minor.dir = es.eigenvectors().col(0).normalized();
+  const Svd2 es = computeSvd2(S);
+  e.major.length = std::sqrt(es.s(0));
+  e.major.dir = es.V.col(0);
+  e.minor.length = std::sqrt(es.s(1));
+  e.minor.dir = es.V.col(1);
   return e;
 }
 
 // Ellipse {z : zᵀ Q z ≤ 1} (semi-axes 1/√eig Q); a zero eigenvalue is an unbounded axis.
 Ellipse fromForm(const Mat2& Q) {
   Ellipse e;
-  const Eigen::SelfAdjointEigenSolver<Mat2> es(Q);
-  const Vec2 mu = es.eigenvalues();  // increasing: the smallest is the major axis
+  const Svd2 es = computeSvd2(Q);
+  const Vec2 mu(es.s(1), es.s(0));  // increasing: the smallest is the major axis
   const double tr = std::max(std::fabs(mu(0)) + std::fabs(mu(1)), 1e-300);
   const bool inf0 = !(mu(0) > 1e-14 * tr), inf1 = !(mu(1) > 1e-14 * tr) || !(tr > 1e-300);
-  e.major.dir = es.eigenvectors().col(0).normalized();
-  e.minor.dir = es.eigenvectors().col(1).normalized();
+  e.major.dir = es.V.col(1);
+  e.minor.dir = es.V.col(0);
   e.major.unbounded = inf0;
   e.major.length = inf0 ? 0.0 : 1.0 / std::sqrt(mu(0));
   e.minor.unbounded = inf1;
