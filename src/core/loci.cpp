@@ -5,6 +5,8 @@
 // Root σ = ±1: X = F + a e + σ h perp(e), e = (M − F)/D, a = (rf² − rm² + D²)/(2D), h² = rf² − a².
 #include "fivebar/loci.hpp"
 
+#include "fivebar/small_sort.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -450,7 +452,7 @@ void findSingularTheta2(const Design& d, double theta1, SingularSetpoints& out) 
       }
     }
   }
-  std::sort(out.item.begin(), out.item.begin() + out.count,
+  smallSort(out.item.begin(), out.item.begin() + out.count,
             [](const SingularSetpoint& a, const SingularSetpoint& b) { return a.theta2 < b.theta2; });
 }
 

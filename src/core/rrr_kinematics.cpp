@@ -6,6 +6,8 @@
 // FK: the trigonometric polynomial F(φ) of the header, its roots, Newton polish, merge, sort.
 #include "fivebar/rrr/kinematics.hpp"
 
+#include "fivebar/small_sort.hpp"
+
 #include <Eigen/Eigenvalues>  // RealSchur
 #include <Eigen/LU>
 
@@ -412,7 +414,7 @@ ForwardSolutions solveForward(const Design& d, const Vec3& q) {
       }
     }
   }
-  std::sort(found.begin(), found.begin() + nf, [](const Vec3& u, const Vec3& v) {
+  smallSort(found.begin(), found.begin() + nf, [](const Vec3& u, const Vec3& v) {
     if (u.z() != v.z()) return u.z() < v.z();
     if (u.x() != v.x()) return u.x() < v.x();
     return u.y() < v.y();
