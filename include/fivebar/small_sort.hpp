@@ -1,7 +1,7 @@
-// A stable insertion sort for the core's short fixed arrays (a dozen or two items).
+// A stable insertion sort for short arrays (a few dozen items; a few hundred sorted once).
 // For up to 16 items it is what libstdc++'s std::sort does, so the native builds keep their
 // order exactly; the web build gains the same order for equal keys, and loses libc++'s
-// introsort instantiations (~15 KB of wasm for the two callers, issue 12: size).
+// introsort and merge-sort instantiations (~20 KB of wasm, issue 12: size).
 #pragma once
 
 #include <utility>

@@ -2,6 +2,8 @@
 // workspace slice, marching squares with refined vertices for everything else.
 #include "fivebar/rrr/slices.hpp"
 
+#include "fivebar/small_sort.hpp"
+
 #include <Eigen/LU>
 
 #include <algorithm>
@@ -284,7 +286,7 @@ void serialArcs(const Design& d, double phi, SliceSet& out, const SliceSettings&
           cuts.push_back(wrapTwoPi(base - off));
         }
       }
-      std::sort(cuts.begin(), cuts.end());
+      smallSort(cuts.begin(), cuts.end(), [](double u, double v) { return u < v; });  // ≤ 9 cuts
       cuts.push_back(kTwoPi);
       SliceCurve proto;
       proto.kind = LocusKind::Serial;

@@ -2,6 +2,8 @@
 // one byte string of rows (key, then a text per language), read once, on first use.
 #include "ui/strings.hpp"
 
+#include "fivebar/small_sort.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <map>
@@ -43,7 +45,7 @@ void addPhrases(const Table& en, Table& tab, const char* prefix, PhraseList& out
     const auto it = tab.text.find(key);
     out.emplace_back(english, it != tab.text.end() ? it->second : english);
   }
-  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.first.size() > b.first.size(); });
+  smallSort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.first.size() > b.first.size(); });
 }
 
 // The table's fields, one after the other (each ends with 0x1F; a text a language lacks is 0x1E).
@@ -80,7 +82,7 @@ Tables build() {
     }
   }
   for (Table& tab : t.all) tab.name = tab.text.count("_name") ? tab.text["_name"] : tab.code;
-  std::stable_sort(t.all.begin(), t.all.end(), [](const Table& a, const Table& b) {
+  smallSort(t.all.begin(), t.all.end(), [](const Table& a, const Table& b) {
     return (a.code == "en") > (b.code == "en");
   });
   if (t.all.empty() || t.all.front().code != "en") t.all.insert(t.all.begin(), Table{"en", "English", {}, {}, {}});
