@@ -73,8 +73,10 @@ if(EMSCRIPTEN)
   # emscripten file system, and ImGui without its file functions (js 35.5 -> 22.7 KB gzip).
   # Tried and dropped: the core's cold files at -Os (the wasm grew 34 KB: Eigen out of line),
   # binaryen at -Os (-10 KB, 20x frame 2.8 -> 3.5 ms), emmalloc (-3 KB, first frame +350 ms);
-  # with LTO, the link at -Os (-6.6 KB; binaryen -Os alone -4.8 KB) and the cold files at -Oz
-  # (-1.7 KB), their frame cost not yet measured apart from the machine's noise.
+  # with LTO (wasm-ld's LTO stays at its -O2; the link's -O sets binaryen's level only), the
+  # link at -Os (-5.8 KB; a 20 s PI-D run under node 35 -> 46 ms, best of 16) and at -Oz
+  # (-13.9 KB; 3-RRR steps/s -30 %, the PI-D run 49 ms): binaryen's -O3 inlines the small
+  # functions of the -Os session and io that the steps call; the cold files at -Oz (-0.9 KB).
   foreach(_t fivebar_io fivebar_session imgui_backend_web)
     target_compile_options(${_t} PRIVATE -Os)
   endforeach()

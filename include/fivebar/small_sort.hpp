@@ -8,13 +8,16 @@
 
 namespace fivebar {
 
+// Indices, not a decremented iterator: with the latter, g++ -O1's UBSan object-size check
+// reported a false "insufficient space" for a local std::array of Eigen vectors.
 template <class It, class Less>
 void smallSort(It first, It last, Less less) {
-  for (It i = first; i != last; ++i) {
-    auto v = std::move(*i);
-    It j = i;
-    for (; j != first && less(v, *(j - 1)); --j) *j = std::move(*(j - 1));
-    *j = std::move(v);
+  const auto n = last - first;
+  for (decltype(last - first) i = 1; i < n; ++i) {
+    auto v = std::move(first[i]);
+    auto j = i;
+    for (; j > 0 && less(v, first[j - 1]); --j) first[j] = std::move(first[j - 1]);
+    first[j] = std::move(v);
   }
 }
 
