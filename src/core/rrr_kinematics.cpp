@@ -266,15 +266,15 @@ using MatC = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 12, 12>;
 // The eigenvalues of an upper Hessenberg matrix H (a companion matrix is one), exactly as
 // Eigen::EigenSolver(H, false) finds them (the same scaling, Schur form and 2×2 blocks, so
 // the same bits) without its Hessenberg reduction, which leaves such an H unchanged, and
-// without its eigenvector code: ~20 KB less wasm (issue 12). False: no convergence, or a
-// value not finite.
+// without its eigenvector code: 5.7 KB less wasm, 2.5 KB gzip (issue 12). False: no
+// convergence, or a value not finite.
 bool companionEigenvalues(const MatC& H, std::array<std::complex<double>, 12>& out) {
   const Eigen::Index n = H.rows();
   const double scale = H.cwiseAbs().maxCoeff();
   MatC T = MatC::Zero(n, n);
   if (!(scale < std::numeric_limits<double>::min())) {
     Eigen::RealSchur<MatC> schur(n);
-    schur.computeFromHessenberg(MatC(H / scale), H, false);
+    schur.computeFromHessenberg(MatC(H / scale), H, false);  // (H: the unused Q, as computeU is false)
     if (schur.info() != Eigen::Success) return false;
     T = schur.matrixT() * scale;
   }
