@@ -15,6 +15,7 @@
 #include "fivebar/design.hpp"
 #include "fivebar/kinematics.hpp"
 #include "fivebar/kinetostatics.hpp"
+#include "fivebar/small_lu.hpp"
 #include "fivebar/statics.hpp"
 
 #include <Eigen/LU>
@@ -98,8 +99,8 @@ void computeKinetostaticsN(const Eigen::Matrix<double, N, N>& A, const Eigen::Ma
                  : (ser ? SingularityKind::Serial : SingularityKind::Regular);
   out.J.reset();
   out.Jinv.reset();
-  if (!par) out.J = Mat(-A.fullPivLu().solve(B));
-  if (!ser) out.Jinv = Mat(-B.fullPivLu().solve(A));
+  if (!par) out.J = Mat(-SmallLu<N>(A).solve(B));
+  if (!ser) out.Jinv = Mat(-SmallLu<N>(B).solve(A));
 }
 
 // One ellipsoid: semi-axis i has length lengths(i) along axes.col(i), decreasing; unbounded(i)
@@ -181,7 +182,7 @@ void solveStaticsN(const Eigen::Matrix<double, N, N>& A, const Eigen::Matrix<dou
   if (!f.allFinite() || !A.allFinite() || !B.allFinite()) { out.result = StaticsCase::NotResistible; return; }
   const bool par = k.kind == SingularityKind::Parallel || k.kind == SingularityKind::Both;
   if (!par) {
-    out.tau = B.transpose() * Vec(A.transpose().fullPivLu().solve(f));
+    out.tau = B.transpose() * SmallLu<N>(A.transpose()).solve(f);
     return;
   }
   // Aᵀ = V S Uᵀ: range(Aᵀ) = span V[:, s > tol], ker(Aᵀ) = span U[:, s ≈ 0].

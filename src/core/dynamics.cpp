@@ -5,6 +5,7 @@
 #include "fivebar/dynamics.hpp"
 
 #include "dynamics_detail.hpp"
+#include "fivebar/small_lu.hpp"
 
 #include <Eigen/LU>
 
@@ -231,7 +232,7 @@ InverseDynamics computeInverseDynamics(const Design& d, const DynamicsParams& p,
   K(kTheta2, 1) = 1.0;
   K.block<4, 2>(0, 2) = constraintJacobian(d, q).transpose();
   InverseDynamics out;
-  const Eigen::FullPivLU<Mat4> lu(K);
+  const SmallLu<4> lu(K);
   if (!lu.isInvertible()) return out;
   const Vec4 x = lu.solve(b);
   out.tau = Vec2(x[0], x[1]);

@@ -4,7 +4,7 @@
 // |Δp| + r_p |Δφ|) and sign det A is unchanged: otherwise the branch is taken to end there.
 #include "fivebar/rrr/continuation.hpp"
 
-#include <Eigen/LU>
+#include "fivebar/small_lu.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -30,7 +30,7 @@ double poseDistance(const Design& d, const Vec3& a, const Vec3& b) {
 bool forwardOnce(const Design& d, const Pose& cur, int sign, const Vec3& q1, Pose& next) {
   const VelocityMatrices m = computeVelocityMatrices(d, cur);
   Vec3 xp = cur.x;
-  const Eigen::FullPivLU<Mat3> lu(m.A);
+  const SmallLu<3> lu(m.A);
   if (lu.rank() == 3) {
     const Vec3 dx = -lu.solve(Vec3(m.B * (q1 - cur.q)));
     if (dx.allFinite()) xp += dx;

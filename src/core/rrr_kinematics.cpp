@@ -6,6 +6,7 @@
 // FK: the trigonometric polynomial F(φ) of the header, its roots, Newton polish, merge, sort.
 #include "fivebar/rrr/kinematics.hpp"
 
+#include "fivebar/small_lu.hpp"
 #include "fivebar/small_sort.hpp"
 
 #include <Eigen/Eigenvalues>  // RealSchur
@@ -204,7 +205,7 @@ bool refineForward(const Design& d, const Vec3& q, Vec3& x, int maxIter) {
     if (err <= tol) return true;
     if (it == maxIter) break;
     const VelocityMatrices m = computeVelocityMatrices(d, pose);
-    const Eigen::FullPivLU<Mat3> lu(m.A);
+    const SmallLu<3> lu(m.A);
     const Vec3 dx = lu.solve(c);
     if (!dx.allFinite()) return false;
     x -= dx;
