@@ -63,6 +63,10 @@ if(EMSCRIPTEN)
               ${_im}/backends/imgui_impl_opengl3.cpp)
   target_compile_definitions(imgui_backend_web PUBLIC IMGUI_IMPL_OPENGL_ES3)
   target_compile_definitions(imgui_core PUBLIC IMGUI_DISABLE_FILE_FUNCTIONS)  # (-sFILESYSTEM=0 below)
+  # ImGui's (and its GL backend's) few sscanf formats are read by src/ui/imgui_sscanf.cpp, not
+  # by musl's scanf (wasm gzip -2.2 KB; test_ui_imgui_sscanf.cpp holds it to the C library's).
+  target_compile_definitions(imgui_core PRIVATE sscanf=fivebar_imgui_sscanf)
+  target_compile_definitions(imgui_backend_web PRIVATE sscanf=fivebar_imgui_sscanf)
   target_link_libraries(imgui_backend_web PUBLIC imgui_core)
   # Size (issue 12: wasm + js within 450 KB gzip): what runs off the frame's hot path is built
   # for size: the file formats, the session, the GL backend, ImGui's widgets and windows, and

@@ -59,11 +59,18 @@ fi
 # ---- WebAssembly build ----
 t=$(date +%s)
 web_ok=1
+# The size budget (issue 12): fivebar.wasm + fivebar.js within 450 KB (450,000 bytes) gzip -9.
+budget=450000
 if scripts/build-web.sh -DFIVEBAR_WERROR=ON >"$logdir/web-build.log" 2>&1; then
   web_ok=0
   sizes=$(cd build/web/site && for f in fivebar.wasm fivebar.js; do
             printf '%s %d KB (%d KB gzip) ' "$f" $(( $(stat -c %s $f) / 1024 )) $(( $(gzip -9c $f | wc -c) / 1024 )); done)
-  record web-build 0 "$sizes($(elapsed "$t"))"
+  gz=$(( $(gzip -9c build/web/site/fivebar.wasm | wc -c) + $(gzip -9c build/web/site/fivebar.js | wc -c) ))
+  if [ "$gz" -le "$budget" ]; then
+    record web-build 0 "${sizes}wasm + js $gz of $budget bytes gzip ($(elapsed "$t"))"
+  else
+    record web-build 1 "wasm + js $gz bytes gzip, over the budget of $budget (${sizes% })"
+  fi
 else
   record web-build 1 "see $logdir/web-build.log"; grep -E "error" "$logdir/web-build.log" | head -20
 fi

@@ -170,7 +170,8 @@ def main():
     row("web", "fivebar.wasm gzip", get(web, "web.wasm_gzip_kb"), "KB", None, False, "raw", get(web, "web.wasm_kb"))
     row("web", "fivebar.js", get(web, "web.js_kb"), "KB", None, False)
     row("web", "fivebar.js gzip", get(web, "web.js_gzip_kb"), "KB", None, False, "raw", get(web, "web.js_kb"))
-    row("web", "wasm + js gzip", get(web, "web.wasm_js_gzip_kb"), "KB", 600.0, False)
+    row("web", "wasm + js gzip", get(web, "web.wasm_js_gzip_kb"), "KB", 450000 / 1024, False,
+        note="budget: 450,000 bytes (issue 12)")
 
     # ---- headless OSMesa render
     row("render", "OSMesa frame 1280x800 (UI + GL), median", ren.get("median_ms"), "ms", None, False,
