@@ -69,7 +69,7 @@ if(EMSCRIPTEN)
   target_compile_definitions(imgui_backend_web PRIVATE sscanf=fivebar_imgui_sscanf)
   target_link_libraries(imgui_backend_web PUBLIC imgui_core)
   # Size (issue 12: wasm + js within 450 KB gzip): what runs off the frame's hot path is built
-  # for size: the file formats, the session, the GL backend, ImGui's widgets and windows, and
+  # for size (-Oz): the file formats, the session, the GL backend, ImGui's widgets and windows, and
   # the UI's panels. What the frame spends its time in keeps -O3: the core (its steps), ImGui's
   # draw lists (polylines, text) and the UI files that draw loci, planes and plots point by point.
   # Measured (scripts/bench.sh's browser part): 628 -> 584 KB gzip; frame CPU at 20x 2.7 -> 2.8 ms.
@@ -80,18 +80,20 @@ if(EMSCRIPTEN)
   # with LTO (wasm-ld's LTO stays at its -O2; the link's -O sets binaryen's level only), the
   # link at -Os (-5.8 KB; a 20 s PI-D run under node 35 -> 46 ms, best of 16) and at -Oz
   # (-13.9 KB; 3-RRR steps/s -30 %, the PI-D run 49 ms): binaryen's -O3 inlines the small
-  # functions of the -Os session and io that the steps call; the cold files at -Oz (-0.9 KB).
+  # functions of the -Os session and io that the steps call. The cold files went from -Os to -Oz
+  # later: wasm gzip -1.6 KB; frame CPU the same (20x median 2.1 / 2.1 ms, p95 2.5 / 2.7 ms,
+  # first frame within its noise, 591-891 / 657-827 ms: tests/bench/browser_bench.mjs, 2x3 runs).
   foreach(_t fivebar_io fivebar_session imgui_backend_web)
-    target_compile_options(${_t} PRIVATE -Os)
+    target_compile_options(${_t} PRIVATE -Oz)
   endforeach()
   set_source_files_properties(${_im}/imgui.cpp ${_im}/imgui_widgets.cpp ${_im}/imgui_tables.cpp
-                              TARGET_DIRECTORY imgui_core PROPERTIES COMPILE_OPTIONS -Os)
+                              TARGET_DIRECTORY imgui_core PROPERTIES COMPILE_OPTIONS -Oz)
   set(_ui_hot draw2d draw_sink panel_plots plot_series plot_decimate plot_window workspace_fill
               proximity_shading ticks view panel_mechanism panel_joint panel_rrr_planes)
   foreach(_src ${FIVEBAR_UI_SOURCES})
     get_filename_component(_name "${_src}" NAME_WE)
     if(NOT _name IN_LIST _ui_hot)
-      set_source_files_properties("${_src}" PROPERTIES COMPILE_OPTIONS -Os)
+      set_source_files_properties("${_src}" PROPERTIES COMPILE_OPTIONS -Oz)
     endif()
   endforeach()
   add_executable(fivebar_web src/platform/glfw_main.cpp src/platform/glfw_input.cpp src/platform/web_canvas.cpp)

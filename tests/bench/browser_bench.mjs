@@ -17,6 +17,7 @@
 //   web.wasm_bytes, web.js_bytes, *_gzip_bytes, web.wasm_js_gzip_kb
 import { readFile, writeFile } from 'node:fs/promises';
 import { gzipSync } from 'node:zlib';
+import { execFileSync } from 'node:child_process';
 import { join, resolve } from 'node:path';
 
 const args = process.argv.slice(2);
@@ -157,11 +158,19 @@ try {
   await server.close();
 }
 
-// ---- sizes
+// ---- sizes: GNU gzip -9, as the test command's budget check (scripts/test-all.sh) measures;
+// node's zlib (Chromium's fork) finds ~0.9 % fewer matches in the wasm, Python's ~0.3 % more.
+function gzipBytes(path, body) {
+  try {
+    return execFileSync('gzip', ['-9c', path], { maxBuffer: 1 << 26 }).length;
+  } catch {
+    return gzipSync(body, { level: 9 }).length;  // no gzip on PATH
+  }
+}
 let gz = 0;
 for (const f of ['fivebar.wasm', 'fivebar.js']) {
   const body = await readFile(join(siteDir, f));
-  const g = gzipSync(body, { level: 9 }).length;
+  const g = gzipBytes(join(siteDir, f), body);
   const key = f.replace('fivebar.', '');
   fig(`web.${key}_kb`, body.length / 1024, 'KB');
   fig(`web.${key}_gzip_kb`, g / 1024, 'KB');
