@@ -1,5 +1,6 @@
 // Issue 12: every screen a class has, in both languages. At the phone (390×844, touch, DPR 3),
-// the tablet (820×1180, touch, DPR 2), 1280×800 and 1920×1080, in English and Spanish, every
+// the tablet (820×1180, touch, DPR 2), 1280×800 and 1920×1080, and at the ends of the range the
+// layout is built for (360×640, touch, DPR 3; a 2560×1440 projector), in English and Spanish, every
 // tab of both robots is visited by a click on it: the app's own counts of texts cut off by their box and of
 // legends over a marker and of labels over a label are 0 (state JSON "ui"). The language comes from ?lang=, from
 // navigator.language, and from a link's lab setting. Screenshots land in artifacts/.
@@ -12,6 +13,8 @@ const kViewports = [
   { name: 'tablet', width: 820, height: 1180, dpr: 2, touch: true },
   { name: 'laptop', width: 1280, height: 800, dpr: 1, touch: false },
   { name: 'desktop', width: 1920, height: 1080, dpr: 1, touch: false },
+  { name: 'small phone', width: 360, height: 640, dpr: 3, touch: true },
+  { name: 'projector', width: 2560, height: 1440, dpr: 1, touch: false },
 ];
 const kTabs = ['Kinematics', 'Design', 'Dynamics', 'Control', 'Jacobian', 'Lessons'];
 
