@@ -1,10 +1,10 @@
 // The sscanf Dear ImGui calls in the web build (cmake/FivebarApps.cmake renames its calls to
-// fivebar_imgui_sscanf; native builds keep the C library's, and test it against this one). Why: musl's scanf machinery is 4.6 KB of wasm for a handful of
-// formats (issue 12: wasm + js within 450 KB gzip). What ImGui 1.86 scans, and so all this
-// reads: literal text, white space, %d %i %u %x %X (with a width, an l/ll/h/hh length) into
-// int, long long or their unsigned kinds, %f %lf via strtod, %c and %n. Other conversions stop
-// the scan. The return value follows sscanf: the number of items stored, or EOF when the input
-// ends before the first one.
+// fivebar_imgui_sscanf; native builds keep the C library's, and test it against this one).
+// Why: musl's scanf machinery is 4.6 KB of wasm for a handful of formats (issue 12: wasm + js
+// within 450 KB gzip). What ImGui 1.86 scans, and so all this reads: literal text, white space,
+// %d %i %u %x %X (with a width, an l/ll/h/hh length) into int, long long or their unsigned
+// kinds, %f %lf via strtod, %c and %n. Other conversions stop the scan. The return value
+// follows sscanf: the number of items stored, or EOF when the input ends before the first one.
 #include "ui/imgui_sscanf.hpp"
 
 #include <cctype>
