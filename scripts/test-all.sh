@@ -63,9 +63,12 @@ web_ok=1
 budget=450000
 if scripts/build-web.sh -DFIVEBAR_WERROR=ON >"$logdir/web-build.log" 2>&1; then
   web_ok=0
-  sizes=$(cd build/web/site && for f in fivebar.wasm fivebar.js; do
-            printf '%s %d KB (%d KB gzip) ' "$f" $(( $(stat -c %s $f) / 1024 )) $(( $(gzip -9c $f | wc -c) / 1024 )); done)
-  gz=$(( $(gzip -9c build/web/site/fivebar.wasm | wc -c) + $(gzip -9c build/web/site/fivebar.js | wc -c) ))
+  sizes="" gz=0
+  for f in fivebar.wasm fivebar.js; do
+    fz=$(gzip -9c "build/web/site/$f" | wc -c)
+    gz=$((gz + fz))
+    sizes+="$f $(( $(stat -c %s "build/web/site/$f") / 1024 )) KB ($((fz / 1024)) KB gzip) "
+  done
   if [ "$gz" -le "$budget" ]; then
     record web-build 0 "${sizes}wasm + js $gz of $budget bytes gzip ($(elapsed "$t"))"
   else

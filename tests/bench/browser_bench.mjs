@@ -159,7 +159,8 @@ try {
 }
 
 // ---- sizes: GNU gzip -9, as the test command's budget check (scripts/test-all.sh) measures;
-// node's zlib (Chromium's fork) finds ~0.9 % fewer matches in the wasm, Python's ~0.3 % more.
+// node's zlib (Chromium's fork) compresses the app 0.9 % less well, Python's 0.2 % better
+// (450,830 and 445,870 bytes against gzip's 446,764).
 function gzipBytes(path, body) {
   try {
     return execFileSync('gzip', ['-9c', path], { maxBuffer: 1 << 26 }).length;

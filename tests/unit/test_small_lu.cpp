@@ -74,7 +74,8 @@ TEST_CASE("SmallLu: a solution of a regular system, and 0 for the free unknowns 
   const Eigen::Vector3d x(0.5, -1.25, 2.0);
   const SmallLu<3> lu(a);
   CHECK(lu.isInvertible());
-  CHECK((lu.solve(Eigen::Vector3d(a * x)) - x).norm() < 1e-15);
+  constexpr double kRoundOff = 1e-15;  // a few ulps of |x| ~ 2.4 for this well-conditioned A
+  CHECK((lu.solve(Eigen::Vector3d(a * x)) - x).norm() < kRoundOff);
   Eigen::Matrix3d s = Eigen::Matrix3d::Zero();
   s(0, 0) = 4.0;
   const SmallLu<3> ls(s);
