@@ -133,6 +133,13 @@ void drawGrid(const Canvas& c, const Palette& pal, double valueScale, const char
       const Vec2 at = ax == 0 ? Vec2(s.x() + 3 * c.scale, c.rect.max.y() - 17 * c.scale)
                               : Vec2(c.rect.min.x() + 3 * c.scale, s.y() - 16 * c.scale);
       c.dl->AddText(toIm(at), pal.textDim, buf);
+      if (c.labels) {
+        const ImVec2 size = ImGui::CalcTextSize(buf);
+        const Rect box{at, at + Vec2(size.x, size.y)};
+        if (!box.overlaps(c.rect)) continue;
+        c.labels->grid.push_back(box);
+        if (ax == 1) c.labels->gridLabelsRight = std::max(c.labels->gridLabelsRight, box.max.x());
+      }
     }
   }
 }

@@ -34,9 +34,18 @@ struct LabelLayout {
   };
   std::vector<Queued> queued;
   std::vector<Rect> placed;  // screen px, the text's box
+  std::vector<Rect> grid;    // the grid's tick labels (drawGrid), which the legend must not hide
+  double gridLabelsRight = -1e300;  // the right edge of the grid's y labels (the left column)
   int overlaps = 0;          // labels drawn over another one
   bool done = false;         // placeLabels has run: draw at once
-  void clear() { queued.clear(); placed.clear(); overlaps = 0; done = false; }
+  void clear() {
+    queued.clear();
+    placed.clear();
+    grid.clear();
+    gridLabelsRight = -1e300;
+    overlaps = 0;
+    done = false;
+  }
 };
 
 struct Canvas {
@@ -63,7 +72,8 @@ void drawEllipse(const Canvas& c, const Vec2& center, const Ellipse& e, double u
                  float width, LineStyle style, const char* label);
 
 void drawArrow(const Canvas& c, const Vec2& from, const Vec2& to, ImU32 col, float width);
-// A grid with labelled lines at "nice" spacing; `unit` is appended to labels (e.g. "m").
+// A grid with labelled lines at "nice" spacing; `unit` is appended to labels (e.g. "m"). The
+// labels' boxes go to the canvas's LabelLayout, where the legend finds them.
 void drawGrid(const Canvas& c, const Palette& pal, double valueScale, const char* unit);
 // Text with a translucent plate behind it for legibility over lines, at `screen` (its top-left)
 // or, on a canvas with a LabelLayout, where that places it.

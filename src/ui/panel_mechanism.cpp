@@ -260,13 +260,16 @@ void App::drawLegend(bool mechanism, const Rect& r, const std::vector<Vec2>& mar
   const float boxW = std::max(w + 44.0f * s, headerW), boxH = headerH + n * lh + 8.0f * s;
   const float margin = 6.0f * s, ticks = 24.0f * s;  // the bottom row holds the axis tick labels
   const float fitH = ImGui::GetFrameHeight() + 8.0f * s;
-  // a place that meets a text drawn on the panel is not free
+  // The left corners start right of the grid's y labels, which the box would hide (drawGrid
+  // ran before); a place that meets a text drawn on the panel is not free.
+  const LabelLayout& gridLabels = planeLabels_[which];
+  const double left = std::max(r.min.x(), gridLabels.gridLabelsRight) + margin;
   auto meetsText = [&](const Rect& b) {
     return std::any_of(avoid.begin(), avoid.end(), [&](const Rect& a) { return b.overlaps(a); });
   };
   auto corners = [&](float bw, float bh) {
     std::vector<Rect> c;
-    const double x0 = r.min.x() + margin, x1 = r.max.x() - margin - bw;
+    const double x0 = left, x1 = r.max.x() - margin - bw;
     const double yb = r.max.y() - ticks - bh, yt = r.min.y() + margin;
     c.push_back(Rect{Vec2(x0, yb), Vec2(x0 + bw, yb + bh)});
     c.push_back(Rect{Vec2(x0, yt), Vec2(x0 + bw, yt + bh)});
@@ -308,7 +311,7 @@ void App::drawLegend(bool mechanism, const Rect& r, const std::vector<Vec2>& mar
       if (inside(c) && covers(c) == 0) { box = c; return true; }
     for (int row = 0; row < 2; ++row)
       for (int k = 1; k < kLegendSlideSteps; ++k) {
-        const double x = r.min.x() + margin + (r.size().x() - 2.0 * margin - bw) * k / kLegendSlideSteps;
+        const double x = left + (r.max.x() - margin - bw - left) * k / kLegendSlideSteps;
         const double y = row == 0 ? r.max.y() - ticks - headerH : r.min.y() + fitH;
         const Rect c{Vec2(x, y), Vec2(x + bw, y + headerH)};
         if (!meetsText(c) && inside(c) && covers(c) == 0) { box = c; return true; }
@@ -328,6 +331,9 @@ void App::drawLegend(bool mechanism, const Rect& r, const std::vector<Vec2>& mar
     coveredMarkers_ += k;
     coveredWhere_.push_back(mechanism ? "legend.mechanism" : "legend.joint");
   }
+  // a grid label under the box is a text the legend hides: it counts with the overlapping labels
+  for (const Rect& g : gridLabels.grid)
+    if (g.overlaps(box)) ++planeLabels_[which].overlaps;
   if (!inside(box)) {
     ++clippedTexts_;
     clippedWhere_.push_back(mechanism ? "legend.mechanism" : "legend.joint");

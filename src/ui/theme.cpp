@@ -53,6 +53,9 @@ void applyImGuiStyle(ThemeKind k, float scale) {
   // apart from the blue of ImGui's buttons, tabs and fields on both (keyboard_nav.cpp draws it).
   style.Colors[ImGuiCol_NavHighlight] = ImGui::ColorConvertU32ToFloat4(
       k == ThemeKind::Dark ? rgba(255, 200, 60) : rgba(150, 60, 0));
+  // A slider's value is printed across its frame, over the grab: a translucent grab keeps
+  // the frame's dark (light) plate behind those letters, so the text stays as legible as a field's.
+  style.Colors[ImGuiCol_SliderGrab].w = 0.45f;
   style.ScaleAllSizes(scale);
   ImGui::GetStyle() = style;
 }
