@@ -106,6 +106,7 @@ class LessonWatch {
   void reset();
 
   const Lesson* lesson() const { return lesson_; }
+  std::size_t heapBytes() const { return history_.capacity() * sizeof(Sample); }  // the undo stack's measure
 
  private:
   struct Sample {

@@ -68,6 +68,7 @@ class RrrLessonWatch {
   void reset();
 
   const Lesson* lesson() const { return lesson_; }
+  std::size_t heapBytes() const { return history_.capacity() * sizeof(Sample); }  // the undo stack's measure
 
  private:
   struct Sample {

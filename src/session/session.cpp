@@ -181,7 +181,6 @@ void Session::restore(const UndoEntry& e) {
   doc_ = e.document;
   if (e.kind != EditKind::Setting) {
     running_ = false;
-    lessonCheck_ = LessonCheck{};  // checked anew at the restored moment (refresh: checkFollowsFrames)
     if (e.runId == runId_ && e.run.rrr.state.step <= run_.rrr.state.step) {
       const double t = e.run.rrr.state.t;  // the 3-RRR's samples up to the restored moment
       Ring<rrr::Outputs> sm(rrrSamples_.capacity());
@@ -217,9 +216,15 @@ void Session::restore(const UndoEntry& e) {
     }
     run_ = e.run;
     ++runId_;
+    // the lesson's watch and check as they were at that moment of its run (a fresh watch
+    // would forget a crossing before it); recordSample below leaves a sample it has seen
+    watch_ = e.lesson.watch;
+    rrrWatch_ = e.lesson.rrrWatch;
+    lessonCheck_ = e.lesson.check;
     if (doc_.setup.robot == Robot::Rrr ? rrrSamples_.empty() : plots_.empty()) recordSample();
+  } else if (lessonChanged) {
+    restartLessonWatch();
   }
-  if (lessonChanged || e.kind == EditKind::Restart) restartLessonWatch();
   refresh();
 }
 
@@ -229,7 +234,7 @@ bool Session::undo() {
     return false;
   }
   UndoEntry e = undo_.pop();
-  redo_.push({e.label, e.kind, doc_, run_, runId_});
+  redo_.push({e.label, e.kind, doc_, run_, runId_, lessonProgress()});
   restore(e);
   post("undone: " + e.label + (e.kind == EditKind::Setting ? "" : " — paused at t = " + timeText(run_.state.t)));
   return true;
@@ -241,7 +246,7 @@ bool Session::redo() {
     return false;
   }
   UndoEntry e = redo_.pop();
-  undo_.push({e.label, e.kind, doc_, run_, runId_});
+  undo_.push({e.label, e.kind, doc_, run_, runId_, lessonProgress()});
   restore(e);
   post("redone: " + e.label + (e.kind == EditKind::Setting ? "" : " — paused at t = " + timeText(run_.state.t)));
   return true;

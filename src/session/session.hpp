@@ -233,6 +233,7 @@ class Session {
   void clearPlots();
   void detachLesson(Document& d);
   void restartLessonWatch();  // a new lesson or a restarted run: its watch from scratch
+  LessonProgress lessonProgress() const { return {watch_, rrrWatch_, lessonCheck_}; }
   bool checkFollowsFrames() const;  // the lesson check is updated in refresh() too
   bool rrrLessonAttached() const;  // an attached lesson of the 3-RRR
   bool moveTo(const Vec2& target, DragMode how);

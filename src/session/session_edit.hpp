@@ -19,7 +19,7 @@ bool Session::edit(const char* label, EditKind kind, const char* refusal, F&& ch
   }
   if (d == doc_ && r == run_) return true;  // nothing changed: no undo step
   if (!(gestureOpen_ && gestureRecorded_)) {
-    undo_.push({label, kind, doc_, run_, runId_});
+    undo_.push({label, kind, doc_, run_, runId_, lessonProgress()});
     redo_.clear();
     gestureRecorded_ = gestureOpen_;
   } else {

@@ -7,7 +7,8 @@ namespace fivebar {
 
 std::size_t entryBytes(const UndoEntry& e) {
   return sizeof(UndoEntry) + e.label.capacity() + e.document.lesson.capacity() +
-         e.document.setup.lab.capacity() + e.document.setup.events.capacity() * sizeof(Event);
+         e.document.setup.lab.capacity() + e.document.setup.events.capacity() * sizeof(Event) +
+         e.lesson.watch.heapBytes() + e.lesson.rrrWatch.heapBytes() + e.lesson.check.text.capacity();
 }
 
 void UndoStack::push(UndoEntry e) {

@@ -4,6 +4,8 @@
 // count and by bytes (the oldest entries go first).
 #pragma once
 
+#include "io/lessons.hpp"
+#include "io/rrr_lessons.hpp"
 #include "io/scenario.hpp"
 #include "session/document.hpp"
 
@@ -20,12 +22,21 @@ enum class EditKind {
   Restart,  // the run restarts from the edited document (design, drags, lessons, loads)
 };
 
+// A lesson's check as it stood: its watch remembers what the run has shown so far (the first
+// branch, a crossing and when, |τ| over time), which the restored moment alone cannot tell.
+struct LessonProgress {
+  LessonWatch watch;
+  RrrLessonWatch rrrWatch;
+  LessonCheck check;
+};
+
 struct UndoEntry {
   std::string label;   // what the edit was, for the status line ("design", "drag P", …)
   EditKind kind = EditKind::Setting;
   Document document;   // before the edit (after it, on the redo stack)
   ScenarioRun run;
   long runId = 0;      // which continuous run the snapshot was taken in (plots, session.hpp)
+  LessonProgress lesson;  // with the run: undo to a moment after a crossing still knows it
 };
 
 constexpr std::size_t kUndoMaxEntries = 256;             // ≥ 200 edits (issue 11)

@@ -156,6 +156,42 @@ TEST_CASE("session: undo and redo of a mode change leave the run going; of a for
   CHECK(s.lastMessage()->text.find("paused at t =") != std::string::npos);
 }
 
+TEST_CASE("session: undo to a moment after a lesson's crossing still knows the crossing — after a drag, a lesson switch, and redo") {
+  Session s;
+  REQUIRE(s.startLesson("cross-parallel"));
+  REQUIRE(s.runUntil(1.0));
+  const LessonCheck crossed = s.lessonCheck();
+  REQUIRE(crossed.holds);  // the assembly mode changed, at t ≈ 0.4 s
+  const ScenarioRun at1 = s.run();
+  // a drag restarts the run (and detaches the check); undo returns to t = 1 s of the lesson
+  REQUIRE(s.moveInputs(s.pose().q + Vec2(0.01, 0.0)));
+  REQUIRE(s.runUntil(0.2));
+  REQUIRE(s.undo());
+  CHECK(s.run() == at1);
+  CHECK(s.lessonAttached());
+  CHECK(s.lessonCheck().holds);
+  CHECK(s.lessonCheck().text == crossed.text);
+  // another lesson, then undo: the same
+  REQUIRE(s.startLesson("fig6-serial-force"));
+  REQUIRE(s.runUntil(0.5));
+  REQUIRE(s.undo());
+  CHECK(s.document().lesson == "cross-parallel");
+  CHECK(s.lessonCheck().text == crossed.text);
+  // redo to Fig. 6 at 0.5 s and back again
+  REQUIRE(s.redo());
+  CHECK(s.document().lesson == "fig6-serial-force");
+  CHECK_FALSE(s.lessonCheck().holds);
+  REQUIRE(s.undo());
+  CHECK(s.lessonCheck().text == crossed.text);
+  // and it runs on from there as if never undone: the check of a run from scratch to 1.5 s
+  REQUIRE(s.runUntil(1.5));
+  Session straight;
+  REQUIRE(straight.startLesson("cross-parallel"));
+  REQUIRE(straight.runUntil(1.5));
+  CHECK(s.run() == straight.run());
+  CHECK(s.lessonCheck().text == straight.lessonCheck().text);
+}
+
 TEST_CASE("session: a refusal stays current, whatever the wall time, until the next accepted edit") {
   Session s;
   DynamicsParams bad = s.model().dynamics;
