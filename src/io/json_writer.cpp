@@ -2,6 +2,8 @@
 // through nlohmann's own shortest round-trip formatting, so a value reads the same in both.
 #include "io/json_writer.hpp"
 
+#include "io/utf8.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <array>
@@ -108,8 +110,17 @@ Writer& Writer::value(std::string_view v) {
 
 void Writer::quoted(std::string_view v) {
   out_ += '"';
-  for (const char ch : v) {
+  const auto* const end = reinterpret_cast<const unsigned char*>(v.data() + v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const char ch = v[i];
     const auto c = static_cast<unsigned char>(ch);
+    if (c >= 0x80) {  // UTF-8 as it is; an ill-formed sequence as U+FFFD, as nlohmann's replace does
+      const utf8::Sequence q = utf8::scan(reinterpret_cast<const unsigned char*>(v.data() + i), end);
+      if (q.wellFormed) out_.append(v.data() + i, q.length);
+      else out_ += utf8::kReplacement;
+      i += q.length - 1;
+      continue;
+    }
     switch (c) {
       case '"': out_ += "\\\""; break;
       case '\\': out_ += "\\\\"; break;
@@ -124,7 +135,7 @@ void Writer::quoted(std::string_view v) {
           std::snprintf(esc, sizeof esc, "\\u%04x", static_cast<unsigned>(c));
           out_ += esc;
         } else {
-          out_ += ch;  // UTF-8 as it is
+          out_ += ch;
         }
     }
   }

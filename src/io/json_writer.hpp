@@ -4,7 +4,8 @@
 // inlined wasm (issue 12: size).
 // Its text is nlohmann's dump() — or dump(indent) for the scenario files: numbers in their
 // shortest round-trip form (1.0, 1e-07), a non-finite number as null, strings with nlohmann's
-// escapes (UTF-8 kept as it is).
+// escapes (UTF-8 kept as it is; an ill-formed sequence becomes U+FFFD, as with nlohmann's
+// error_handler_t::replace, so that the text is valid JSON that our reader reads back).
 #pragma once
 
 #include "fivebar/types.hpp"

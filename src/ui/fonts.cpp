@@ -43,6 +43,7 @@ const ImWchar kGlyphRanges[] = {
     0x25BE, 0x25BE,  // ▾
     0x25CF, 0x25CF,  // ●
     0x2713, 0x2713,  // ✓
+    0xFFFD, 0xFFFD,  // � (the JSON writer's replacement for ill-formed UTF-8, io/utf8.hpp)
     0,
 };
 }  // namespace

@@ -10,6 +10,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <vector>
 
 using fivebar::json::Writer;
 
@@ -72,6 +73,34 @@ TEST_CASE("json writer: strings, nesting and keys in order, as nlohmann dumps th
   const std::string text = w.take();
   CHECK(text == j.dump());
   CHECK(nlohmann::ordered_json::parse(text) == j);
+}
+
+// Strings from valid characters and ill-formed pieces: a lone continuation, a truncated
+// sequence, an overlong form, a surrogate, beyond U+10FFFF, any byte from 0x80.
+TEST_CASE("json writer: ill-formed UTF-8 becomes U+FFFD as nlohmann's replace writes it, and reads back") {
+  const std::vector<std::string> pieces = {"a", "Z ", "\"", "\n", "θ", "✓", "\xF0\x9D\x9C\x83", "\x80", "\xBF",
+                                           "\xC0\xAF", "\xC2", "\xE2\x82", "\xE0\x80\x80", "\xED\xA0\x80",
+                                           "\xF4\x90\x80\x80", "\xF0\x9D\x9C", "\xF8\x88\x80\x80\x80", "\xFF"};
+  std::mt19937 rng(12);
+  std::uniform_int_distribution<std::size_t> pick(0, pieces.size()), count(0, 12);
+  int replaced = 0;
+  for (int k = 0; k < 20000; ++k) {
+    std::string s;
+    for (std::size_t n = count(rng); n > 0; --n) {
+      const std::size_t i = pick(rng);
+      s += i < pieces.size() ? pieces[i] : std::string(1, static_cast<char>(0x80 + rng() % 0x80));
+    }
+    Writer w;
+    w.beginObject().field(s, s).endObject();
+    const std::string text = w.take();
+    nlohmann::json j;
+    j[s] = s;
+    REQUIRE(text == j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+    fivebar::json::Value read;
+    REQUIRE(fivebar::json::parse(text, 8, read).ok());
+    if (text.find("\xEF\xBF\xBD") != std::string::npos) ++replaced;
+  }
+  CHECK(replaced > 10000);  // most strings hold an ill-formed piece
 }
 
 TEST_CASE("json writer: numbers() and a document read earlier append arrays and values; take() empties it") {
