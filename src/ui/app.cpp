@@ -97,6 +97,11 @@ void App::frame(double elapsedSeconds) {
   figure_.beginFrame(opt_.theme, SvgFont{ImGui::GetFontSize(), ImGui::GetFont()->Ascent *
                                          (ImGui::GetFontSize() / ImGui::GetFont()->FontSize)});
   layoutAndDraw();
+  for (int i = 0; i < 2; ++i)
+    if (planeLabels_[i].clipped) {
+      clippedTexts_ += planeLabels_[i].clipped;
+      clippedWhere_.push_back(i == 0 ? "labels.mechanism" : "labels.joint");
+    }
   shownClippedWhere_ = clippedWhere_;
   shownCoveredWhere_ = coveredWhere_;
   shownClippedTexts_ = clippedTexts_;

@@ -132,9 +132,11 @@ void drawGrid(const Canvas& c, const Palette& pal, double valueScale, const char
       const Vec2 s = c.toScreen(p0);
       const Vec2 at = ax == 0 ? Vec2(s.x() + 3 * c.scale, c.rect.max.y() - 17 * c.scale)
                               : Vec2(c.rect.min.x() + 3 * c.scale, s.y() - 16 * c.scale);
+      const ImVec2 size = ImGui::CalcTextSize(buf);
+      // the bottom row is the x labels': a y label reaching into it would be drawn over one
+      if (ax == 1 && at.y() + size.y > c.rect.max.y() - 17 * c.scale) continue;
       c.dl->AddText(toIm(at), pal.textDim, buf);
       if (c.labels) {
-        const ImVec2 size = ImGui::CalcTextSize(buf);
         const Rect box{at, at + Vec2(size.x, size.y)};
         if (!box.overlaps(c.rect)) continue;
         c.labels->grid.push_back(box);
@@ -152,22 +154,34 @@ bool meetsPlaced(const LabelLayout& l, const Rect& box) {
   return false;
 }
 
-// Where a free label goes: the asked place if it meets no placed label, else the nearest free
-// one of: k lines below or above it, or mirrored to the left of its point (labels are asked up
-// and right of their point, about 7 px off) or half its width further right, and k - 1 lines
-// below or above, k = 1 … 4.
+// A label box wholly on the canvas.
+bool onCanvas(const Canvas& c, const Rect& b) { return c.rect.contains(b.min) && c.rect.contains(b.max); }
+
+// Whether a label asked at `asked` belongs on the canvas: its point is on it (labels are asked
+// up and right of their point, about 7 px off; a point panned off the canvas takes its label).
+bool anchoredOnCanvas(const Canvas& c, const Vec2& asked) {
+  const double m = 10.0 * c.scale;
+  return asked.x() >= c.rect.min.x() - m && asked.x() <= c.rect.max.x() + m && asked.y() >= c.rect.min.y() - m &&
+         asked.y() <= c.rect.max.y() + m;
+}
+
+// Where a free label goes: the asked place if it is on the canvas and meets no placed label,
+// else the nearest such one of: k lines below or above it, or mirrored to the left of its
+// point or half its width further right, and k - 1 lines below or above, k = 1 … 4. (A label
+// at the right edge is mirrored to the left of its point rather than cut.)
 Vec2 freePlace(const Canvas& c, const Vec2& asked, const Vec2& size) {
   const Rect box{asked, asked + size};
-  if (!c.labels || !meetsPlaced(*c.labels, box)) return asked;
+  const bool keepOn = anchoredOnCanvas(c, asked);
+  const bool free = !c.labels || !meetsPlaced(*c.labels, box);
+  if (free && (onCanvas(c, box) || !keepOn)) return asked;
   const double line = size.y() + 2.0 * c.scale, left = -size.x() - 14.0 * c.scale, right = 0.5 * size.x() + 4.0 * c.scale;
-  const bool inside = c.rect.contains(box.min) && c.rect.contains(box.max);
   // nearest first: the point's own side, then the mirrored side, one line further each round
   for (int k = 1; k <= 4; ++k)
     for (const Vec2& d : {Vec2(0, k * line), Vec2(0, -k * line), Vec2(left, (k - 1) * line), Vec2(left, -(k - 1) * line),
                           Vec2(right, (k - 1) * line), Vec2(right, -(k - 1) * line)}) {
       const Rect moved{asked + d, asked + d + size};
-      if (inside && !(c.rect.contains(moved.min) && c.rect.contains(moved.max))) continue;
-      if (!meetsPlaced(*c.labels, moved)) return moved.min;
+      if (keepOn && !onCanvas(c, moved)) continue;
+      if (!c.labels || !meetsPlaced(*c.labels, moved)) return moved.min;
     }
   return asked;
 }
@@ -179,11 +193,18 @@ void drawPlacedLabel(const Canvas& c, const Vec2& asked, ImU32 col, const char* 
   if (c.labels) {
     const Rect box{s, s + sz};
     const bool meets = meetsPlaced(*c.labels, box);
-    if (meets && place == LabelPlace::Optional) return;
+    const bool cut = !onCanvas(c, box) && anchoredOnCanvas(c, asked);
+    if ((meets || cut) && place == LabelPlace::Optional) return;
     if (meets) ++c.labels->overlaps;
+    if (cut) ++c.labels->clipped;
     c.labels->placed.push_back(box);
   }
   const ImVec2 p = toIm(s);
+  // A label moved more than a line away (a crowded phone panel) keeps a thin leader to the
+  // place it was asked at, beside its point, so that it is still read as that point's.
+  const Vec2 nearest(std::clamp(asked.x(), s.x(), s.x() + sz.x()), std::clamp(asked.y(), s.y(), s.y() + sz.y()));
+  if ((nearest - asked).norm() > 1.2 * sz.y())
+    c.dl->AddLine(toIm(asked), toIm(nearest), (col & 0x00FFFFFFu) | 0xA0000000u, 1.0f * c.scale);
   c.dl->AddRectFilled(ImVec2(p.x - 2, p.y - 1), ImVec2(p.x + size.x + 2, p.y + size.y + 1),
                       c.plate, 3.0f);
   c.dl->AddText(p, col, text);

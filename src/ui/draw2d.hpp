@@ -37,6 +37,7 @@ struct LabelLayout {
   std::vector<Rect> grid;    // the grid's tick labels (drawGrid), which the legend must not hide
   double gridLabelsRight = -1e300;  // the right edge of the grid's y labels (the left column)
   int overlaps = 0;          // labels drawn over another one
+  int clipped = 0;           // labels of a point on the canvas that the canvas's edge cuts
   bool done = false;         // placeLabels has run: draw at once
   void clear() {
     queued.clear();
@@ -44,6 +45,7 @@ struct LabelLayout {
     grid.clear();
     gridLabelsRight = -1e300;
     overlaps = 0;
+    clipped = 0;
     done = false;
   }
 };
