@@ -112,6 +112,13 @@ void drawArrow(const Canvas& c, const Vec2& from, const Vec2& to, ImU32 col, flo
                           col);
 }
 
+namespace {
+
+// A label box wholly on the canvas.
+bool onCanvas(const Canvas& c, const Rect& b) { return c.rect.contains(b.min) && c.rect.contains(b.max); }
+
+}  // namespace
+
 void drawGrid(const Canvas& c, const Palette& pal, double valueScale, const char* unit) {
   const View2D& v = *c.view;
   const Box vis = v.visible(c.rect);
@@ -133,12 +140,12 @@ void drawGrid(const Canvas& c, const Palette& pal, double valueScale, const char
       const Vec2 at = ax == 0 ? Vec2(s.x() + 3 * c.scale, c.rect.max.y() - 17 * c.scale)
                               : Vec2(c.rect.min.x() + 3 * c.scale, s.y() - 16 * c.scale);
       const ImVec2 size = ImGui::CalcTextSize(buf);
-      // the bottom row is the x labels': a y label reaching into it would be drawn over one
-      if (ax == 1 && at.y() + size.y > c.rect.max.y() - 17 * c.scale) continue;
+      const Rect box{at, at + Vec2(size.x, size.y)};
+      // a label the canvas's edge would cut is left out, and so is a y label reaching into
+      // the bottom row, which is the x labels'
+      if (!onCanvas(c, box) || (ax == 1 && box.max.y() > c.rect.max.y() - 17 * c.scale)) continue;
       c.dl->AddText(toIm(at), pal.textDim, buf);
       if (c.labels) {
-        const Rect box{at, at + Vec2(size.x, size.y)};
-        if (!box.overlaps(c.rect)) continue;
         c.labels->grid.push_back(box);
         if (ax == 1) c.labels->gridLabelsRight = std::max(c.labels->gridLabelsRight, box.max.x());
       }
@@ -153,9 +160,6 @@ bool meetsPlaced(const LabelLayout& l, const Rect& box) {
     if (box.overlaps(o)) return true;
   return false;
 }
-
-// A label box wholly on the canvas.
-bool onCanvas(const Canvas& c, const Rect& b) { return c.rect.contains(b.min) && c.rect.contains(b.max); }
 
 // Whether a label asked at `asked` belongs on the canvas: its point is on it (labels are asked
 // up and right of their point, about 7 px off; a point panned off the canvas takes its label).
