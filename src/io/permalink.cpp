@@ -1,11 +1,11 @@
 // Permalink codec (permalink.hpp): scenario ↔ "#v1=" + base64url(compact JSON).
 #include "io/permalink.hpp"
 
-#include <cstring>
-
+#include "io/utf8.hpp"
 
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <string>
 
 namespace fivebar {
@@ -52,29 +52,14 @@ int jsonDepth(const std::string& text, int limit) {
   return maxDepth;
 }
 
-// Well-formed UTF-8 (no overlongs, no surrogates, ≤ U+10FFFF).
+// Well-formed UTF-8 (io/utf8.hpp) from the first byte to the last.
 bool validUtf8(const std::string& s) {
-  std::size_t i = 0;
-  const std::size_t n = s.size();
-  while (i < n) {
-    const unsigned char c = static_cast<unsigned char>(s[i]);
-    int len = 0;
-    std::uint32_t cp = 0;
-    if (c < 0x80) { ++i; continue; }
-    if (c >= 0xc2 && c <= 0xdf) { len = 1; cp = c & 0x1f; }
-    else if (c >= 0xe0 && c <= 0xef) { len = 2; cp = c & 0x0f; }
-    else if (c >= 0xf0 && c <= 0xf4) { len = 3; cp = c & 0x07; }
-    else return false;
-    if (i + static_cast<std::size_t>(len) >= n) return false;  // truncated sequence
-    for (int k = 1; k <= len; ++k) {
-      const unsigned char cc = static_cast<unsigned char>(s[i + static_cast<std::size_t>(k)]);
-      if ((cc & 0xc0) != 0x80) return false;
-      cp = (cp << 6) | (cc & 0x3f);
-    }
-    if ((len == 2 && cp < 0x800) || (len == 3 && (cp < 0x10000 || cp > 0x10ffff)) ||
-        (cp >= 0xd800 && cp <= 0xdfff))
-      return false;
-    i += static_cast<std::size_t>(len) + 1;
+  const auto* p = reinterpret_cast<const unsigned char*>(s.data());
+  const auto* const end = p + s.size();
+  while (p < end) {
+    const utf8::Sequence q = utf8::scan(p, end);
+    if (!q.wellFormed) return false;
+    p += q.length;
   }
   return true;
 }

@@ -1,5 +1,6 @@
 // Undo and redo as whole snapshots (the memento pattern): before each edit the session
-// pushes a copy of its document and run; undo swaps the current pair with the newest copy.
+// pushes a copy of its document, its run and its lesson's progress; undo swaps the current
+// ones with the newest copy.
 // A document is a few KB, so bitwise-exact undo costs a copy, and the stack is bounded by
 // count and by bytes (the oldest entries go first).
 #pragma once

@@ -115,7 +115,7 @@ void drawArrow(const Canvas& c, const Vec2& from, const Vec2& to, ImU32 col, flo
 namespace {
 
 // A label box wholly on the canvas.
-bool onCanvas(const Canvas& c, const Rect& b) { return c.rect.contains(b.min) && c.rect.contains(b.max); }
+bool onCanvas(const Canvas& c, const Rect& b) { return c.rect.containsRect(b); }
 
 }  // namespace
 
@@ -164,9 +164,7 @@ bool meetsPlaced(const LabelLayout& l, const Rect& box) {
 // Whether a label asked at `asked` belongs on the canvas: its point is on it (labels are asked
 // up and right of their point, about 7 px off; a point panned off the canvas takes its label).
 bool anchoredOnCanvas(const Canvas& c, const Vec2& asked) {
-  const double m = 10.0 * c.scale;
-  return asked.x() >= c.rect.min.x() - m && asked.x() <= c.rect.max.x() + m && asked.y() >= c.rect.min.y() - m &&
-         asked.y() <= c.rect.max.y() + m;
+  return c.rect.expanded(10.0 * c.scale).containsRect(Rect{asked, asked});
 }
 
 // Where a free label goes: the asked place if it is on the canvas and meets no placed label,
@@ -204,8 +202,9 @@ void drawPlacedLabel(const Canvas& c, const Vec2& asked, ImU32 col, const char* 
     c.labels->placed.push_back(box);
   }
   const ImVec2 p = toIm(s);
-  // A label moved more than a line away (a crowded phone panel) keeps a thin leader to the
-  // place it was asked at, beside its point, so that it is still read as that point's.
+  // A label that ends more than 1.2 text heights from the place it was asked at, beside its
+  // point (a crowded phone panel: two lines off), keeps a thin leader to that place, so that it
+  // is still read as that point's.
   const Vec2 nearest(std::clamp(asked.x(), s.x(), s.x() + sz.x()), std::clamp(asked.y(), s.y(), s.y() + sz.y()));
   if ((nearest - asked).norm() > 1.2 * sz.y())
     c.dl->AddLine(toIm(asked), toIm(nearest), (col & 0x00FFFFFFu) | 0xA0000000u, 1.0f * c.scale);

@@ -290,9 +290,7 @@ void App::drawLegend(bool mechanism, const Rect& r, const std::vector<Vec2>& mar
         ++k;
     return k;
   };
-  auto inside = [&](const Rect& b) {
-    return b.min.x() >= r.min.x() && b.max.x() <= r.max.x() && b.min.y() >= r.min.y() && b.max.y() <= r.max.y();
-  };
+  auto inside = [&](const Rect& b) { return r.containsRect(b); };
   const double share = static_cast<double>(boxW) * boxH / std::max(1.0, r.size().x() * r.size().y());
   bool open = legendChoice_[which] == 1;
   Rect box;

@@ -56,6 +56,7 @@ void applyImGuiStyle(ThemeKind k, float scale) {
   // A slider's value is printed across its frame, over the grab: a translucent grab keeps
   // the frame's dark (light) plate behind those letters, so the text stays as legible as a field's.
   style.Colors[ImGuiCol_SliderGrab].w = 0.45f;
+  style.Colors[ImGuiCol_SliderGrabActive].w = 0.6f;  // while dragged, a little stronger
   style.ScaleAllSizes(scale);
   ImGui::GetStyle() = style;
 }

@@ -15,6 +15,11 @@ struct Rect {
   bool contains(const Vec2& p) const {
     return p.x() >= min.x() && p.y() >= min.y() && p.x() < max.x() && p.y() < max.y();
   }
+  // `o` wholly inside; edges on edges count as inside
+  bool containsRect(const Rect& o) const {
+    return o.min.x() >= min.x() && o.min.y() >= min.y() && o.max.x() <= max.x() && o.max.y() <= max.y();
+  }
+  Rect expanded(double m) const { return Rect{min - Vec2(m, m), max + Vec2(m, m)}; }
   bool overlaps(const Rect& o) const {
     return min.x() < o.max.x() && o.min.x() < max.x() && min.y() < o.max.y() && o.min.y() < max.y();
   }

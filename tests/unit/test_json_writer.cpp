@@ -98,6 +98,11 @@ TEST_CASE("json writer: ill-formed UTF-8 becomes U+FFFD as nlohmann's replace wr
     REQUIRE(text == j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
     fivebar::json::Value read;
     REQUIRE(fivebar::json::parse(text, 8, read).ok());
+    // the one member, key and value as nlohmann reads its own replaced text
+    const nlohmann::json back = nlohmann::json::parse(text);
+    REQUIRE(read.size() == 1);
+    REQUIRE(read.contains(back.begin().key()));
+    REQUIRE(read[back.begin().key()].get<std::string>() == back.begin()->get<std::string>());
     if (text.find("\xEF\xBF\xBD") != std::string::npos) ++replaced;
   }
   CHECK(replaced > 10000);  // most strings hold an ill-formed piece

@@ -174,13 +174,14 @@ TEST_CASE("session: undo to a moment after a lesson's crossing still knows the c
   // another lesson, then undo: the same
   REQUIRE(s.startLesson("fig6-serial-force"));
   REQUIRE(s.runUntil(0.5));
+  const std::string fig6 = s.lessonCheck().text;
   REQUIRE(s.undo());
   CHECK(s.document().lesson == "cross-parallel");
   CHECK(s.lessonCheck().text == crossed.text);
   // redo to Fig. 6 at 0.5 s and back again
   REQUIRE(s.redo());
   CHECK(s.document().lesson == "fig6-serial-force");
-  CHECK_FALSE(s.lessonCheck().holds);
+  CHECK(s.lessonCheck().text == fig6);
   REQUIRE(s.undo());
   CHECK(s.lessonCheck().text == crossed.text);
   // and it runs on from there as if never undone: the check of a run from scratch to 1.5 s
