@@ -3,7 +3,8 @@
 exists, has size W×H and is not blank (≥ 5 % of pixels differ from the most common colour,
 ≥ 8 distinct colours). Each --colors R,G,B:MIN also requires at least MIN pixels within ±40
 per channel of that colour (e.g. the red of serial loci); with @PANEL only inside that panel's
-rectangle as the app reported it in STATE.json ("panels"). Standard library only (zlib)."""
+rectangle as the app reported it in STATE.json ("panels"), and outside its legend ("widgets":
+legend.PANEL), whose sample lines have the same colours. Standard library only (zlib)."""
 import json, struct, sys, zlib
 from collections import Counter
 
@@ -55,10 +56,11 @@ def main(argv):
     assert frac >= 0.05, f'{path}: blank ({frac:.1%} non-background pixels)'
     assert len(counts) >= 8, f'{path}: only {len(counts)} colours'
     args = argv[4:]
-    panels = {}
+    panels, widgets = {}, {}
     for k in range(0, len(args), 2):
         if args[k] == '--state':
-            panels = json.load(open(args[k + 1]))['panels']
+            state = json.load(open(args[k + 1]))
+            panels, widgets = state['panels'], state.get('widgets', {})
             continue
         assert args[k] == '--colors'
         spec, _, panel = args[k + 1].partition('@')
@@ -66,8 +68,10 @@ def main(argv):
         r, g, b = map(int, rgb.split(','))
         if panel:
             x0, y0, x1, y1 = (int(v) for v in panels[panel])
+            lx0, ly0, lx1, ly1 = (int(v) for v in widgets.get('legend.' + panel, (0, 0, 0, 0)))
             region = Counter(px[y * w + x] for y in range(max(0, y0), min(h, y1))
-                             for x in range(max(0, x0), min(w, x1)))
+                             for x in range(max(0, x0), min(w, x1))
+                             if not (lx0 <= x < lx1 and ly0 <= y < ly1))
         else:
             region = counts
         n = sum(c for (pr, pg, pb), c in region.items()

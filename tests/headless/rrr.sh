@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Headless renders of the 3-RRR (issue 15): every scenario of tests/scenarios/rrr renders
 # through the one scenario parser, is not blank, and draws the robot (its joints, yellow) and
-# both kinds of singularity curve (serial red, parallel blue) in the mechanism panel (the
-# workspace at the current φ) and the joint panel (the slice at θ3); the state JSON says
-# "robot": "3-RRR" with finite numbers only. Every check exits non-zero when it fails.
+# the singularity curves (serial red, parallel blue) in the mechanism panel (those of the
+# workspace at the current φ that the state counts) and the joint panel (the slice at θ3);
+# the state JSON says "robot": "3-RRR" with finite numbers only. Every check exits non-zero when it fails.
 # Usage: tests/headless/rrr.sh [BINDIR] [OUTDIR]
 set -euo pipefail
 here=$(cd "$(dirname "$0")/../.." && pwd)
@@ -15,8 +15,18 @@ serial="235,50,45"; parallel="70,150,230"; joint="240,200,70"
 for f in "$here"/tests/scenarios/rrr/*.json; do
   name=$(basename "$f" .json)
   "$bin" render --scenario "$f" --png "$out/rrr-$name.png" --state "$out/rrr-$name.json" >/dev/null
+  # A workspace slice at some φ holds no curve of a kind (skewed_fk: no parallel one), so the
+  # mechanism panel must show each kind the state says its slice has (the legends' own sample
+  # lines do not count: check_png.py).
+  curves=()
+  for kind in serial parallel; do
+    n=$(python3 -c "import json, sys; print(json.load(open(sys.argv[1]))['rrr']['slices']['workspace_$kind'])" "$out/rrr-$name.json")
+    if [ "$n" -gt 0 ]; then
+      if [ $kind = serial ]; then curves+=(--colors "$serial:20@mechanism"); else curves+=(--colors "$parallel:20@mechanism"); fi
+    fi
+  done
   $check "$out/rrr-$name.png" 1280 800 --state "$out/rrr-$name.json" \
-    --colors "$joint:40@mechanism" --colors "$serial:40@mechanism" --colors "$parallel:20@mechanism" \
+    --colors "$joint:40@mechanism" "${curves[@]}" \
     --colors "$serial:100@joint" --colors "$parallel:100@joint" \
     || { echo "FAIL: $name: blank, or robot / curves not drawn"; exit 1; }
   python3 - "$out/rrr-$name.json" <<'PY' || { echo "FAIL: $name: state"; exit 1; }

@@ -21,13 +21,15 @@ fi
 echo "ok render rejects a bad size"
 
 # The paper's Fig. 3 (parallel singularity, inverse mode) and Fig. 4 (serial singularity,
-# forward mode): both loci colours in both panels (dark theme: serial red, parallel blue).
+# forward mode): both loci colours in both panels (dark theme: serial red, parallel blue), the
+# legends' own sample lines not counted. Fig. 4's parallel locus in the mechanism panel is
+# mostly under the open legend: 109 px of it show at 1280×800 (other panels: 550-1040 px).
 serial="235,50,45"; parallel="70,150,230"
 for fig in fig3_parallel_inverse fig4_serial_forward; do
   "$bin/fivebar-headless" render --scenario "$here/tests/scenarios/$fig.json" --png "$out/$fig.png" \
     --state "$out/$fig.json"
   $check "$out/$fig.png" 1280 800 --state "$out/$fig.json" \
-    --colors "$serial:400@mechanism" --colors "$parallel:150@mechanism" \
+    --colors "$serial:400@mechanism" --colors "$parallel:80@mechanism" \
     --colors "$serial:400@joint" --colors "$parallel:150@joint"
   echo "ok render $fig: serial and parallel loci in both panels"
 done
