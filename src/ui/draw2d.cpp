@@ -114,6 +114,10 @@ void drawArrow(const Canvas& c, const Vec2& from, const Vec2& to, ImU32 col, flo
 
 namespace {
 
+constexpr float kXLabelRowPx = 17.0f;       // the grid's x labels: the bottom row, this high
+constexpr double kAnchorSlackPx = 10.0;     // a label asked this far off the canvas is still its point's
+constexpr double kLeaderMinHeights = 1.2;   // a label moved further, in text heights, gets a leader
+
 // A label box wholly on the canvas.
 bool onCanvas(const Canvas& c, const Rect& b) { return c.rect.containsRect(b); }
 
@@ -137,13 +141,13 @@ void drawGrid(const Canvas& c, const Palette& pal, double valueScale, const char
                     zero ? 1.5f * c.scale : 1.0f);
       std::snprintf(buf, sizeof buf, "%g%s", std::round(k * stepShown * 1e9) / 1e9 + 0.0, unit);
       const Vec2 s = c.toScreen(p0);
-      const Vec2 at = ax == 0 ? Vec2(s.x() + 3 * c.scale, c.rect.max.y() - 17 * c.scale)
+      const Vec2 at = ax == 0 ? Vec2(s.x() + 3 * c.scale, c.rect.max.y() - kXLabelRowPx * c.scale)
                               : Vec2(c.rect.min.x() + 3 * c.scale, s.y() - 16 * c.scale);
       const ImVec2 size = ImGui::CalcTextSize(buf);
       const Rect box{at, at + Vec2(size.x, size.y)};
       // a label the canvas's edge would cut is left out, and so is a y label reaching into
       // the bottom row, which is the x labels'
-      if (!onCanvas(c, box) || (ax == 1 && box.max.y() > c.rect.max.y() - 17 * c.scale)) continue;
+      if (!onCanvas(c, box) || (ax == 1 && box.max.y() > c.rect.max.y() - kXLabelRowPx * c.scale)) continue;
       c.dl->AddText(toIm(at), pal.textDim, buf);
       if (c.labels) {
         c.labels->grid.push_back(box);
@@ -164,7 +168,7 @@ bool meetsPlaced(const LabelLayout& l, const Rect& box) {
 // Whether a label asked at `asked` belongs on the canvas: its point is on it (labels are asked
 // up and right of their point, about 7 px off; a point panned off the canvas takes its label).
 bool anchoredOnCanvas(const Canvas& c, const Vec2& asked) {
-  return c.rect.expanded(10.0 * c.scale).containsRect(Rect{asked, asked});
+  return c.rect.expanded(kAnchorSlackPx * c.scale).containsRect(Rect{asked, asked});
 }
 
 // Where a free label goes: the asked place if it is on the canvas and meets no placed label,
@@ -202,11 +206,11 @@ void drawPlacedLabel(const Canvas& c, const Vec2& asked, ImU32 col, const char* 
     c.labels->placed.push_back(box);
   }
   const ImVec2 p = toIm(s);
-  // A label that ends more than 1.2 text heights from the place it was asked at, beside its
+  // A label that ends more than kLeaderMinHeights text heights from the place it was asked at, beside its
   // point (a crowded phone panel: two lines off), keeps a thin leader to that place, so that it
   // is still read as that point's.
   const Vec2 nearest(std::clamp(asked.x(), s.x(), s.x() + sz.x()), std::clamp(asked.y(), s.y(), s.y() + sz.y()));
-  if ((nearest - asked).norm() > 1.2 * sz.y())
+  if ((nearest - asked).norm() > kLeaderMinHeights * sz.y())
     c.dl->AddLine(toIm(asked), toIm(nearest), (col & 0x00FFFFFFu) | 0xA0000000u, 1.0f * c.scale);
   c.dl->AddRectFilled(ImVec2(p.x - 2, p.y - 1), ImVec2(p.x + size.x + 2, p.y + size.y + 1),
                       c.plate, 3.0f);
